@@ -1,0 +1,272 @@
+//! Readers for the two data sources: Table 1 of the paper (embedded) and the
+//! CDS file `TtauFeH0.dat` (catalogue J/MNRAS/442/805).
+//!
+//! Layout of the CDS file (REFERENCE.md, section 2): a title line; a Teff row,
+//! a log g row, an [Fe/H] row, an alpha row and a sigma-alpha row, each a few
+//! label words followed by N numbers; then one row per optical depth: log10
+//! tau followed by N values of q. Columns are identified by their own (Teff,
+//! log g), never by position. Blank lines and lines starting with `#` or `!`
+//! after the title are comments. Fortran `D` exponents are accepted.
+
+use std::sync::Arc;
+
+use crate::error::Error;
+
+/// Table 1 of Trampedach et al. (2014, MNRAS 445, 4366), compiled in.
+pub(crate) const TABLE1: &str = include_str!("../data/trampedach2014_table1.dat");
+
+/// One simulation of the grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Node {
+    /// Simulation number in Table 1 of the paper, when the node is one of them.
+    pub sim: Option<u32>,
+    /// Effective temperature, K.
+    pub teff: f64,
+    /// log10 of the surface gravity in cm s^-2.
+    pub log_g: f64,
+    /// Metallicity [Fe/H], dex.
+    pub feh: f64,
+    /// Calibrated mixing-length parameter.
+    pub alpha: f64,
+    /// Standard deviation of alpha (fluctuations in time).
+    pub sigma_alpha: f64,
+}
+
+/// q(log10 tau) for each node, on a common log10 tau grid.
+#[derive(Clone, Debug)]
+pub(crate) struct HopfColumns {
+    pub log_tau: Vec<f64>,
+    /// `q[k]` is node k's column.
+    pub q: Vec<Vec<f64>>,
+    /// Line of each log10 tau row, for messages about the table.
+    pub lines: Vec<usize>,
+}
+
+/// Where each header row of the CDS file was found, for messages.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct HeaderLines {
+    pub teff: usize,
+}
+
+pub(crate) fn parse_table1(text: &str) -> Vec<Node> {
+    text.lines()
+        .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            let num = |k: usize| f[k].parse::<f64>().expect("Table 1 is well formed");
+            Node {
+                sim: Some(f[0].parse().expect("Table 1 simulation number")),
+                teff: num(2),
+                log_g: num(4),
+                feh: 0.0,
+                alpha: num(6),
+                sigma_alpha: num(7),
+            }
+        })
+        .collect()
+}
+
+/// A number as Fortran writes it: `1.5D-03` as well as `1.5E-03`.
+fn number(token: &str) -> Option<f64> {
+    if token.contains(['D', 'd']) {
+        token.replace(['D', 'd'], "E").parse().ok()
+    } else {
+        token.parse().ok()
+    }
+}
+
+fn is_comment(line: &str) -> bool {
+    let t = line.trim_start();
+    t.is_empty() || t.starts_with('#') || t.starts_with('!')
+}
+
+/// Split a header row into its label words and its numbers. Labels are the
+/// leading tokens that are not numbers; after the first number every token
+/// must be one.
+fn header_numbers(file: &Arc<str>, line_no: usize, line: &str, what: &str) -> Result<Vec<f64>, Error> {
+    let tokens: Vec<&str> = line.split_whitespace().collect();
+    let first = tokens.iter().position(|t| number(t).is_some()).unwrap_or(tokens.len());
+    let mut values = Vec::with_capacity(tokens.len() - first);
+    for (k, t) in tokens[first..].iter().enumerate() {
+        match number(t) {
+            Some(v) => values.push(v),
+            None => {
+                return Err(Error::parse(
+                    file,
+                    line_no,
+                    format!("{what} row: token '{t}' after value {k} is not a number"),
+                ));
+            }
+        }
+    }
+    Ok(values)
+}
+
+/// Parse the CDS file. Returns the nodes (with alpha and sigma from the file)
+/// and their q columns.
+pub(crate) fn parse_cds(text: &str, file: &Arc<str>) -> Result<(Vec<Node>, HopfColumns, HeaderLines), Error> {
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
+    if lines.next().is_none() {
+        return Err(Error::parse(file, 1, "empty file: expected a title line, then the Teff row"));
+    }
+    let mut content = lines.filter(|(_, l)| !is_comment(l));
+
+    const ROWS: [&str; 5] = ["Teff", "log g", "[Fe/H]", "alpha", "sigma_alpha"];
+    let mut header: Vec<Vec<f64>> = Vec::with_capacity(5);
+    let mut header_lines = [0usize; 5];
+    let mut last_line = 1;
+    for (r, what) in ROWS.iter().enumerate() {
+        let Some((n, line)) = content.next() else {
+            return Err(Error::parse(
+                file,
+                last_line + 1,
+                format!("file ends before the {what} row (header rows: Teff, log g, [Fe/H], alpha, sigma_alpha)"),
+            ));
+        };
+        last_line = n;
+        let values = header_numbers(file, n, line, what)?;
+        if r == 0 && values.len() < 3 {
+            return Err(Error::parse(
+                file,
+                n,
+                format!("Teff row has {} values: at least three simulations are needed to triangulate", values.len()),
+            ));
+        }
+        if r > 0 && values.len() != header[0].len() {
+            return Err(Error::parse(
+                file,
+                n,
+                format!(
+                    "{what} row has {} values, expected {} (one per Teff on line {})",
+                    values.len(),
+                    header[0].len(),
+                    header_lines[0]
+                ),
+            ));
+        }
+        for (k, v) in values.iter().enumerate() {
+            let bad = !v.is_finite()
+                || match r {
+                    0 => *v <= 0.0,
+                    3 => *v <= 0.0,
+                    4 => *v < 0.0,
+                    _ => false,
+                };
+            if bad {
+                let expected = match r {
+                    0 | 3 => "a finite number > 0",
+                    4 => "a finite number >= 0",
+                    _ => "a finite number",
+                };
+                return Err(Error::parse(file, n, format!("{what} of column {}: {v}, expected {expected}", k + 1)));
+            }
+        }
+        header_lines[r] = n;
+        header.push(values);
+    }
+    let ncol = header[0].len();
+    let nodes: Vec<Node> = (0..ncol)
+        .map(|k| Node {
+            sim: None,
+            teff: header[0][k],
+            log_g: header[1][k],
+            feh: header[2][k],
+            alpha: header[3][k],
+            sigma_alpha: header[4][k],
+        })
+        .collect();
+    for k in 1..ncol {
+        if (nodes[k].feh - nodes[0].feh).abs() > 1e-6 {
+            return Err(Error::parse(
+                file,
+                header_lines[2],
+                format!(
+                    "mixed [Fe/H]: column {} has {}, column 1 has {}; a grid file holds one metallicity",
+                    k + 1,
+                    nodes[k].feh,
+                    nodes[0].feh
+                ),
+            ));
+        }
+        if let Some(j) = (0..k).find(|&j| nodes[j].teff == nodes[k].teff && nodes[j].log_g == nodes[k].log_g) {
+            return Err(Error::parse(
+                file,
+                header_lines[0],
+                format!(
+                    "columns {} and {} are the same point (Teff = {}, log g = {})",
+                    j + 1,
+                    k + 1,
+                    nodes[k].teff,
+                    nodes[k].log_g
+                ),
+            ));
+        }
+    }
+
+    let mut log_tau = Vec::new();
+    let mut q: Vec<Vec<f64>> = vec![Vec::new(); ncol];
+    let mut row_lines = Vec::new();
+    for (n, line) in content {
+        let mut count = 0;
+        for (k, t) in line.split_whitespace().enumerate() {
+            let Some(v) = number(t) else {
+                return Err(Error::parse(file, n, format!("token '{t}' (field {}) is not a number", k + 1)));
+            };
+            if !v.is_finite() {
+                let what = if k == 0 { "log10 tau".to_string() } else { format!("q of column {k}") };
+                return Err(Error::parse(file, n, format!("{what} is {v}, expected a finite number")));
+            }
+            if k == 0 {
+                if let Some(&prev) = log_tau.last() {
+                    if v <= prev {
+                        return Err(Error::parse(
+                            file,
+                            n,
+                            format!("log10 tau = {v} does not increase (previous row has {prev})"),
+                        ));
+                    }
+                }
+                log_tau.push(v);
+            } else if k <= ncol {
+                q[k - 1].push(v);
+            }
+            count += 1;
+        }
+        if count != ncol + 1 {
+            return Err(Error::parse(
+                file,
+                n,
+                format!("row has {count} numbers, expected {} (log10 tau and {ncol} values of q)", ncol + 1),
+            ));
+        }
+        row_lines.push(n);
+    }
+    if log_tau.len() < 2 {
+        return Err(Error::parse(
+            file,
+            last_line + 1,
+            format!("{} rows of q(tau) after the header, expected at least 2", log_tau.len()),
+        ));
+    }
+    Ok((nodes, HopfColumns { log_tau, q, lines: row_lines }, HeaderLines { teff: header_lines[0] }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table1_has_37_simulations_with_the_sun_at_30() {
+        let t = parse_table1(TABLE1);
+        assert_eq!(t.len(), 37);
+        let sun = &t[29];
+        assert_eq!((sun.sim, sun.teff, sun.log_g, sun.alpha, sun.sigma_alpha), (Some(30), 5774.0, 4.438, 1.764, 0.030));
+    }
+
+    #[test]
+    fn fortran_exponents() {
+        assert_eq!(number("1.5D-03"), Some(1.5e-3));
+        assert_eq!(number("-2.0d+1"), Some(-20.0));
+        assert_eq!(number("Teff"), None);
+    }
+}

@@ -1,0 +1,511 @@
+//! The C ABI, as Fortran 77 calls it: every argument by reference, names in
+//! lower case with a trailing underscore, CHARACTER lengths passed hidden by
+//! value after the explicit arguments.
+//!
+//! This module is the only home of `unsafe`, `#[no_mangle]`, raw pointers and
+//! `catch_unwind`. Every export runs its body through [`boundary`] (numeric
+//! routines) or [`ffi_panic_boundary!`] (the others): no panic crosses into
+//! the caller, every negative IERR sets the real outputs to NaN, and the
+//! thread's last non-zero IERR keeps its message for `TTAU_ERRMSG`.
+//!
+//! The grid is loaded and triangulated once, on the first call of any
+//! routine: from the path given to `TTAU_INIT`, else from the file named by
+//! `TRAMPEDACH_DATA`, else from the embedded Table 1. The outcome of that one
+//! load, grid or error, is kept for the life of the process.
+
+use std::cell::{Cell, RefCell};
+use std::ffi::{c_char, c_int};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Arc;
+
+use once_cell::sync::OnceCell;
+
+use crate::error::{Error, IERR_OK, IERR_OUTSIDE};
+use crate::grid::{Grid, Location};
+
+/// The one load of the process: what was asked for, and its outcome.
+struct Loaded {
+    /// The path used (from TTAU_INIT or TRAMPEDACH_DATA), or None for the embedded table.
+    path: Option<String>,
+    grid: Result<Grid, Error>,
+}
+
+static LOADED: OnceCell<Loaded> = OnceCell::new();
+
+thread_local! {
+    /// This thread's last non-zero IERR, for TTAU_ERRMSG.
+    static LAST_ERROR: RefCell<Option<Error>> = const { RefCell::new(None) };
+    /// True while this thread runs the body of an export, so that the panic
+    /// hook stays quiet for panics the boundary turns into IERR = -5.
+    static IN_BOUNDARY: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Nothing is printed behind the caller's back: a panic inside an export is
+/// reported through IERR and TTAU_ERRMSG, not by the default hook on stderr
+/// (unless TRAMPEDACH_VERBOSE=1). Panics elsewhere in a Rust program that
+/// links the static library still reach the previous hook.
+fn install_quiet_panic_hook() {
+    static INSTALLED: OnceCell<()> = OnceCell::new();
+    INSTALLED.get_or_init(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if verbose() || !IN_BOUNDARY.with(Cell::get) {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// `catch_unwind` with IN_BOUNDARY set.
+fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
+    let outer = IN_BOUNDARY.with(|b| b.replace(true));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_BOUNDARY.with(|b| b.set(outer));
+    r
+}
+
+fn load(path: Option<String>) -> Loaded {
+    install_quiet_panic_hook();
+    let path = path.or_else(|| std::env::var("TRAMPEDACH_DATA").ok().filter(|p| !p.trim().is_empty()));
+    let grid = match &path {
+        Some(p) => Grid::from_path(p),
+        None => Ok(Grid::embedded()),
+    };
+    Loaded { path, grid }
+}
+
+fn grid() -> Result<&'static Grid, Error> {
+    LOADED.get_or_init(|| load(None)).grid.as_ref().map_err(Clone::clone)
+}
+
+fn verbose() -> bool {
+    static VERBOSE: OnceCell<bool> = OnceCell::new();
+    *VERBOSE.get_or_init(|| std::env::var("TRAMPEDACH_VERBOSE").is_ok_and(|v| v.trim() == "1"))
+}
+
+/// Remember a non-zero IERR's error for this thread, print it if asked, return its code.
+fn record(e: Error) -> c_int {
+    let code = e.code();
+    if verbose() {
+        eprintln!("trampedach: IERR = {code}: {e}");
+    }
+    LAST_ERROR.with(|l| *l.borrow_mut() = Some(e));
+    code
+}
+
+fn panic_error(payload: Box<dyn std::any::Any + Send>) -> Error {
+    let message: Arc<str> = match payload.downcast_ref::<&str>() {
+        Some(s) => (*s).into(),
+        None => match payload.downcast_ref::<String>() {
+            Some(s) => s.as_str().into(),
+            None => "panic".into(),
+        },
+    };
+    Error::Internal { message }
+}
+
+/// Panic boundary for the exports without real outputs: evaluates to the
+/// IERR of a block returning `Result<(), Error>`.
+macro_rules! ffi_panic_boundary {
+    ($body:block) => {
+        match guarded(|| -> Result<(), Error> { $body }) {
+            Ok(Ok(())) => IERR_OK,
+            Ok(Err(e)) => record(e),
+            Err(payload) => record(panic_error(payload)),
+        }
+    };
+}
+
+/// Run a numeric routine: write its N real outputs and IERR, or NaN and a
+/// negative IERR on error or panic.
+///
+/// # Safety
+/// `ierr` and every pointer in `outs` must be null or valid for a write.
+unsafe fn boundary<const N: usize>(
+    ierr: *mut c_int,
+    outs: [*mut f64; N],
+    body: impl FnOnce() -> Result<([f64; N], Location), Error>,
+) {
+    let result = match guarded(|| {
+        if outs.iter().any(|p| p.is_null()) {
+            return Err(Error::InvalidArgument { name: "output", value: f64::NAN, expected: "a non-null pointer" });
+        }
+        body()
+    }) {
+        Ok(r) => r,
+        Err(payload) => Err(panic_error(payload)),
+    };
+    let (values, code) = match result {
+        Ok((values, Location::Inside)) => (values, IERR_OK),
+        Ok((values, Location::Outside(o))) => {
+            let e = Error::Outside { teff: o.teff, log_g: o.log_g, nearest_teff: o.nearest_teff, nearest_log_g: o.nearest_log_g };
+            debug_assert_eq!(e.code(), IERR_OUTSIDE);
+            (values, record(e))
+        }
+        Err(e) => ([f64::NAN; N], record(e)),
+    };
+    for (p, v) in outs.into_iter().zip(values) {
+        if !p.is_null() {
+            // SAFETY: non-null output pointers are valid for writes (caller contract).
+            unsafe { *p = v };
+        }
+    }
+    if !ierr.is_null() {
+        // SAFETY: as above.
+        unsafe { *ierr = code };
+    }
+}
+
+/// Read an input argument passed by reference.
+///
+/// # Safety
+/// `p` must be null or valid for a read.
+unsafe fn arg(p: *const f64, name: &'static str) -> Result<f64, Error> {
+    if p.is_null() {
+        return Err(Error::InvalidArgument { name, value: f64::NAN, expected: "a non-null pointer" });
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    Ok(unsafe { *p })
+}
+
+/// A Fortran CHARACTER argument as bytes, trailing blanks (and NULs, for C
+/// callers) removed.
+///
+/// # Safety
+/// `p` must be valid for `len` bytes.
+unsafe fn fortran_str<'a>(p: *const c_char, len: usize) -> &'a [u8] {
+    if p.is_null() || len == 0 {
+        return &[];
+    }
+    // SAFETY: valid for len bytes (caller contract).
+    let bytes = unsafe { std::slice::from_raw_parts(p.cast::<u8>(), len) };
+    let end = bytes.iter().rposition(|&b| b != b' ' && b != 0).map_or(0, |k| k + 1);
+    &bytes[..end]
+}
+
+fn path_string(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+/// Write `text` into a Fortran CHARACTER*(len), blank-padded or truncated.
+///
+/// # Safety
+/// `p` must be valid for `len` bytes of writes.
+unsafe fn write_fortran_str(p: *mut c_char, len: usize, text: &str) {
+    if p.is_null() || len == 0 {
+        return;
+    }
+    // SAFETY: valid for len bytes (caller contract).
+    let out = unsafe { std::slice::from_raw_parts_mut(p.cast::<u8>(), len) };
+    let src = text.as_bytes();
+    // Never cut a UTF-8 sequence in half.
+    let mut n = src.len().min(len);
+    while n > 0 && n < src.len() && (src[n] & 0xC0) == 0x80 {
+        n -= 1;
+    }
+    out[..n].copy_from_slice(&src[..n]);
+    out[n..].fill(b' ');
+}
+
+fn init(path: &[u8]) -> Result<(), Error> {
+    if path.is_empty() {
+        return Err(Error::InvalidArgument { name: "path", value: f64::NAN, expected: "a non-blank file name" });
+    }
+    let requested = path_string(path);
+    let mut loaded_here = false;
+    let loaded = LOADED.get_or_init(|| {
+        loaded_here = true;
+        load(Some(requested.clone()))
+    });
+    if !loaded_here && loaded.path.as_deref() != Some(requested.as_str()) {
+        let source = match (&loaded.grid, &loaded.path) {
+            (Ok(g), _) => g.source().to_string(),
+            (Err(_), Some(p)) => format!("file {p} (which failed to load)"),
+            (Err(_), None) => "the embedded table".to_string(),
+        };
+        return Err(Error::AlreadyLoaded { requested: requested.into(), loaded: source.into() });
+    }
+    loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
+}
+
+fn errmsg() -> String {
+    LAST_ERROR.with(|l| l.borrow().as_ref().map(|e| e.to_string()).unwrap_or_default())
+}
+
+/// Mixing-length parameter alpha at (TEFF in K, LOGG = log10 g in cgs).
+///
+/// Fortran: `CALL ALPHA_INTERP(TEFF, LOGG, ALPHA, IERR)`.
+/// IERR: 0 inside the grid, 1 outside (value of the nearest hull point),
+/// -1 invalid argument, -2 data file unreadable; ALPHA = NaN when IERR < 0.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut c_int) {
+    unsafe {
+        boundary(ierr, [alpha], || {
+            let a = grid()?.alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+            Ok(([a.value], a.location))
+        })
+    }
+}
+
+/// Standard deviation of alpha (fluctuations in time of the simulations) at
+/// (TEFF in K, LOGG in cgs).
+///
+/// Fortran: `CALL ALPHA_SIGMA(TEFF, LOGG, SIGMA, IERR)`. IERR as ALPHA_INTERP.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut c_int) {
+    unsafe {
+        boundary(ierr, [sigma], || {
+            let s = grid()?.sigma_alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+            Ok(([s.value], s.location))
+        })
+    }
+}
+
+/// Generalised Hopf function q and dq/dtau at (TEFF in K, LOGG in cgs) and
+/// Rosseland optical depth TAU > 0. Beyond the tabulated depths q is held at
+/// its end value and DQDTAU = 0.
+///
+/// Fortran: `CALL HOPF_Q(TEFF, LOGG, TAU, Q, DQDTAU, IERR)`.
+/// IERR: 0, 1 (outside the grid), -1 invalid argument, -2 no Hopf table
+/// (the embedded default has alpha only) or data file unreadable.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hopf_q_(
+    teff: *const f64,
+    logg: *const f64,
+    tau: *const f64,
+    q: *mut f64,
+    dqdtau: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe {
+        boundary(ierr, [q, dqdtau], || {
+            let h = grid()?.hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            Ok(([h.value.q, h.value.dq_dtau], h.location))
+        })
+    }
+}
+
+/// Temperature T (K) and dT/dtau at Rosseland optical depth TAU from
+/// T^4 = (3/4) TEFF^4 [TAU + q(TAU)].
+///
+/// Fortran: `CALL T_OF_TAU(TEFF, LOGG, TAU, T, DTDTAU, IERR)`. IERR as HOPF_Q.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn t_of_tau_(
+    teff: *const f64,
+    logg: *const f64,
+    tau: *const f64,
+    t: *mut f64,
+    dtdtau: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe {
+        boundary(ierr, [t, dtdtau], || {
+            let r = grid()?.t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            Ok(([r.value.t, r.value.dt_dtau], r.location))
+        })
+    }
+}
+
+/// Rosseland optical depth TAU at which the T(tau) relation gives T (K).
+///
+/// Fortran: `CALL TAU_OF_T(TEFF, LOGG, T, TAU, IERR)`. IERR as HOPF_Q, and
+/// -3 when T is at or below T(tau -> 0), the lowest temperature of the relation.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
+    unsafe {
+        boundary(ierr, [tau], || {
+            let r = grid()?.tau_of_t(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
+            Ok(([r.value], r.location))
+        })
+    }
+}
+
+/// Choose the data file (layout of `TtauFeH0.dat`) before any other call,
+/// and load it now. PATH is a Fortran CHARACTER*(*); trailing blanks are
+/// ignored. `path_len` is the hidden length Fortran passes.
+///
+/// Fortran: `CALL TTAU_INIT(PATH, IERR)`. IERR: 0 loaded (or already loaded
+/// from this same path), -1 blank path, -2 the file cannot be read or parsed
+/// (see TTAU_ERRMSG), -4 the grid was already loaded from another source.
+///
+/// # Safety
+/// `path` must be valid for `path_len` bytes; `ierr` null or valid.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_init_(path: *const c_char, ierr: *mut c_int, path_len: usize) {
+    let code = ffi_panic_boundary!({ init(unsafe { fortran_str(path, path_len) }) });
+    if !ierr.is_null() {
+        // SAFETY: non-null and valid (caller contract).
+        unsafe { *ierr = code };
+    }
+}
+
+/// TTAU_INIT with the length as an explicit argument, for `bind(C)`
+/// interfaces (the Fortran module's `ttau_init` calls it) and C callers.
+/// A C string may also be passed with its `strlen`.
+///
+/// # Safety
+/// As `ttau_init_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_init_c(path: *const c_char, path_len: usize, ierr: *mut c_int) {
+    unsafe { ttau_init_(path, ierr, path_len) }
+}
+
+/// The message of this thread's last non-zero IERR, blank-padded (or cut) to
+/// the length of MSG; all blanks if there was none.
+///
+/// Fortran: `CALL TTAU_ERRMSG(MSG)` with MSG a CHARACTER*(*) (256 is enough
+/// for every message but the longest file paths). `msg_len` is the hidden length.
+///
+/// # Safety
+/// `msg` must be valid for `msg_len` bytes of writes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: usize) {
+    let text = guarded(errmsg).unwrap_or_else(|_| "internal error in trampedach while formatting a message".into());
+    unsafe { write_fortran_str(msg, msg_len, &text) }
+}
+
+/// TTAU_ERRMSG with the length as an explicit argument, for `bind(C)`
+/// interfaces and C callers. The result is blank-padded, not NUL-terminated.
+///
+/// # Safety
+/// As `ttau_errmsg_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_errmsg_c(msg: *mut c_char, msg_len: usize) {
+    unsafe { ttau_errmsg_(msg, msg_len) }
+}
+
+// Aliases. gfortran lowercases `CALL TAU_OF_T` to `tau_of_t_`; `tau_of_T_` is
+// the literal spelling for C callers and `bind(C, name='tau_of_T_')`. The
+// double-underscore names serve g77, f2c and `gfortran -fsecond-underscore`.
+
+/// Alias of `tau_of_t_` (literal spelling of TAU_OF_T for C and `bind(C)`).
+///
+/// # Safety
+/// As `tau_of_t_`.
+#[unsafe(no_mangle)]
+#[allow(non_snake_case)]
+pub unsafe extern "C" fn tau_of_T_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
+    unsafe { tau_of_t_(teff, logg, t, tau, ierr) }
+}
+
+/// Alias of `alpha_interp_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `alpha_interp_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn alpha_interp__(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut c_int) {
+    unsafe { alpha_interp_(teff, logg, alpha, ierr) }
+}
+
+/// Alias of `alpha_sigma_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `alpha_sigma_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn alpha_sigma__(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut c_int) {
+    unsafe { alpha_sigma_(teff, logg, sigma, ierr) }
+}
+
+/// Alias of `hopf_q_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `hopf_q_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hopf_q__(
+    teff: *const f64,
+    logg: *const f64,
+    tau: *const f64,
+    q: *mut f64,
+    dqdtau: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe { hopf_q_(teff, logg, tau, q, dqdtau, ierr) }
+}
+
+/// Alias of `t_of_tau_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `t_of_tau_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn t_of_tau__(
+    teff: *const f64,
+    logg: *const f64,
+    tau: *const f64,
+    t: *mut f64,
+    dtdtau: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe { t_of_tau_(teff, logg, tau, t, dtdtau, ierr) }
+}
+
+/// Alias of `tau_of_t_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `tau_of_t_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn tau_of_t__(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
+    unsafe { tau_of_t_(teff, logg, t, tau, ierr) }
+}
+
+/// Alias of `ttau_init_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `ttau_init_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_init__(path: *const c_char, ierr: *mut c_int, path_len: usize) {
+    unsafe { ttau_init_(path, ierr, path_len) }
+}
+
+/// Alias of `ttau_errmsg_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `ttau_errmsg_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_errmsg__(msg: *mut c_char, msg_len: usize) {
+    unsafe { ttau_errmsg_(msg, msg_len) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fortran_strings_are_trimmed_and_padded() {
+        let s = b"abc   ";
+        assert_eq!(unsafe { fortran_str(s.as_ptr().cast(), s.len()) }, b"abc");
+        let mut buf = [0u8; 8];
+        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), buf.len(), "hello") };
+        assert_eq!(&buf, b"hello   ");
+        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 3, "hello") };
+        assert_eq!(&buf[..3], b"hel");
+        // A two-byte character is not cut in half.
+        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 2, "aé") };
+        assert_eq!(&buf[..2], b"a ");
+    }
+
+    #[test]
+    fn a_panic_becomes_internal_error_and_nan() {
+        install_quiet_panic_hook();
+        let mut out = 0.0f64;
+        let mut ierr = 0;
+        unsafe { boundary(&mut ierr, [&mut out as *mut f64], || -> Result<([f64; 1], Location), Error> { panic!("boom") }) };
+        assert_eq!(ierr, crate::error::IERR_INTERNAL);
+        assert!(out.is_nan());
+        assert!(errmsg().contains("boom"), "{}", errmsg());
+    }
+}

@@ -1,0 +1,295 @@
+//! The grid of simulations: nodes, triangulation, and every quantity
+//! interpolated on it.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::data::{self, HeaderLines, Node};
+use crate::error::{self, Error};
+use crate::hopf::{self, Hopf, HopfTable};
+use crate::triangulation::{Triangulation, TriangulationError, Weights};
+
+/// Where a grid came from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Source {
+    /// Table 1 of the paper, compiled into the library (alpha and sigma only).
+    Embedded,
+    /// A data file in the layout of `TtauFeH0.dat`, by the path it was given.
+    File(Arc<str>),
+    /// Text parsed from memory, by the name it was given.
+    Text(Arc<str>),
+}
+
+impl std::fmt::Display for Source {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Source::Embedded => f.write_str("the embedded Table 1 of Trampedach et al. (2014) (alpha only)"),
+            Source::File(p) => write!(f, "file {p}"),
+            Source::Text(n) => write!(f, "text {n}"),
+        }
+    }
+}
+
+/// A point outside the convex hull, and the hull point its values come from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outside {
+    /// Requested effective temperature, K.
+    pub teff: f64,
+    /// Requested log10 g (cgs).
+    pub log_g: f64,
+    /// Nearest point of the hull boundary in (log10 Teff, log10 g): its Teff, K.
+    pub nearest_teff: f64,
+    /// ... and its log10 g (cgs).
+    pub nearest_log_g: f64,
+}
+
+/// Whether a value was interpolated inside the grid or taken at the hull.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Location {
+    /// Inside the convex hull of the simulations (or on its boundary).
+    Inside,
+    /// Outside: the value is that of the nearest hull point.
+    Outside(Outside),
+}
+
+/// A value and where it was found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interp<T> {
+    /// The value.
+    pub value: T,
+    /// Inside the grid, or outside and taken at the nearest hull point.
+    pub location: Location,
+}
+
+impl<T> Interp<T> {
+    /// True if (Teff, log g) was inside the convex hull.
+    pub fn is_inside(&self) -> bool {
+        self.location == Location::Inside
+    }
+
+    /// The value if the point was inside, else [`Error::Outside`].
+    pub fn inside_only(self) -> Result<T, Error> {
+        match self.location {
+            Location::Inside => Ok(self.value),
+            Location::Outside(o) => Err(Error::Outside {
+                teff: o.teff,
+                log_g: o.log_g,
+                nearest_teff: o.nearest_teff,
+                nearest_log_g: o.nearest_log_g,
+            }),
+        }
+    }
+
+    fn map<U>(self, f: impl FnOnce(T) -> U) -> Interp<U> {
+        Interp { value: f(self.value), location: self.location }
+    }
+}
+
+/// T and dT/dtau at one depth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Temperature {
+    /// Temperature, K.
+    pub t: f64,
+    /// dT/dtau, K (tau Rosseland, linear).
+    pub dt_dtau: f64,
+}
+
+/// A triangulated grid of simulations with alpha, sigma_alpha and, when
+/// loaded from a data file, q(tau).
+pub struct Grid {
+    nodes: Vec<Node>,
+    hopf: Option<HopfTable>,
+    tri: Triangulation,
+    source: Source,
+}
+
+impl std::fmt::Debug for Grid {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Grid")
+            .field("source", &self.source)
+            .field("nodes", &self.nodes.len())
+            .field("has_hopf", &self.hopf.is_some())
+            .finish()
+    }
+}
+
+impl Grid {
+    /// Table 1 of the paper, compiled into the library: alpha and sigma_alpha
+    /// only (q(tau) needs the data file).
+    pub fn embedded() -> Grid {
+        let nodes = data::parse_table1(data::TABLE1);
+        let tri = Triangulation::new(&coordinates(&nodes)).expect("Table 1 triangulates");
+        Grid { nodes, hopf: None, tri, source: Source::Embedded }
+    }
+
+    /// Read a data file in the layout of `TtauFeH0.dat`.
+    pub fn from_path(path: impl AsRef<Path>) -> Result<Grid, Error> {
+        let path = path.as_ref();
+        let name: Arc<str> = path.display().to_string().into();
+        let io = |message: String| Error::Io { file: Arc::clone(&name), message: message.into() };
+        if path.is_dir() {
+            return Err(io("is a directory, expected a file".into()));
+        }
+        let bytes = std::fs::read(path).map_err(|e| io(e.to_string()))?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+            Error::parse(&name, line, "not text: invalid UTF-8")
+        })?;
+        Grid::build(&text, Source::File(name))
+    }
+
+    /// Parse text in the layout of `TtauFeH0.dat`; `name` appears in messages.
+    pub fn parse(text: &str, name: &str) -> Result<Grid, Error> {
+        Grid::build(text, Source::Text(name.into()))
+    }
+
+    fn build(text: &str, source: Source) -> Result<Grid, Error> {
+        let file: Arc<str> = match &source {
+            Source::File(n) | Source::Text(n) => Arc::clone(n),
+            Source::Embedded => "<embedded>".into(),
+        };
+        let (mut nodes, columns, lines) = data::parse_cds(text, &file)?;
+        name_simulations(&mut nodes);
+        let tri = Triangulation::new(&coordinates(&nodes)).map_err(|e| triangulation_error(&file, lines, e))?;
+        let hopf = HopfTable::new(&columns).map_err(|(k, i, what)| {
+            Error::parse(&file, columns.lines[i], format!("column {} (Teff = {}): {what}", k + 1, nodes[k].teff))
+        })?;
+        Ok(Grid { nodes, hopf: Some(hopf), tri, source })
+    }
+
+    /// Where this grid came from.
+    pub fn source(&self) -> &Source {
+        &self.source
+    }
+
+    /// The simulations, in the order of the source.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The Delaunay triangles of (log10 Teff, log10 g), as counter-clockwise
+    /// triples of indices into [`Grid::nodes`].
+    pub fn triangles(&self) -> Vec<[usize; 3]> {
+        self.tri.triangles()
+    }
+
+    /// Indices of the nodes on the convex hull, counter-clockwise in
+    /// (log10 Teff, log10 g).
+    pub fn hull(&self) -> &[usize] {
+        self.tri.hull()
+    }
+
+    /// True if q(tau) is available (loaded from a data file).
+    pub fn has_hopf(&self) -> bool {
+        self.hopf.is_some()
+    }
+
+    /// The tabulated log10 tau of the Hopf functions, if loaded.
+    pub fn log_tau(&self) -> Option<&[f64]> {
+        self.hopf.as_ref().map(|h| h.log_tau())
+    }
+
+    /// Tabulated q of node `k` at [`Grid::log_tau`], if loaded.
+    pub fn q_column(&self, k: usize) -> Option<&[f64]> {
+        self.hopf.as_ref().map(|h| h.column(k))
+    }
+
+    /// Interpolation weights at (Teff in K, log g in cgs dex).
+    fn weights(&self, teff: f64, log_g: f64) -> Result<(Weights, Location), Error> {
+        let teff = error::positive("teff", teff)?;
+        let log_g = error::finite("log_g", log_g)?;
+        let w = self.tri.locate(teff.log10(), log_g);
+        let location = match w.outside {
+            None => Location::Inside,
+            Some((u, v)) => Location::Outside(Outside { teff, log_g, nearest_teff: 10f64.powf(u), nearest_log_g: v }),
+        };
+        Ok((w, location))
+    }
+
+    fn node_value(&self, teff: f64, log_g: f64, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
+        let (w, location) = self.weights(teff, log_g)?;
+        // At a node the weights are exactly (1, 0, 0): the tabulated value.
+        let value = (0..3).map(|k| w.w[k] * f(&self.nodes[w.nodes[k]])).sum();
+        Ok(Interp { value, location })
+    }
+
+    /// Mixing-length parameter alpha at (Teff in K, log g in cgs dex).
+    pub fn alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
+        self.node_value(teff, log_g, |n| n.alpha)
+    }
+
+    /// Standard deviation of alpha at (Teff in K, log g in cgs dex).
+    pub fn sigma_alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
+        self.node_value(teff, log_g, |n| n.sigma_alpha)
+    }
+
+    fn hopf_table(&self) -> Result<&HopfTable, Error> {
+        self.hopf.as_ref().ok_or_else(|| Error::NoHopfTable { source: self.source.to_string().into() })
+    }
+
+    /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and Rosseland
+    /// optical depth tau > 0. Beyond the table q is held at its end value
+    /// and dq/dtau = 0.
+    pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
+        let table = self.hopf_table()?;
+        let tau = error::positive("tau", tau)?;
+        let (w, location) = self.weights(teff, log_g)?;
+        Ok(Interp { value: table.eval(&w.nodes, &w.w, tau), location })
+    }
+
+    /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
+    pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
+        Ok(self.hopf_q(teff, log_g, tau)?.map(|h| {
+            let (t, dt_dtau) = hopf::temperature(teff, tau, h);
+            Temperature { t, dt_dtau }
+        }))
+    }
+
+    /// The Rosseland optical depth at which the T(tau) relation gives T (K).
+    /// [`Error::NoSolution`] for T at or below T(tau -> 0).
+    pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
+        let table = self.hopf_table()?;
+        let t = error::positive("t", t)?;
+        let (w, location) = self.weights(teff, log_g)?;
+        let ratio = t / teff;
+        let r = 4.0 / 3.0 * (ratio * ratio) * (ratio * ratio);
+        let r = error::finite("t", r)?;
+        match table.solve(&w.nodes, &w.w, r) {
+            Ok(tau) => Ok(Interp { value: tau, location }),
+            Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),
+        }
+    }
+
+    /// tau_eff, where T = Teff: tau_eff + q(tau_eff) = 4/3.
+    pub fn tau_eff(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
+        self.tau_of_t(teff, log_g, teff)
+    }
+}
+
+/// (log10 Teff, log10 g) of each node: the paper's triangulation coordinates, unscaled.
+fn coordinates(nodes: &[Node]) -> Vec<(f64, f64)> {
+    nodes.iter().map(|n| (n.teff.log10(), n.log_g)).collect()
+}
+
+/// Attach Table 1 simulation numbers to file nodes at the same (Teff, log g).
+fn name_simulations(nodes: &mut [Node]) {
+    let table = data::parse_table1(data::TABLE1);
+    for n in nodes.iter_mut() {
+        n.sim = table.iter().find(|t| same_simulation(t, n)).and_then(|t| t.sim);
+    }
+}
+
+/// Two descriptions of the same simulation: Teff within 0.5 K, log g within 5e-4.
+pub fn same_simulation(a: &Node, b: &Node) -> bool {
+    (a.teff - b.teff).abs() <= 0.5 && (a.log_g - b.log_g).abs() <= 5e-4
+}
+
+fn triangulation_error(file: &Arc<str>, lines: HeaderLines, e: TriangulationError) -> Error {
+    let message = match e {
+        TriangulationError::TooFewPoints(n) => format!("{n} simulations: at least three are needed to triangulate"),
+        TriangulationError::Duplicate(i, j) => format!("columns {} and {} are the same point (log10 Teff, log g)", i + 1, j + 1),
+        TriangulationError::Collinear => "all simulations lie on one line in (log10 Teff, log g): no triangle can be formed".into(),
+        TriangulationError::BadCoordinate(i) => format!("column {}: Teff or log g is not usable as a coordinate", i + 1),
+    };
+    Error::parse(file, lines.teff, message)
+}

@@ -1,0 +1,381 @@
+//! The safe Rust core: grid nodes, triangulation, interpolation in the grid
+//! and in tau, T(tau) and its inverse. Synthetic grids are labelled so; the
+//! embedded Table 1 is the paper's.
+
+mod common;
+
+use common::synthetic::{self, Alpha, Form};
+use common::{Rng, points_inside};
+use trampedach::{Error, Grid, Location, same_simulation};
+
+fn table1() -> Vec<(u32, f64, f64, f64, f64)> {
+    synthetic::table1()
+}
+
+#[test]
+fn embedded_alpha_and_sigma_at_the_37_nodes_equal_table1_exactly() {
+    let grid = Grid::embedded();
+    assert_eq!(grid.nodes().len(), 37);
+    for (sim, teff, log_g, alpha, sigma) in table1() {
+        let a = grid.alpha(teff, log_g).unwrap();
+        let s = grid.sigma_alpha(teff, log_g).unwrap();
+        assert_eq!(a.value, alpha, "alpha of simulation {sim}");
+        assert_eq!(s.value, sigma, "sigma_alpha of simulation {sim}");
+        assert!(a.is_inside() && s.is_inside(), "simulation {sim} is a node, inside the hull");
+    }
+    // The Sun (simulation 30) and the published range of alpha.
+    assert_eq!(grid.alpha(5774.0, 4.438).unwrap().value, 1.764);
+    let values: Vec<f64> = grid.nodes().iter().map(|n| n.alpha).collect();
+    assert_eq!(values.iter().cloned().fold(f64::INFINITY, f64::min), 1.559);
+    assert_eq!(values.iter().cloned().fold(0.0, f64::max), 2.050);
+}
+
+#[test]
+fn file_alpha_takes_precedence_and_matches_table1_by_teff_and_log_g() {
+    // Synthetic file whose header carries the real Table 1 values, columns
+    // reordered (the Sun second): each column is matched by (Teff, log g).
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    assert_eq!(grid.nodes()[1].sim, Some(30), "second column is the Sun");
+    let embedded = Grid::embedded();
+    for node in grid.nodes() {
+        let t = embedded.nodes().iter().find(|t| same_simulation(t, node)).expect("every column is a Table 1 simulation");
+        assert_eq!(node.sim, t.sim);
+        assert_eq!((node.alpha * 1000.0).round(), (t.alpha * 1000.0).round(), "simulation {:?}", t.sim);
+        assert_eq!(grid.alpha(node.teff, node.log_g).unwrap().value, node.alpha);
+    }
+    // And a file with other alphas: the file's values are used, not Table 1's.
+    let linear = common::synthetic(Form::Linear, Alpha::Linear);
+    let sun = linear.alpha(5774.0, 4.438).unwrap().value;
+    assert_eq!(sun, synthetic::alpha_linear(5774f64.log10(), 4.438));
+    assert_ne!(sun, 1.764);
+}
+
+#[test]
+fn triangulation_in_raw_log_coordinates_has_the_documented_shape() {
+    let grid = Grid::embedded();
+    let tris = grid.triangles();
+    // REFERENCE.md: 59 triangles, 13 hull vertices, smallest angle ~0.013 deg.
+    assert_eq!(tris.len(), 59);
+    assert_eq!(grid.hull().len(), 13);
+    // Euler: T = 2n - 2 - h for a triangulated point set.
+    assert_eq!(tris.len(), 2 * 37 - 2 - grid.hull().len());
+    let p: Vec<(f64, f64)> = grid.nodes().iter().map(|n| (n.teff.log10(), n.log_g)).collect();
+    let mut smallest = 180.0f64;
+    for t in &tris {
+        let [a, b, c] = t.map(|i| p[i]);
+        // Counter-clockwise, non-degenerate.
+        let area = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+        assert!(area > 0.0, "triangle {t:?} not counter-clockwise");
+        for (o, x, y) in [(a, b, c), (b, c, a), (c, a, b)] {
+            let (ux, vx, uy, vy) = (x.0 - o.0, x.1 - o.1, y.0 - o.0, y.1 - o.1);
+            let cos = (ux * uy + vx * vy) / ((ux * ux + vx * vx).sqrt() * (uy * uy + vy * vy).sqrt());
+            smallest = smallest.min(cos.clamp(-1.0, 1.0).acos().to_degrees());
+        }
+    }
+    assert!(smallest > 0.005 && smallest < 0.02, "smallest angle {smallest} deg");
+    // Every node is a vertex of some triangle.
+    for k in 0..37 {
+        assert!(tris.iter().any(|t| t.contains(&k)), "node {k} unused");
+    }
+}
+
+#[test]
+fn linear_grid_is_reproduced_exactly_inside_the_hull() {
+    let grid = common::synthetic(Form::Linear, Alpha::Linear);
+    let log_tau = synthetic::log_tau_grid();
+    let points = points_inside(&grid, 1000, 1e-9, 1);
+    let mut worst_q = 0.0f64;
+    let mut worst_alpha = 0.0f64;
+    for (k, &(teff, log_g)) in points.iter().enumerate() {
+        let u = teff.log10();
+        let a = grid.alpha(teff, log_g).unwrap();
+        assert!(a.is_inside(), "({teff}, {log_g}) is inside");
+        worst_alpha = worst_alpha.max((a.value - synthetic::alpha_linear(u, log_g)).abs());
+        let s = grid.sigma_alpha(teff, log_g).unwrap().value;
+        assert!((s - synthetic::sigma_linear(u, log_g)).abs() < 1e-12);
+        // Every tabulated depth for a tenth of the points, a few for the rest.
+        let depths: Vec<f64> = if k % 10 == 0 { log_tau.clone() } else { vec![-5.0, -2.3, 0.0, 0.7, 3.0] };
+        for x in depths {
+            let h = grid.hopf_q(teff, log_g, 10f64.powf(x)).unwrap();
+            assert!(h.is_inside());
+            worst_q = worst_q.max((h.value.q - synthetic::q_linear(u, log_g, x).0).abs());
+        }
+    }
+    assert!(worst_alpha < 1e-12, "alpha error {worst_alpha}");
+    assert!(worst_q < 1e-12, "q error {worst_q}");
+}
+
+#[test]
+fn curved_grid_has_a_real_interpolation_error_so_the_linear_check_can_fail() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let mut worst = 0.0f64;
+    for &(teff, log_g) in &points_inside(&grid, 300, 1e-6, 2) {
+        let q = grid.hopf_q(teff, log_g, 1e-4).unwrap().value.q;
+        worst = worst.max((q - synthetic::q_curved(teff.log10(), log_g, -4.0).0).abs());
+    }
+    // Quadratic terms of size <= 0.1 over the grid: the error is visible but bounded.
+    assert!(worst > 1e-4 && worst < 0.05, "curved-form error {worst}");
+}
+
+#[test]
+fn q_at_the_tabulated_depths_of_each_node_is_the_column_value() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let log_tau = grid.log_tau().unwrap().to_vec();
+    assert_eq!(log_tau.len(), 81);
+    for (k, node) in grid.nodes().iter().enumerate() {
+        let column = grid.q_column(k).unwrap();
+        for (i, &x) in log_tau.iter().enumerate() {
+            let h = grid.hopf_q(node.teff, node.log_g, 10f64.powf(x)).unwrap();
+            // 10^x then log10 returns x to an ulp or so, hence not bit-exact.
+            assert!((h.value.q - column[i]).abs() <= 1e-14, "node {k}, log tau {x}: {} vs {}", h.value.q, column[i]);
+        }
+    }
+}
+
+/// d f / d tau by the centred four-point difference in x = log10 tau, step
+/// 0.01 dex (so x must be 0.02 dex or more from a tabulated depth). Within one interval of the table q is a cubic in x, for which this
+/// stencil has no truncation error: what is left is rounding.
+fn centred_difference(f: impl Fn(f64) -> f64, tau: f64) -> f64 {
+    let x = tau.log10();
+    let d = 1e-2;
+    let at = |k: f64| f(10f64.powf(x + k * d));
+    let df_dx = (8.0 * (at(1.0) - at(-1.0)) - (at(2.0) - at(-2.0))) / (12.0 * d);
+    df_dx / (tau * std::f64::consts::LN_10)
+}
+
+#[test]
+fn dq_dtau_agrees_with_a_centred_difference() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let mut rng = Rng(3);
+    let mut points = points_inside(&grid, 40, 1e-6, 4);
+    points.extend(grid.nodes().iter().map(|n| (n.teff, n.log_g)));
+    let mut worst = 0.0f64;
+    for &(teff, log_g) in &points {
+        for _ in 0..20 {
+            // Away from the tabulated depths: between 0.25 and 0.75 of an interval.
+            let x = -5.0 + 0.1 * (rng.uniform(0.0, 80.0).floor() + rng.uniform(0.25, 0.75));
+            let tau = 10f64.powf(x);
+            let d = grid.hopf_q(teff, log_g, tau).unwrap().value.dq_dtau;
+            let fd = centred_difference(|t| grid.hopf_q(teff, log_g, t).unwrap().value.q, tau);
+            let rel = (d - fd).abs() / d.abs();
+            worst = worst.max(rel);
+            assert!(rel < 1e-6, "({teff}, {log_g}) tau {tau}: {d} vs {fd}");
+        }
+    }
+    eprintln!("worst relative difference dq/dtau vs centred difference: {worst:e}");
+}
+
+#[test]
+fn interpolation_in_tau_is_close_to_the_closed_form_between_depths() {
+    // The Steffen cubic on 0.1 dex has its own small error between depths.
+    let grid = common::synthetic(Form::Linear, Alpha::Table1);
+    let (teff, log_g) = (5774.0, 4.438);
+    let mut worst = (0.0f64, 0.0f64);
+    for k in 0..=8000 {
+        let x = -5.0 + k as f64 * 1e-3;
+        let h = grid.hopf_q(teff, log_g, 10f64.powf(x)).unwrap().value;
+        let (q, dq_dx) = synthetic::q_linear(teff.log10(), log_g, x);
+        worst.0 = worst.0.max((h.q - q).abs());
+        let dq_dtau = dq_dx / (10f64.powf(x) * std::f64::consts::LN_10);
+        // dq/dx against its largest value (0.53 at the step's centre).
+        worst.1 = worst.1.max((h.dq_dtau - dq_dtau).abs() * 10f64.powf(x) * std::f64::consts::LN_10 / 0.53);
+    }
+    eprintln!("closed form vs interpolant between depths: q {:e}, dq/dx {:e}", worst.0, worst.1);
+    assert!(worst.0 < 2e-4, "q error between depths {}", worst.0);
+    assert!(worst.1 < 2e-2, "dq/dx relative error {}", worst.1);
+}
+
+#[test]
+fn beyond_the_table_q_is_held_and_its_derivative_is_zero() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let (teff, log_g) = (5000.0, 3.7);
+    let top = grid.hopf_q(teff, log_g, 1e-5).unwrap().value;
+    let bottom = grid.hopf_q(teff, log_g, 1e3).unwrap().value;
+    for tau in [1e-300, 1e-100, 1e-6, 9.999e-6] {
+        let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
+        assert_eq!((h.q, h.dq_dtau), (top.q, 0.0), "tau {tau}");
+    }
+    for tau in [1000.0001, 1e4, 1e100, 1e300, f64::MAX] {
+        let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
+        assert_eq!((h.q, h.dq_dtau), (bottom.q, 0.0), "tau {tau}");
+        let t = grid.t_of_tau(teff, log_g, tau).unwrap().value;
+        assert!(t.t.is_finite() || tau > 1e300, "T at tau {tau}: {}", t.t);
+    }
+    assert!(bottom.q > top.q);
+}
+
+#[test]
+fn t_of_tau_follows_the_relation_and_its_derivative() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    for &(teff, log_g) in &[(5774.0, 4.438), (4500.0, 2.6), (6400.0, 4.2)] {
+        // log10 tau 0.025 dex or more from the tabulated depths, then the
+        // table's ends and beyond.
+        let between = [-4.35, -2.45, -0.95, -0.15, 0.35, 0.875, 2.93].map(|x| 10f64.powf(x));
+        for &tau in between.iter().chain(&[1e-5, 1e3, 1e4]) {
+            let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
+            let t = grid.t_of_tau(teff, log_g, tau).unwrap().value;
+            let expected = (0.75 * teff.powi(4) * (tau + h.q)).powf(0.25);
+            assert!((t.t - expected).abs() <= 1e-12 * expected);
+            // Not at the table's ends, where dq/dtau drops to 0, nor beyond.
+            if tau > 1e-5 && tau < 1e3 {
+                let fd = centred_difference(|x| grid.t_of_tau(teff, log_g, x).unwrap().value.t, tau);
+                assert!((t.dt_dtau - fd).abs() < 1e-6 * fd.abs(), "dT/dtau at {tau}: {} vs {fd}", t.dt_dtau);
+            } else if tau > 1e3 {
+                assert!((t.dt_dtau - 0.25 * t.t / (tau + h.q)).abs() <= 1e-15 * t.dt_dtau, "q constant at depth");
+            }
+        }
+    }
+}
+
+#[test]
+fn tau_of_t_inverts_t_of_tau() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let mut points = vec![(5774.0, 4.438), (4300.0, 2.5), (6800.0, 4.3), (5000.0, 3.5), (4200.0, 4.7)];
+    points.extend(points_inside(&grid, 10, 1e-6, 5));
+    points.push((7500.0, 5.0)); // outside: the relation of the nearest hull point
+    let mut worst = 0.0f64;
+    for &(teff, log_g) in &points {
+        for k in 0..=90 {
+            let tau = 10f64.powf(-5.0 + k as f64 * 0.1 + 0.0123);
+            let t = grid.t_of_tau(teff, log_g, tau).unwrap().value.t;
+            let back = grid.tau_of_t(teff, log_g, t).unwrap();
+            let rel = (back.value - tau).abs() / tau;
+            worst = worst.max(rel);
+            assert!(rel < 1e-10, "({teff}, {log_g}) tau {tau}: back {} (rel {rel:e})", back.value);
+        }
+        let tau_eff = grid.tau_eff(teff, log_g).unwrap().value;
+        let t = grid.t_of_tau(teff, log_g, tau_eff).unwrap().value.t;
+        assert!((t - teff).abs() <= 1e-12 * teff, "T(tau_eff) = {t} for Teff {teff}");
+        let q = grid.hopf_q(teff, log_g, tau_eff).unwrap().value.q;
+        assert!((tau_eff + q - 4.0 / 3.0).abs() < 1e-13);
+    }
+    eprintln!("worst round-trip relative error in tau: {worst:e}");
+}
+
+#[test]
+fn tau_of_t_below_the_surface_temperature_has_no_solution() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let (teff, log_g) = (5774.0, 4.438);
+    let q0 = grid.hopf_q(teff, log_g, 1e-30).unwrap().value.q;
+    let t0 = teff * (0.75 * q0).powf(0.25);
+    // Just above T(tau -> 0): a tiny tau above the table.
+    let tau = grid.tau_of_t(teff, log_g, t0 * (1.0 + 1e-9)).unwrap().value;
+    assert!(tau > 0.0 && tau < 1e-5, "tau {tau}");
+    for t in [t0, 0.99 * t0, 1.0] {
+        match grid.tau_of_t(teff, log_g, t) {
+            Err(e @ Error::NoSolution { .. }) => {
+                assert_eq!(e.code(), -3);
+                let m = e.to_string();
+                assert!(m.contains("no solution") && m.contains("T(tau -> 0)"), "{m}");
+            }
+            other => panic!("T = {t}: expected NoSolution, got {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn outside_points_are_flagged_and_take_the_nearest_hull_value() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let hull = grid.hull().to_vec();
+    let p: Vec<(f64, f64)> = grid.nodes().iter().map(|n| (n.teff.log10(), n.log_g)).collect();
+    for k in 0..hull.len() {
+        let (a, b) = (p[hull[k]], p[hull[(k + 1) % hull.len()]]);
+        for s in [0.1, 0.5, 0.9] {
+            // A point on the edge, and one just outside along the outward normal.
+            let on = (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1));
+            let (eu, ev) = (b.0 - a.0, b.1 - a.1);
+            let len = (eu * eu + ev * ev).sqrt();
+            for d in [1e-6, 1e-3, 0.05] {
+                let out = (on.0 + d * ev / len, on.1 - d * eu / len);
+                let a_out = grid.alpha(10f64.powf(out.0), out.1).unwrap();
+                let Location::Outside(o) = a_out.location else { panic!("{out:?} is outside edge {k}") };
+                // The nearest point may be on a neighbouring edge for the farthest points at acute corners.
+                let near = (o.nearest_teff.log10(), o.nearest_log_g);
+                let dist = ((near.0 - out.0).powi(2) + (near.1 - out.1).powi(2)).sqrt();
+                assert!(dist <= d * (1.0 + 1e-6), "nearest hull point farther than the edge point");
+                let a_near = grid.alpha(o.nearest_teff, o.nearest_log_g).unwrap();
+                assert!((a_out.value - a_near.value).abs() < 1e-12, "value is the hull point's");
+                let q_out = grid.hopf_q(10f64.powf(out.0), out.1, 0.3).unwrap();
+                let q_near = grid.hopf_q(o.nearest_teff, o.nearest_log_g, 0.3).unwrap();
+                assert!(!q_out.is_inside() && (q_out.value.q - q_near.value.q).abs() < 1e-12);
+                assert!(a_out.inside_only().is_err());
+            }
+            // On the hull is inside; a computed point may miss the edge by rounding.
+            let a_on = grid.alpha(10f64.powf(on.0), on.1).unwrap();
+            if let Location::Outside(o) = a_on.location {
+                let miss = ((o.nearest_teff.log10() - on.0).powi(2) + (o.nearest_log_g - on.1).powi(2)).sqrt();
+                assert!(miss < 1e-14, "point on edge {k} reported outside by {miss}");
+            }
+        }
+    }
+    // Far away, in every direction.
+    for (teff, log_g) in [(1e6, 4.4), (100.0, 4.4), (5000.0, -5.0), (5000.0, 12.0), (5e-324, 0.0)] {
+        let a = grid.alpha(teff, log_g).unwrap();
+        assert!(!a.is_inside(), "({teff}, {log_g})");
+        assert!(a.value.is_finite());
+    }
+}
+
+/// Gradient of the linear interpolant of `f` on triangle t in (log10 Teff, log g).
+fn gradient(p: &[(f64, f64)], t: [usize; 3], f: impl Fn(usize) -> f64) -> f64 {
+    let [a, b, c] = t.map(|i| p[i]);
+    let (fa, fb, fc) = (f(t[0]), f(t[1]), f(t[2]));
+    let det = (b.0 - a.0) * (c.1 - a.1) - (c.0 - a.0) * (b.1 - a.1);
+    let gu = ((fb - fa) * (c.1 - a.1) - (fc - fa) * (b.1 - a.1)) / det;
+    let gv = ((fc - fa) * (b.0 - a.0) - (fb - fa) * (c.0 - a.0)) / det;
+    (gu * gu + gv * gv).sqrt()
+}
+
+#[test]
+fn values_are_continuous_across_interior_edges() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let p: Vec<(f64, f64)> = grid.nodes().iter().map(|n| (n.teff.log10(), n.log_g)).collect();
+    let tris = grid.triangles();
+    let q_at = |k: usize| grid.q_column(k).unwrap()[40]; // log10 tau = -1.0
+    let alpha_at = |k: usize| grid.nodes()[k].alpha;
+    let mut checked = 0;
+    for (n, t) in tris.iter().enumerate() {
+        for e in 0..3 {
+            let (i, j) = (t[e], t[(e + 1) % 3]);
+            // The triangle on the other side of edge (i, j), if any.
+            let Some(other) = tris.iter().position(|o| o.contains(&i) && o.contains(&j) && o != t) else { continue };
+            if other < n {
+                continue;
+            }
+            let (a, b) = (p[i], p[j]);
+            let m = (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
+            let (eu, ev) = (b.0 - a.0, b.1 - a.1);
+            let len = (eu * eu + ev * ev).sqrt();
+            let d = 1e-9;
+            let side = |s: f64| (10f64.powf(m.0 + s * d * ev / len), m.1 - s * d * eu / len);
+            let (l, r) = (side(1.0), side(-1.0));
+            // Each side is at most d from the edge: the jump is bounded by the
+            // two triangles' gradients times d, plus rounding.
+            let bound = |f: &dyn Fn(usize) -> f64| (gradient(&p, *t, f) + gradient(&p, tris[other], f)) * d * 1.01 + 1e-14;
+            let da = (grid.alpha(l.0, l.1).unwrap().value - grid.alpha(r.0, r.1).unwrap().value).abs();
+            assert!(da <= bound(&alpha_at), "alpha jumps by {da} across edge ({i}, {j})");
+            let dq = (grid.hopf_q(l.0, l.1, 0.1).unwrap().value.q - grid.hopf_q(r.0, r.1, 0.1).unwrap().value.q).abs();
+            assert!(dq <= bound(&q_at), "q jumps by {dq} across edge ({i}, {j})");
+            checked += 1;
+        }
+    }
+    // 59 triangles, 13 hull edges: (3 * 59 - 13) / 2 = 82 interior edges.
+    assert_eq!(checked, 82);
+}
+
+#[test]
+fn every_tau_of_t_solution_is_consistent_across_random_points() {
+    let grid = common::synthetic(Form::Linear, Alpha::Table1);
+    let mut rng = Rng(9);
+    for &(teff, log_g) in &points_inside(&grid, 200, 0.0, 6) {
+        let t = teff * rng.uniform(0.75, 3.0);
+        match grid.tau_of_t(teff, log_g, t) {
+            Ok(tau) => {
+                let back = grid.t_of_tau(teff, log_g, tau.value).unwrap().value.t;
+                assert!((back - t).abs() < 1e-12 * t, "T {t} -> tau {} -> T {back}", tau.value);
+            }
+            Err(Error::NoSolution { t_min, .. }) => assert!(t <= t_min),
+            Err(e) => panic!("{e}"),
+        }
+    }
+}

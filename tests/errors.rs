@@ -1,0 +1,203 @@
+//! Every error path of the core, with its code and message.
+
+mod common;
+
+use common::synthetic::{self, Alpha, Form};
+use trampedach::{Error, Grid};
+
+fn text() -> String {
+    synthetic::grid_text(Form::Linear, Alpha::Table1)
+}
+
+/// Parse `text` and return the error, its line and its message.
+fn refused(text: &str) -> (usize, String) {
+    match Grid::parse(text, "bad.dat") {
+        Err(e @ Error::Parse { line, .. }) => {
+            assert_eq!(e.code(), -2);
+            let m = e.to_string();
+            assert!(m.starts_with(&format!("bad.dat, line {line}: ")), "message names file and line: {m}");
+            (line, m)
+        }
+        Err(e) => panic!("expected a parse error, got {e:?}"),
+        Ok(_) => panic!("expected a parse error, the text loaded"),
+    }
+}
+
+/// A row with field `k` (0-based) replaced.
+fn with_field(line: &str, k: usize, value: &str) -> String {
+    let mut f: Vec<&str> = line.split_whitespace().collect();
+    f[k] = value;
+    f.join(" ")
+}
+
+/// The text with line `n` (1-based) replaced.
+fn with_line(n: usize, f: impl Fn(&str) -> String) -> String {
+    text().lines().enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() } + "\n").collect()
+}
+
+#[test]
+fn invalid_arguments() {
+    let grid = Grid::embedded();
+    let cases: [(f64, f64, &str); 7] = [
+        (f64::NAN, 4.4, "teff"),
+        (f64::INFINITY, 4.4, "teff"),
+        (0.0, 4.4, "teff"),
+        (-0.0, 4.4, "teff"),
+        (-5000.0, 4.4, "teff"),
+        (5000.0, f64::NAN, "log_g"),
+        (5000.0, f64::NEG_INFINITY, "log_g"),
+    ];
+    for (teff, log_g, name) in cases {
+        let e = grid.alpha(teff, log_g).unwrap_err();
+        assert_eq!(e.code(), -1);
+        assert!(matches!(e, Error::InvalidArgument { name: n, .. } if n == name), "{e:?}");
+        assert!(e.to_string().starts_with(&format!("invalid argument: {name} = ")), "{e}");
+        assert_eq!(grid.sigma_alpha(teff, log_g).unwrap_err().to_string(), e.to_string());
+    }
+    let file = common::synthetic(Form::Linear, Alpha::Table1);
+    for tau in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = file.hopf_q(5000.0, 4.0, tau).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument { name: "tau", .. }), "{e:?}");
+        assert!(matches!(file.t_of_tau(5000.0, 4.0, tau).unwrap_err(), Error::InvalidArgument { name: "tau", .. }));
+    }
+    for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(matches!(file.tau_of_t(5000.0, 4.0, t).unwrap_err(), Error::InvalidArgument { name: "t", .. }));
+    }
+    // T so large that (T/Teff)^4 overflows: not a number we can solve with.
+    assert!(matches!(file.tau_of_t(1e-300, 4.0, 1e300).unwrap_err(), Error::InvalidArgument { name: "t", .. }));
+}
+
+#[test]
+fn outside_as_an_error_when_asked_for_strict_interpolation() {
+    let grid = Grid::embedded();
+    let a = grid.alpha(8000.0, 4.4).unwrap();
+    assert!(!a.is_inside());
+    let e = a.inside_only().unwrap_err();
+    assert_eq!(e.code(), 1);
+    let m = e.to_string();
+    assert!(m.contains("outside the grid") && m.contains("Teff = 8000 K") && m.contains("nearest hull point"), "{m}");
+    assert_eq!(grid.alpha(5774.0, 4.438).unwrap().inside_only(), Ok(1.764));
+}
+
+#[test]
+fn no_hopf_table_in_the_embedded_default() {
+    let grid = Grid::embedded();
+    assert!(!grid.has_hopf() && grid.log_tau().is_none());
+    for e in [
+        grid.hopf_q(5774.0, 4.438, 1.0).unwrap_err(),
+        grid.t_of_tau(5774.0, 4.438, 1.0).unwrap_err(),
+        grid.tau_of_t(5774.0, 4.438, 5774.0).unwrap_err(),
+        grid.tau_eff(5774.0, 4.438).unwrap_err(),
+    ] {
+        assert_eq!(e.code(), -2);
+        let m = e.to_string();
+        assert!(m.contains("no Hopf-function table") && m.contains("TtauFeH0.dat") && m.contains("TRAMPEDACH_DATA"), "{m}");
+    }
+}
+
+#[test]
+fn io_errors_name_the_file() {
+    let e = Grid::from_path("/nonexistent/TtauFeH0.dat").unwrap_err();
+    assert_eq!(e.code(), -2);
+    assert!(matches!(e, Error::Io { .. }));
+    assert!(e.to_string().contains("/nonexistent/TtauFeH0.dat"), "{e}");
+    let e = Grid::from_path(env!("CARGO_MANIFEST_DIR")).unwrap_err();
+    assert!(e.to_string().contains("is a directory"), "{e}");
+}
+
+#[test]
+fn a_good_file_loads_from_disk_also_with_windows_line_endings() {
+    let dir = std::env::temp_dir().join(format!("trampedach-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let unix = dir.join("unix.dat");
+    let dos = dir.join("dos.dat");
+    std::fs::write(&unix, text()).unwrap();
+    std::fs::write(&dos, text().replace('\n', "\r\n")).unwrap();
+    let a = Grid::from_path(&unix).unwrap();
+    let b = Grid::from_path(&dos).unwrap();
+    assert_eq!(a.nodes(), b.nodes());
+    assert_eq!(a.hopf_q(5000.0, 4.0, 0.5).unwrap(), b.hopf_q(5000.0, 4.0, 0.5).unwrap());
+    assert!(matches!(a.source(), trampedach::Source::File(p) if p.ends_with("unix.dat")));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn header_errors() {
+    assert_eq!(refused("").0, 1);
+    let (line, m) = refused("title only\n");
+    assert!(line == 2 && m.contains("before the Teff row"), "{m}");
+    // Lines: 1 title, 2 comment, 3 Teff, 4 log g, 5 [Fe/H], 6 alpha, 7 sigma, 8.. q rows.
+    let (line, m) = refused(&with_line(4, |l| l.rsplit_once(' ').unwrap().0.to_string()));
+    assert!(line == 4 && m.contains("log g row has 36 values, expected 37"), "{m}");
+    let (line, m) = refused(&with_line(6, |l| format!("{l} 1.7")));
+    assert!(line == 6 && m.contains("alpha row has 38 values"), "{m}");
+    let (line, m) = refused(&with_line(3, |l| l.replacen(" 5774 ", " 5774 oops ", 1)));
+    assert!(line == 3 && m.contains("'oops'") && m.contains("not a number"), "{m}");
+    let (line, m) = refused(&with_line(3, |l| l.replacen(" 5774 ", " -5774 ", 1)));
+    assert!(line == 3 && m.contains("Teff of column 2") && m.contains("> 0"), "{m}");
+    let (line, m) = refused(&with_line(7, |l| l.replacen(" 0.030 ", " NaN ", 1)));
+    assert!(line == 7 && m.contains("sigma_alpha of column 2: NaN"), "{m}");
+    let (line, m) = refused(&with_line(5, |l| l.replacen("0.00", "0.50", 1)));
+    assert!(line == 5 && m.contains("mixed [Fe/H]"), "{m}");
+    let (line, m) = refused("t\nTeff 5000 6000\n");
+    assert!(line == 2 && m.contains("at least three simulations"), "{m}");
+}
+
+#[test]
+fn duplicate_and_collinear_simulations() {
+    // Column 3 given the Sun's (Teff, log g).
+    let dup = with_line(3, |l| l.replacen(" 4962 ", " 5774 ", 1));
+    let dup: String = dup
+        .lines()
+        .enumerate()
+        .map(|(i, l)| if i + 1 == 4 { l.replacen("4.438 2.200", "4.438 4.438", 1) } else { l.to_string() } + "\n")
+        .collect();
+    let (line, m) = refused(&dup);
+    assert!(line == 3 && m.contains("columns 2 and 3 are the same point"), "{m}");
+    let collinear = "t\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\nFe 0 0 0\nalpha a 1.7 1.7 1.7\nsigma a 0.02 0.02 0.02\n-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n";
+    let (line, m) = refused(collinear);
+    assert!(line == 2 && m.contains("on one line"), "{m}");
+}
+
+#[test]
+fn table_errors() {
+    // Line 8 is the first q row (log10 tau = -5.0).
+    let (line, m) = refused(&with_line(9, |l| l.rsplit_once(' ').unwrap().0.to_string()));
+    assert!(line == 9 && m.contains("row has 37 numbers, expected 38"), "{m}");
+    let (line, m) = refused(&with_line(9, |l| format!("{l} 0.5")));
+    assert!(line == 9 && m.contains("row has 39 numbers"), "{m}");
+    let (line, m) = refused(&with_line(10, |l| l.replacen("-4.8", "-4.9", 1)));
+    assert!(line == 10 && m.contains("does not increase"), "{m}");
+    let (line, m) = refused(&with_line(12, |l| with_field(l, 1, "inf")));
+    assert!(line == 12 && m.contains("q of column 1 is inf"), "{m}");
+    let (line, m) = refused(&with_line(12, |l| l.replacen('D', "Q", 1)));
+    assert!(line == 12 && m.contains("is not a number"), "{m}");
+    // Cut in the middle of the last row.
+    let t = text();
+    let cut = &t[..t.len() - 200];
+    let (line, m) = refused(cut);
+    assert!(line == 88 && m.contains("expected 38"), "line {line}: {m}");
+    // Header only, no q rows.
+    let header: String = t.lines().take(7).map(|l| format!("{l}\n")).collect();
+    let (line, m) = refused(&header);
+    assert!(m.contains("0 rows of q(tau)"), "line {line}: {m}");
+    // Negative q at the surface: T(tau -> 0) would not be positive.
+    let (line, m) = refused(&with_line(8, |l| with_field(l, 1, "-0.1")));
+    assert!(line == 8 && m.contains("column 1") && m.contains("must be > 0"), "{m}");
+}
+
+#[test]
+fn every_error_has_a_distinct_code_and_a_message() {
+    use trampedach::error::*;
+    let codes = [IERR_OK, IERR_OUTSIDE, IERR_INVALID, IERR_NO_DATA, IERR_NO_SOLUTION, IERR_ALREADY_LOADED, IERR_INTERNAL];
+    let mut sorted = codes.to_vec();
+    sorted.sort();
+    sorted.dedup();
+    assert_eq!(sorted.len(), codes.len());
+    let e = Error::AlreadyLoaded { requested: "b.dat".into(), loaded: "file a.dat".into() };
+    assert_eq!(e.code(), IERR_ALREADY_LOADED);
+    assert!(e.to_string().contains("b.dat") && e.to_string().contains("a.dat"));
+    let e = Error::Internal { message: "boom".into() };
+    assert_eq!(e.code(), IERR_INTERNAL);
+    assert!(e.to_string().contains("boom"));
+}
