@@ -14,7 +14,7 @@
 //! load, grid or error, is kept for the life of the process.
 
 use std::cell::{Cell, RefCell};
-use std::ffi::{c_char, c_int};
+use libc::{c_char, c_int, size_t};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 
@@ -346,7 +346,7 @@ pub unsafe extern "C" fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const
 /// # Safety
 /// `path` must be valid for `path_len` bytes; `ierr` null or valid.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_init_(path: *const c_char, ierr: *mut c_int, path_len: usize) {
+pub unsafe extern "C" fn ttau_init_(path: *const c_char, ierr: *mut c_int, path_len: size_t) {
     let code = ffi_panic_boundary!({ init(unsafe { fortran_str(path, path_len) }) });
     if !ierr.is_null() {
         // SAFETY: non-null and valid (caller contract).
@@ -361,7 +361,7 @@ pub unsafe extern "C" fn ttau_init_(path: *const c_char, ierr: *mut c_int, path_
 /// # Safety
 /// As `ttau_init_`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_init_c(path: *const c_char, path_len: usize, ierr: *mut c_int) {
+pub unsafe extern "C" fn ttau_init_c(path: *const c_char, path_len: size_t, ierr: *mut c_int) {
     unsafe { ttau_init_(path, ierr, path_len) }
 }
 
@@ -374,7 +374,7 @@ pub unsafe extern "C" fn ttau_init_c(path: *const c_char, path_len: usize, ierr:
 /// # Safety
 /// `msg` must be valid for `msg_len` bytes of writes.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: usize) {
+pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: size_t) {
     let text = guarded(errmsg).unwrap_or_else(|_| "internal error in trampedach while formatting a message".into());
     unsafe { write_fortran_str(msg, msg_len, &text) }
 }
@@ -385,7 +385,7 @@ pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: usize) {
 /// # Safety
 /// As `ttau_errmsg_`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_errmsg_c(msg: *mut c_char, msg_len: usize) {
+pub unsafe extern "C" fn ttau_errmsg_c(msg: *mut c_char, msg_len: size_t) {
     unsafe { ttau_errmsg_(msg, msg_len) }
 }
 
@@ -467,7 +467,7 @@ pub unsafe extern "C" fn tau_of_t__(teff: *const f64, logg: *const f64, t: *cons
 /// # Safety
 /// As `ttau_init_`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_init__(path: *const c_char, ierr: *mut c_int, path_len: usize) {
+pub unsafe extern "C" fn ttau_init__(path: *const c_char, ierr: *mut c_int, path_len: size_t) {
     unsafe { ttau_init_(path, ierr, path_len) }
 }
 
@@ -476,7 +476,7 @@ pub unsafe extern "C" fn ttau_init__(path: *const c_char, ierr: *mut c_int, path
 /// # Safety
 /// As `ttau_errmsg_`.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_errmsg__(msg: *mut c_char, msg_len: usize) {
+pub unsafe extern "C" fn ttau_errmsg__(msg: *mut c_char, msg_len: size_t) {
     unsafe { ttau_errmsg_(msg, msg_len) }
 }
 

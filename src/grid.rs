@@ -231,9 +231,9 @@ impl Grid {
     /// optical depth tau > 0. Beyond the table q is held at its end value
     /// and dq/dtau = 0.
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
-        let table = self.hopf_table()?;
         let tau = error::positive("tau", tau)?;
         let (w, location) = self.weights(teff, log_g)?;
+        let table = self.hopf_table()?;
         Ok(Interp { value: table.eval(&w.nodes, &w.w, tau), location })
     }
 
@@ -248,12 +248,15 @@ impl Grid {
     /// The Rosseland optical depth at which the T(tau) relation gives T (K).
     /// [`Error::NoSolution`] for T at or below T(tau -> 0).
     pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
-        let table = self.hopf_table()?;
         let t = error::positive("t", t)?;
         let (w, location) = self.weights(teff, log_g)?;
+        let table = self.hopf_table()?;
         let ratio = t / teff;
         let r = 4.0 / 3.0 * (ratio * ratio) * (ratio * ratio);
-        let r = error::finite("t", r)?;
+        if !r.is_finite() {
+            // tau would be about r: beyond the range of a double.
+            return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
+        }
         match table.solve(&w.nodes, &w.w, r) {
             Ok(tau) => Ok(Interp { value: tau, location }),
             Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),
@@ -292,4 +295,47 @@ fn triangulation_error(file: &Arc<str>, lines: HeaderLines, e: TriangulationErro
         TriangulationError::BadCoordinate(i) => format!("column {}: Teff or log g is not usable as a coordinate", i + 1),
     };
     Error::parse(file, lines.teff, message)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper triangulates log10 Teff and log10 g as they are. Rescaling
+    /// the axes first gives other triangles and other interpolated alphas:
+    /// this measures by how much (README, Method).
+    #[test]
+    fn triangulating_rescaled_coordinates_changes_alpha() {
+        let grid = Grid::embedded();
+        let p = coordinates(&grid.nodes);
+        let range = |k: usize| {
+            let v = p.iter().map(|q| if k == 0 { q.0 } else { q.1 });
+            let (lo, hi) = v.fold((f64::INFINITY, f64::NEG_INFINITY), |a, x| (a.0.min(x), a.1.max(x)));
+            (lo, hi)
+        };
+        let ((u0, u1), (v0, v1)) = (range(0), range(1));
+        let scale = (v1 - v0) / (u1 - u0);
+        let scaled: Vec<(f64, f64)> = p.iter().map(|q| (q.0 * scale, q.1)).collect();
+        let other = Triangulation::new(&scaled).unwrap();
+        assert_ne!(other.triangles().len(), 0);
+        let (mut worst, mut sum2, mut n) = (0.0f64, 0.0, 0);
+        for i in 0..=200 {
+            for j in 0..=200 {
+                let (u, v) = (u0 + (u1 - u0) * i as f64 / 200.0, v0 + (v1 - v0) * j as f64 / 200.0);
+                let a = grid.tri.locate(u, v);
+                if a.outside.is_some() {
+                    continue;
+                }
+                let b = other.locate(u * scale, v);
+                let f = |w: &Weights| (0..3).map(|k| w.w[k] * grid.nodes[w.nodes[k]].alpha).sum::<f64>();
+                let d = (f(&a) - f(&b)).abs();
+                worst = worst.max(d);
+                sum2 += d * d;
+                n += 1;
+            }
+        }
+        let rms = (sum2 / n as f64).sqrt();
+        eprintln!("log10 Teff scaled by {scale:.2}: alpha changes by up to {worst:.3}, rms {rms:.4}, over {n} points");
+        assert!(worst > 0.05, "the choice of coordinates matters: {worst}");
+    }
 }

@@ -1,0 +1,121 @@
+# trampedach: build, test, demo, data, install. See README.md.
+#
+#   make            release library (target/release/libtrampedach.{so,a}),
+#                   checks include/trampedach.h is what cbindgen generates
+#   make test       cargo test, then the Fortran 77, Fortran 90 and C harnesses
+#   make demo       alpha for a few stars and over the grid (embedded data)
+#   make data       fetch TtauFeH0.dat from the CDS archive into data/
+#   make header     regenerate include/trampedach.h after changing src/ffi.rs
+#   make install PREFIX=/usr/local
+
+CARGO  ?= cargo
+FC     ?= gfortran
+CC     ?= cc
+PREFIX ?= /usr/local
+
+FFLAGS ?= -O2 -Wall
+CFLAGS ?= -O2 -std=c99 -Wall -Wextra -Werror
+
+LIBDIR  := $(CURDIR)/target/release
+LIB     := $(LIBDIR)/libtrampedach.so
+BUILD   := target/harness
+LDLIBS  := -L$(LIBDIR) -ltrampedach -Wl,-rpath,$(LIBDIR)
+# The header cbindgen wrote during the last release build.
+FRESH_HEADER = $(shell ls -t target/release/build/trampedach-*/out/trampedach.h 2>/dev/null | head -n 1)
+
+# Every name a Fortran or C caller may link against.
+SYMBOLS := alpha_interp_ hopf_q_ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
+           ttau_init_ ttau_errmsg_ ttau_init_c ttau_errmsg_c \
+           alpha_interp__ hopf_q__ tau_of_t__ t_of_tau__ alpha_sigma__ \
+           ttau_init__ ttau_errmsg__
+
+CDS_DIR := http://cdsarc.u-strasbg.fr/ftp/J/MNRAS/442/805
+
+.PHONY: all lib check-header header test cargo-test harness symbols demo data install clean
+
+all: lib check-header
+
+lib:
+	$(CARGO) build --release --lib
+
+check-header: lib
+	@cmp -s "$(FRESH_HEADER)" include/trampedach.h || \
+	  { echo "include/trampedach.h is stale: run 'make header' and commit it"; exit 1; }
+
+header: lib
+	cp "$(FRESH_HEADER)" include/trampedach.h
+
+test: cargo-test all symbols harness
+
+cargo-test:
+	$(CARGO) test
+
+symbols: lib
+	@missing=0; for s in $(SYMBOLS); do \
+	  nm -D --defined-only $(LIB) | awk '{print $$3}' | grep -qx "$$s" || { echo "missing symbol: $$s"; missing=1; }; \
+	done; test $$missing = 0 && echo "nm -D: all $(words $(SYMBOLS)) symbols exported"
+
+$(BUILD):
+	mkdir -p $(BUILD)
+
+$(BUILD)/synthetic_linear.dat: tests/common/synthetic.rs examples/synthetic_grid.rs | $(BUILD)
+	$(CARGO) run --quiet --release --example synthetic_grid -- linear > $@
+
+$(BUILD)/embedded_f77: tests/fortran/embedded_f77.f lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LDLIBS)
+
+$(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -fsecond-underscore -o $@ $< $(LDLIBS)
+
+# The same program against the static library, as codes without rpath link it.
+$(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LIBDIR)/libtrampedach.a -lgcc_s -lutil -lrt -lpthread -lm -ldl
+
+$(BUILD)/synthetic_f90: fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 lib | $(BUILD)
+	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(LDLIBS)
+
+$(BUILD)/test_abi: tests/c/test_abi.c include/trampedach.h lib | $(BUILD)
+	$(CC) $(CFLAGS) -Iinclude -o $@ $< $(LDLIBS) -lm
+
+# Each harness prints "N passed, M failed" and must print nothing else on
+# stderr: the library is silent unless TRAMPEDACH_VERBOSE=1.
+define run_quiet
+	@echo "== $(1)"
+	@$(2) 2> $(BUILD)/stderr.txt; rc=$$?; \
+	  if [ -s $(BUILD)/stderr.txt ]; then echo "unexpected stderr:"; cat $(BUILD)/stderr.txt; exit 1; fi; \
+	  exit $$rc
+endef
+
+harness: $(BUILD)/embedded_f77 $(BUILD)/embedded_f77_us2 $(BUILD)/embedded_f77_static $(BUILD)/synthetic_f90 $(BUILD)/test_abi $(BUILD)/synthetic_linear.dat
+	$(call run_quiet,Fortran 77 on the embedded default,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/embedded_f77)
+	$(call run_quiet,Fortran 77 with -fsecond-underscore,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/embedded_f77_us2)
+	$(call run_quiet,Fortran 77 linked statically,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/embedded_f77_static)
+	$(call run_quiet,Fortran 90 module on the synthetic grid via TTAU_INIT,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/synthetic_f90 $(BUILD)/synthetic_linear.dat)
+	$(call run_quiet,C on the synthetic grid via TRAMPEDACH_DATA,env -u TRAMPEDACH_VERBOSE TRAMPEDACH_DATA=$(BUILD)/synthetic_linear.dat $(BUILD)/test_abi)
+
+demo: lib | $(BUILD)
+	$(FC) $(FFLAGS) -J $(BUILD) -o $(BUILD)/alpha_demo fortran/trampedach.f90 demo/alpha_demo.f90 $(LDLIBS)
+	@env -u TRAMPEDACH_DATA $(BUILD)/alpha_demo
+
+data: data/TtauFeH0.dat
+
+data/TtauFeH0.dat:
+	@command -v curl >/dev/null || { echo "make data needs curl"; exit 1; }
+	@curl -fsSL --max-time 60 -o $@.part $(CDS_DIR)/TtauFeH0.dat \
+	  || { curl -fsSL --max-time 60 -o $@.part.gz $(CDS_DIR)/TtauFeH0.dat.gz && gunzip -c $@.part.gz > $@.part; } \
+	  || { rm -f $@.part $@.part.gz; \
+	       echo "make data: could not download TtauFeH0.dat from $(CDS_DIR) (offline?)."; \
+	       echo "Fetch it by hand from the CDS catalogue J/MNRAS/442/805 into data/TtauFeH0.dat."; exit 1; }
+	@rm -f $@.part.gz; mv $@.part $@; echo "data/TtauFeH0.dat: use it with TRAMPEDACH_DATA=$(CURDIR)/$@"
+
+install: lib
+	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/share/trampedach/fortran $(DESTDIR)$(PREFIX)/share/trampedach/data
+	install -m 0755 target/release/libtrampedach.so $(DESTDIR)$(PREFIX)/lib/
+	install -m 0644 target/release/libtrampedach.a $(DESTDIR)$(PREFIX)/lib/
+	install -m 0644 include/trampedach.h $(DESTDIR)$(PREFIX)/include/
+	install -m 0644 fortran/trampedach.f90 $(DESTDIR)$(PREFIX)/share/trampedach/fortran/
+	install -m 0644 data/trampedach2014_table1.dat $(DESTDIR)$(PREFIX)/share/trampedach/data/
+	@if [ -f data/TtauFeH0.dat ]; then install -m 0644 data/TtauFeH0.dat $(DESTDIR)$(PREFIX)/share/trampedach/data/; fi
+
+clean:
+	$(CARGO) clean

@@ -1,0 +1,103 @@
+! trampedach: mixing-length alpha and T(tau) relations calibrated on 3D
+! convection simulations (Trampedach et al. 2014, MNRAS 442, 805; 445, 4366).
+!
+! Explicit interfaces and constants for Fortran 90 and later codes:
+!
+!     use trampedach
+!     call alpha_interp(teff, logg, alpha, ierr)
+!
+! Declarations only; the code is in libtrampedach (link -ltrampedach).
+! Fortran 77 codes need none of this: CALL ALPHA_INTERP(...) links directly.
+!
+! Units: Teff and T in K, logg = log10 g in cgs, tau the Rosseland optical
+! depth (linear). On ierr < 0 every real output is NaN. Thread-safe.
+! The ttau_* constants equal the IERR codes of include/trampedach.h.
+module trampedach
+  use, intrinsic :: iso_c_binding, only: c_double, c_int, c_char, c_size_t
+  implicit none
+  private
+
+  integer, parameter, public :: ttau_ok = 0              ! success
+  integer, parameter, public :: ttau_outside = 1         ! outside the grid: value of the nearest hull point
+  integer, parameter, public :: ttau_invalid = -1        ! NaN, Inf, Teff <= 0, tau <= 0, T <= 0
+  integer, parameter, public :: ttau_no_data = -2        ! no Hopf table, or data file unreadable
+  integer, parameter, public :: ttau_no_solution = -3    ! TAU_OF_T: T at or below T(tau -> 0)
+  integer, parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT after the grid was loaded
+  integer, parameter, public :: ttau_internal = -5       ! a bug in trampedach, caught
+
+  public :: alpha_interp, alpha_sigma, hopf_q, t_of_tau, tau_of_t
+  public :: ttau_init, ttau_errmsg
+
+  interface
+    ! Mixing-length parameter alpha at (teff, logg).
+    subroutine alpha_interp(teff, logg, alpha, ierr) bind(C, name='alpha_interp_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg
+      real(c_double), intent(out) :: alpha
+      integer(c_int), intent(out) :: ierr
+    end subroutine alpha_interp
+
+    ! Standard deviation of alpha at (teff, logg).
+    subroutine alpha_sigma(teff, logg, sigma, ierr) bind(C, name='alpha_sigma_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg
+      real(c_double), intent(out) :: sigma
+      integer(c_int), intent(out) :: ierr
+    end subroutine alpha_sigma
+
+    ! Hopf function q(tau) and dq/dtau at (teff, logg).
+    subroutine hopf_q(teff, logg, tau, q, dqdtau, ierr) bind(C, name='hopf_q_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg, tau
+      real(c_double), intent(out) :: q, dqdtau
+      integer(c_int), intent(out) :: ierr
+    end subroutine hopf_q
+
+    ! T and dT/dtau from T^4 = 3/4 Teff^4 (tau + q(tau)).
+    subroutine t_of_tau(teff, logg, tau, t, dtdtau, ierr) bind(C, name='t_of_tau_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg, tau
+      real(c_double), intent(out) :: t, dtdtau
+      integer(c_int), intent(out) :: ierr
+    end subroutine t_of_tau
+
+    ! tau at which the T(tau) relation gives t.
+    subroutine tau_of_t(teff, logg, t, tau, ierr) bind(C, name='tau_of_t_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg, t
+      real(c_double), intent(out) :: tau
+      integer(c_int), intent(out) :: ierr
+    end subroutine tau_of_t
+
+    subroutine ttau_init_c(path, path_len, ierr) bind(C, name='ttau_init_c')
+      import :: c_char, c_size_t, c_int
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_size_t), value :: path_len
+      integer(c_int), intent(out) :: ierr
+    end subroutine ttau_init_c
+
+    subroutine ttau_errmsg_c(msg, msg_len) bind(C, name='ttau_errmsg_c')
+      import :: c_char, c_size_t
+      character(kind=c_char), intent(out) :: msg(*)
+      integer(c_size_t), value :: msg_len
+    end subroutine ttau_errmsg_c
+  end interface
+
+contains
+
+  ! Choose the data file (layout of TtauFeH0.dat) before any other call.
+  subroutine ttau_init(path, ierr)
+    character(len=*), intent(in) :: path
+    integer, intent(out) :: ierr
+    integer(c_int) :: cierr
+    call ttau_init_c(path, int(len(path), c_size_t), cierr)
+    ierr = cierr
+  end subroutine ttau_init
+
+  ! Message of this thread's last non-zero ierr, blank-padded to len(msg).
+  subroutine ttau_errmsg(msg)
+    character(len=*), intent(out) :: msg
+    call ttau_errmsg_c(msg, int(len(msg), c_size_t))
+  end subroutine ttau_errmsg
+
+end module trampedach
