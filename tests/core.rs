@@ -379,3 +379,31 @@ fn every_tau_of_t_solution_is_consistent_across_random_points() {
         }
     }
 }
+
+#[test]
+fn tau_of_t_is_bracketed_to_1e_12_where_the_relation_resolves_it() {
+    // Accuracy of the solver itself, not of the round trip: the root of
+    // tau + q(tau) = (4/3)(T/Teff)^4 lies within tau (1 +- tol). The
+    // relation can resolve tau only to about eps (tau + q) / (tau (1 + dq/dtau)),
+    // which exceeds 1e-12 above the photosphere (at tau = 1e-5, about 1e-11).
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let mut tightest = 1.0f64;
+    for &(teff, log_g) in &[(5774.0, 4.438), (4300.0, 2.5), (6800.0, 4.3)] {
+        for k in 0..=180 {
+            let t = teff * (0.8 + 0.02 * k as f64);
+            let Ok(tau) = grid.tau_of_t(teff, log_g, t) else { continue };
+            let tau = tau.value;
+            let g = |x: f64| {
+                let h = grid.hopf_q(teff, log_g, x).unwrap().value;
+                let ratio = t / teff;
+                (x + h.q) - 4.0 / 3.0 * (ratio * ratio) * (ratio * ratio)
+            };
+            let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
+            let resolution = 8.0 * f64::EPSILON * (tau + h.q) / (tau * (1.0 + h.dq_dtau));
+            let tol = resolution.max(1e-12);
+            tightest = tightest.min(tol);
+            assert!(g(tau * (1.0 - tol)) <= 0.0 && g(tau * (1.0 + tol)) >= 0.0, "T {t}: tau {tau} not within {tol:e}");
+        }
+    }
+    assert_eq!(tightest, 1e-12, "some depths are checked at 1e-12");
+}
