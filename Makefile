@@ -6,11 +6,16 @@
 #   make demo       alpha for a few stars and over the grid (embedded data)
 #   make data       fetch TtauFeH0.dat from the CDS archive into data/
 #   make header     regenerate include/trampedach.h after changing src/ffi.rs
+#   make test-valgrind  the Fortran and C harnesses under valgrind
+#   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
 #   make install PREFIX=/usr/local
 
 CARGO  ?= cargo
-FC     ?= gfortran
 CC     ?= cc
+# make's built-in default FC is f77; prefer gfortran unless FC is given.
+ifeq ($(origin FC),default)
+FC := gfortran
+endif
 PREFIX ?= /usr/local
 
 FFLAGS ?= -O2 -Wall
@@ -25,13 +30,13 @@ FRESH_HEADER = $(shell ls -t target/release/build/trampedach-*/out/trampedach.h 
 
 # Every name a Fortran or C caller may link against.
 SYMBOLS := alpha_interp_ hopf_q_ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
-           ttau_init_ ttau_errmsg_ ttau_init_c ttau_errmsg_c \
+           ttau_init_ ttau_errmsg_ ttau_init_c ttau_errmsg_c ttau_load_count_ \
            alpha_interp__ hopf_q__ tau_of_t__ t_of_tau__ alpha_sigma__ \
            ttau_init__ ttau_errmsg__
 
 CDS_DIR := http://cdsarc.u-strasbg.fr/ftp/J/MNRAS/442/805
 
-.PHONY: all lib check-header header test cargo-test harness symbols demo data install clean
+.PHONY: all lib check-header header test cargo-test harness symbols demo data install clean test-valgrind fuzz
 
 all: lib check-header
 
@@ -58,8 +63,8 @@ symbols: lib
 $(BUILD):
 	mkdir -p $(BUILD)
 
-$(BUILD)/synthetic_linear.dat: tests/common/synthetic.rs examples/synthetic_grid.rs | $(BUILD)
-	$(CARGO) run --quiet --release --example synthetic_grid -- linear > $@
+$(BUILD)/synthetic_%.dat: tests/common/synthetic.rs examples/synthetic_grid.rs | $(BUILD)
+	$(CARGO) run --quiet --release --example synthetic_grid -- $* > $@
 
 $(BUILD)/embedded_f77: tests/fortran/embedded_f77.f lib | $(BUILD)
 	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LDLIBS)
@@ -74,7 +79,13 @@ $(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f lib | $(BUILD)
 $(BUILD)/synthetic_f90: fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 lib | $(BUILD)
 	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(LDLIBS)
 
-$(BUILD)/test_abi: tests/c/test_abi.c include/trampedach.h lib | $(BUILD)
+$(BUILD)/bad_args_f90: fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 lib | $(BUILD)
+	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 $(LDLIBS)
+
+$(BUILD)/threads_omp: fortran/trampedach.f90 tests/fortran/threads_omp.f90 lib | $(BUILD)
+	$(FC) $(FFLAGS) -fopenmp -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/threads_omp.f90 $(LDLIBS)
+
+$(BUILD)/%: tests/c/%.c include/trampedach.h lib | $(BUILD)
 	$(CC) $(CFLAGS) -Iinclude -o $@ $< $(LDLIBS) -lm
 
 # Each harness prints "N passed, M failed" and must print nothing else on
@@ -86,12 +97,44 @@ define run_quiet
 	  exit $$rc
 endef
 
-harness: $(BUILD)/embedded_f77 $(BUILD)/embedded_f77_us2 $(BUILD)/embedded_f77_static $(BUILD)/synthetic_f90 $(BUILD)/test_abi $(BUILD)/synthetic_linear.dat
-	$(call run_quiet,Fortran 77 on the embedded default,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/embedded_f77)
-	$(call run_quiet,Fortran 77 with -fsecond-underscore,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/embedded_f77_us2)
-	$(call run_quiet,Fortran 77 linked statically,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/embedded_f77_static)
-	$(call run_quiet,Fortran 90 module on the synthetic grid via TTAU_INIT,env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE $(BUILD)/synthetic_f90 $(BUILD)/synthetic_linear.dat)
-	$(call run_quiet,C on the synthetic grid via TRAMPEDACH_DATA,env -u TRAMPEDACH_VERBOSE TRAMPEDACH_DATA=$(BUILD)/synthetic_linear.dat $(BUILD)/test_abi)
+HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static synthetic_f90 test_abi \
+             bad_args bad_args_f90 threads_omp synthetic_linear.dat synthetic_curved.dat)
+QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE
+LINEAR  := $(BUILD)/synthetic_linear.dat
+
+harness: $(HARNESS)
+	$(call run_quiet,Fortran 77 on the embedded default,$(QUIET) $(BUILD)/embedded_f77)
+	$(call run_quiet,Fortran 77 with -fsecond-underscore,$(QUIET) $(BUILD)/embedded_f77_us2)
+	$(call run_quiet,Fortran 77 linked statically,$(QUIET) $(BUILD)/embedded_f77_static)
+	$(call run_quiet,Fortran 90 module on the synthetic grid via TTAU_INIT,$(QUIET) $(BUILD)/synthetic_f90 $(LINEAR))
+	$(call run_quiet,C on the synthetic grid via TRAMPEDACH_DATA,$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/test_abi)
+	$(call run_quiet,C bad arguments (tests/bad_args.txt),$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt)
+	$(call run_quiet,Fortran bad arguments (tests/bad_args.txt),$(QUIET) $(BUILD)/bad_args_f90 tests/bad_args.txt $(LINEAR))
+	$(call run_quiet,OpenMP: first call from 8 threads; 1e6 calls parallel vs serial; per-thread messages,$(QUIET) TRAMPEDACH_DATA=$(BUILD)/synthetic_curved.dat $(BUILD)/threads_omp)
+	@echo "== TRAMPEDACH_VERBOSE=1 sends messages to stderr, and only then"
+	@$(QUIET) TRAMPEDACH_VERBOSE=1 TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt 2> $(BUILD)/verbose.txt > /dev/null
+	@grep -q "^trampedach: IERR = -1: invalid argument: teff = NaN" $(BUILD)/verbose.txt \
+	  && echo "1 passed, 0 failed" || { echo "no message on stderr with TRAMPEDACH_VERBOSE=1"; echo "0 passed, 1 failed"; exit 1; }
+
+# valgrind: no invalid reads or writes, no leaks but the grid and the
+# thread-local state that live as long as the process.
+VALGRIND := valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite,indirect
+
+test-valgrind: $(HARNESS)
+	@command -v valgrind >/dev/null || { echo "make test-valgrind needs valgrind (apt-get install valgrind)"; exit 1; }
+	$(QUIET) $(VALGRIND) $(BUILD)/embedded_f77
+	$(QUIET) $(VALGRIND) $(BUILD)/synthetic_f90 $(LINEAR)
+	$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(VALGRIND) $(BUILD)/test_abi
+	$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(VALGRIND) $(BUILD)/bad_args tests/bad_args.txt
+	$(QUIET) $(VALGRIND) $(BUILD)/bad_args_f90 tests/bad_args.txt $(LINEAR)
+
+# cargo fuzz needs nightly-only compiler flags; RUSTC_BOOTSTRAP=1 lets the
+# stable toolchain accept them (no nightly toolchain is needed).
+FUZZ_SECONDS ?= 60
+fuzz:
+	@command -v cargo-fuzz >/dev/null || $(CARGO) install cargo-fuzz --locked
+	cd fuzz && RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run -O parse corpus/parse -- -max_total_time=$(FUZZ_SECONDS)
+	cd fuzz && RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run -O evaluate -- -max_total_time=$(FUZZ_SECONDS)
 
 demo: lib | $(BUILD)
 	$(FC) $(FFLAGS) -J $(BUILD) -o $(BUILD)/alpha_demo fortran/trampedach.f90 demo/alpha_demo.f90 $(LDLIBS)

@@ -26,7 +26,7 @@ module trampedach
   integer, parameter, public :: ttau_internal = -5       ! a bug in trampedach, caught
 
   public :: alpha_interp, alpha_sigma, hopf_q, t_of_tau, tau_of_t
-  public :: ttau_init, ttau_errmsg
+  public :: ttau_init, ttau_errmsg, ttau_load_count
 
   interface
     ! Mixing-length parameter alpha at (teff, logg).
@@ -68,6 +68,12 @@ module trampedach
       real(c_double), intent(out) :: tau
       integer(c_int), intent(out) :: ierr
     end subroutine tau_of_t
+
+    ! Number of grid loads in this process so far (0 or 1; for tests).
+    subroutine ttau_load_count(n) bind(C, name='ttau_load_count_')
+      import :: c_int
+      integer(c_int), intent(out) :: n
+    end subroutine ttau_load_count
 
     subroutine ttau_init_c(path, path_len, ierr) bind(C, name='ttau_init_c')
       import :: c_char, c_size_t, c_int

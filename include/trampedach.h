@@ -171,6 +171,18 @@ void ttau_errmsg_(char *msg, size_t msg_len);
 void ttau_errmsg_c(char *msg, size_t msg_len);
 
 /*
+ How many times this process has loaded the grid: 0 before the first
+ call, 1 after it, never more (the load is done once, whatever the number
+ of threads). A diagnostic for tests; it does not load anything.
+
+ Fortran: `CALL TTAU_LOAD_COUNT(N)`.
+
+ # Safety
+ `n` must be null or valid for a write.
+ */
+void ttau_load_count_(int *n);
+
+/*
  Alias of `tau_of_t_` (literal spelling of TAU_OF_T for C and `bind(C)`).
 
  # Safety

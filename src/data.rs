@@ -8,9 +8,10 @@
 //! log g), never by position. Blank lines and lines starting with `#` or `!`
 //! after the title are comments. Fortran `D` exponents are accepted.
 
+use std::io::{BufRead, Read};
 use std::sync::Arc;
 
-use crate::error::Error;
+use crate::error::{Error, Number};
 
 /// Table 1 of Trampedach et al. (2014, MNRAS 445, 4366), compiled in.
 pub(crate) const TABLE1: &str = include_str!("../data/trampedach2014_table1.dat");
@@ -102,21 +103,72 @@ fn header_numbers(file: &Arc<str>, line_no: usize, line: &str, what: &str) -> Re
     Ok(values)
 }
 
+/// One line of input with its 1-based number, or why it could not be read.
+pub(crate) type Line = Result<(usize, String), Error>;
+
+/// The lines of in-memory text.
+pub(crate) fn text_lines(text: &str) -> impl Iterator<Item = Line> + '_ {
+    text.lines().enumerate().map(|(i, l)| Ok((i + 1, l.to_string())))
+}
+
+/// Longest line accepted: a real row is under 1 kB.
+const MAX_LINE: u64 = 1 << 20;
+
+/// The lines of a file, read as they are needed: a file of garbage is refused
+/// at its first bad line, however large it is.
+pub(crate) fn reader_lines<R: BufRead>(mut reader: R, file: Arc<str>) -> impl Iterator<Item = Line> {
+    let mut n = 0;
+    let mut done = false;
+    std::iter::from_fn(move || {
+        if done {
+            return None;
+        }
+        n += 1;
+        let mut buf = Vec::new();
+        let fail = |done: &mut bool, e: Error| {
+            *done = true;
+            Some(Err(e))
+        };
+        match reader.by_ref().take(MAX_LINE).read_until(b'\n', &mut buf) {
+            Ok(0) => {
+                done = true;
+                None
+            }
+            Ok(len) if len as u64 == MAX_LINE && buf.last() != Some(&b'\n') => {
+                fail(&mut done, Error::parse(&file, n, format!("line longer than {MAX_LINE} bytes: not a grid file")))
+            }
+            Ok(_) => {
+                while matches!(buf.last(), Some(b'\n' | b'\r')) {
+                    buf.pop();
+                }
+                match String::from_utf8(buf) {
+                    Ok(line) => Some(Ok((n, line))),
+                    Err(_) => fail(&mut done, Error::parse(&file, n, "not text (invalid UTF-8): not a grid file")),
+                }
+            }
+            Err(e) => fail(&mut done, Error::Io { file: Arc::clone(&file), message: e.to_string().into() }),
+        }
+    })
+}
+
 /// Parse the CDS file. Returns the nodes (with alpha and sigma from the file)
 /// and their q columns.
-pub(crate) fn parse_cds(text: &str, file: &Arc<str>) -> Result<(Vec<Node>, HopfColumns, HeaderLines), Error> {
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
-    if lines.next().is_none() {
+pub(crate) fn parse_cds(
+    lines: impl Iterator<Item = Line>,
+    file: &Arc<str>,
+) -> Result<(Vec<Node>, HopfColumns, HeaderLines), Error> {
+    let mut lines = lines;
+    if lines.next().transpose()?.is_none() {
         return Err(Error::parse(file, 1, "empty file: expected a title line, then the Teff row"));
     }
-    let mut content = lines.filter(|(_, l)| !is_comment(l));
+    let mut content = lines.filter(|l| !matches!(l, Ok((_, text)) if is_comment(text)));
 
     const ROWS: [&str; 5] = ["Teff", "log g", "[Fe/H]", "alpha", "sigma_alpha"];
     let mut header: Vec<Vec<f64>> = Vec::with_capacity(5);
     let mut header_lines = [0usize; 5];
     let mut last_line = 1;
     for (r, what) in ROWS.iter().enumerate() {
-        let Some((n, line)) = content.next() else {
+        let Some((n, line)) = content.next().transpose()? else {
             return Err(Error::parse(
                 file,
                 last_line + 1,
@@ -124,7 +176,7 @@ pub(crate) fn parse_cds(text: &str, file: &Arc<str>) -> Result<(Vec<Node>, HopfC
             ));
         };
         last_line = n;
-        let values = header_numbers(file, n, line, what)?;
+        let values = header_numbers(file, n, &line, what)?;
         if r == 0 && values.len() < 3 {
             return Err(Error::parse(
                 file,
@@ -145,20 +197,25 @@ pub(crate) fn parse_cds(text: &str, file: &Arc<str>) -> Result<(Vec<Node>, HopfC
             ));
         }
         for (k, v) in values.iter().enumerate() {
+            // Teff and log g are also the triangulation's coordinates: a
+            // stellar range keeps them of comparable size.
             let bad = !v.is_finite()
                 || match r {
-                    0 => *v <= 0.0,
+                    0 => !(100.0..=1e6).contains(v),
+                    1 => !(-5.0..=15.0).contains(v),
                     3 => *v <= 0.0,
                     4 => *v < 0.0,
                     _ => false,
                 };
             if bad {
                 let expected = match r {
-                    0 | 3 => "a finite number > 0",
+                    0 => "a stellar Teff, 100 K to 1e6 K",
+                    1 => "a stellar log g, -5 to 15",
+                    3 => "a finite number > 0",
                     4 => "a finite number >= 0",
                     _ => "a finite number",
                 };
-                return Err(Error::parse(file, n, format!("{what} of column {}: {v}, expected {expected}", k + 1)));
+                return Err(Error::parse(file, n, format!("{what} of column {}: {}, expected {expected}", k + 1, Number(*v))));
             }
         }
         header_lines[r] = n;
@@ -206,7 +263,8 @@ pub(crate) fn parse_cds(text: &str, file: &Arc<str>) -> Result<(Vec<Node>, HopfC
     let mut log_tau = Vec::new();
     let mut q: Vec<Vec<f64>> = vec![Vec::new(); ncol];
     let mut row_lines = Vec::new();
-    for (n, line) in content {
+    for item in content {
+        let (n, line) = item?;
         let mut count = 0;
         for (k, t) in line.split_whitespace().enumerate() {
             let Some(v) = number(t) else {
@@ -217,6 +275,10 @@ pub(crate) fn parse_cds(text: &str, file: &Arc<str>) -> Result<(Vec<Node>, HopfC
                 return Err(Error::parse(file, n, format!("{what} is {v}, expected a finite number")));
             }
             if k == 0 {
+                // tau = 10^x must be a positive, finite double, with room to spare.
+                if v.abs() >= 300.0 {
+                    return Err(Error::parse(file, n, format!("log10 tau = {} is out of range, expected -300 < log10 tau < 300", Number(v))));
+                }
                 if let Some(&prev) = log_tau.last() {
                     if v <= prev {
                         return Err(Error::parse(

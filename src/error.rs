@@ -126,21 +126,24 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::InvalidArgument { name, value, expected } => {
-                write!(f, "invalid argument: {name} = {value:e}, expected {expected}")
+                write!(f, "invalid argument: {name} = {}, expected {expected}", Number(*value))
             }
             Error::Outside { teff, log_g, nearest_teff, nearest_log_g } => write!(
                 f,
-                "outside the grid: (Teff = {teff} K, log g = {log_g}) is outside the convex hull \
+                "outside the grid: (Teff = {} K, log g = {}) is outside the convex hull \
                  of the simulations; values are taken at the nearest hull point \
-                 (Teff = {nearest_teff:.1} K, log g = {nearest_log_g:.4})"
+                 (Teff = {nearest_teff:.1} K, log g = {nearest_log_g:.4})",
+                Number(*teff),
+                Number(*log_g)
             ),
             Error::NoHopfTable { source } => {
                 write!(f, "no Hopf-function table loaded (source: {source}); {GET_DATA_HINT}")
             }
             Error::NoSolution { t, t_min } => write!(
                 f,
-                "no solution: T = {t} K is not above T(tau -> 0) = {t_min} K, \
-                 the lowest temperature of this T(tau) relation"
+                "no solution: T = {} K is not above T(tau -> 0) = {t_min:.2} K, \
+                 the lowest temperature of this T(tau) relation",
+                Number(*t)
             ),
             Error::Io { file, message } => write!(f, "cannot read data file {file}: {message}"),
             Error::Parse { file, line, message } => write!(f, "{file}, line {line}: {message}"),
@@ -157,6 +160,16 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// A number as a person reads it: plain where that is short, else with an exponent.
+pub(crate) struct Number(pub f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a == 0.0 || !a.is_finite() || (1e-4..1e15).contains(&a) { write!(f, "{}", self.0) } else { write!(f, "{:e}", self.0) }
+    }
+}
 
 /// Check that `value` is finite.
 pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, Error> {

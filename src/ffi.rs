@@ -17,6 +17,7 @@ use std::cell::{Cell, RefCell};
 use libc::{c_char, c_int, size_t};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicI32, Ordering};
 
 use once_cell::sync::OnceCell;
 
@@ -31,6 +32,10 @@ struct Loaded {
 }
 
 static LOADED: OnceCell<Loaded> = OnceCell::new();
+
+/// How many times a grid load was started in this process (0 or 1: the
+/// thread tests count it).
+static LOADS: AtomicI32 = AtomicI32::new(0);
 
 thread_local! {
     /// This thread's last non-zero IERR, for TTAU_ERRMSG.
@@ -65,6 +70,7 @@ fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
 }
 
 fn load(path: Option<String>) -> Loaded {
+    LOADS.fetch_add(1, Ordering::SeqCst);
     install_quiet_panic_hook();
     let path = path.or_else(|| std::env::var("TRAMPEDACH_DATA").ok().filter(|p| !p.trim().is_empty()));
     let grid = match &path {
@@ -387,6 +393,22 @@ pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: size_t) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn ttau_errmsg_c(msg: *mut c_char, msg_len: size_t) {
     unsafe { ttau_errmsg_(msg, msg_len) }
+}
+
+/// How many times this process has loaded the grid: 0 before the first
+/// call, 1 after it, never more (the load is done once, whatever the number
+/// of threads). A diagnostic for tests; it does not load anything.
+///
+/// Fortran: `CALL TTAU_LOAD_COUNT(N)`.
+///
+/// # Safety
+/// `n` must be null or valid for a write.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_load_count_(n: *mut c_int) {
+    if !n.is_null() {
+        // SAFETY: non-null and valid (caller contract).
+        unsafe { *n = LOADS.load(Ordering::SeqCst) };
+    }
 }
 
 // Aliases. gfortran lowercases `CALL TAU_OF_T` to `tau_of_t_`; `tau_of_T_` is

@@ -130,25 +130,22 @@ impl Grid {
         if path.is_dir() {
             return Err(io("is a directory, expected a file".into()));
         }
-        let bytes = std::fs::read(path).map_err(|e| io(e.to_string()))?;
-        let text = String::from_utf8(bytes).map_err(|e| {
-            let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()].iter().filter(|&&b| b == b'\n').count();
-            Error::parse(&name, line, "not text: invalid UTF-8")
-        })?;
-        Grid::build(&text, Source::File(name))
+        let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+        let lines = data::reader_lines(std::io::BufReader::new(file), Arc::clone(&name));
+        Grid::build(lines, Source::File(name))
     }
 
     /// Parse text in the layout of `TtauFeH0.dat`; `name` appears in messages.
     pub fn parse(text: &str, name: &str) -> Result<Grid, Error> {
-        Grid::build(text, Source::Text(name.into()))
+        Grid::build(data::text_lines(text), Source::Text(name.into()))
     }
 
-    fn build(text: &str, source: Source) -> Result<Grid, Error> {
+    fn build(lines: impl Iterator<Item = data::Line>, source: Source) -> Result<Grid, Error> {
         let file: Arc<str> = match &source {
             Source::File(n) | Source::Text(n) => Arc::clone(n),
             Source::Embedded => "<embedded>".into(),
         };
-        let (mut nodes, columns, lines) = data::parse_cds(text, &file)?;
+        let (mut nodes, columns, lines) = data::parse_cds(lines, &file)?;
         name_simulations(&mut nodes);
         let tri = Triangulation::new(&coordinates(&nodes)).map_err(|e| triangulation_error(&file, lines, e))?;
         let hopf = HopfTable::new(&columns).map_err(|(k, i, what)| {
@@ -239,10 +236,12 @@ impl Grid {
 
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
-        Ok(self.hopf_q(teff, log_g, tau)?.map(|h| {
-            let (t, dt_dtau) = hopf::temperature(teff, tau, h);
-            Temperature { t, dt_dtau }
-        }))
+        let h = self.hopf_q(teff, log_g, tau)?;
+        let (t, dt_dtau) = hopf::temperature(teff, tau, h.value);
+        if !(t.is_finite() && dt_dtau.is_finite()) {
+            return Err(Error::InvalidArgument { name: "tau", value: tau, expected: "Teff and tau for which T is within the range of a double" });
+        }
+        Ok(h.map(|_| Temperature { t, dt_dtau }))
     }
 
     /// The Rosseland optical depth at which the T(tau) relation gives T (K).

@@ -96,6 +96,8 @@ pub(crate) struct Triangulation {
     hull: Vec<usize>,
     /// spade face index -> our triangle index.
     face_to_tri: Vec<u32>,
+    /// (u, v, index) of the points, sorted by u, for exact node lookup.
+    by_u: Vec<(f64, f64, usize)>,
     delaunay: DelaunayTriangulation<Vertex>,
 }
 
@@ -163,7 +165,9 @@ impl Triangulation {
         }
         let start = (0..hull.len()).min_by_key(|&k| hull[k]).unwrap_or(0);
         hull.rotate_left(start);
-        Ok(Triangulation { points: points.to_vec(), tris, incident, hull, face_to_tri, delaunay })
+        let mut by_u: Vec<(f64, f64, usize)> = points.iter().enumerate().map(|(i, p)| (p.0, p.1, i)).collect();
+        by_u.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        Ok(Triangulation { points: points.to_vec(), tris, incident, hull, face_to_tri, by_u, delaunay })
     }
 
     /// Triangles as counter-clockwise triples of point indices.
@@ -219,14 +223,16 @@ impl Triangulation {
 
     /// Inside triangle t with coordinates l.
     fn inside(&self, t: u32, l: [f64; 3], u: f64, v: f64) -> Weights {
-        let tri = &self.tris[t as usize];
-        // A node is reproduced exactly, not to rounding.
-        for &i in &tri.v {
-            if self.points[i as usize] == (u, v) {
-                return node(i as usize);
+        let (t, l) = if l.iter().any(|&x| x < NEAR_EDGE) {
+            // Near an edge or a vertex. A node is reproduced exactly, not to
+            // rounding, whichever triangle the walk ended in.
+            if let Some(i) = self.node_at(u, v) {
+                return node(i);
             }
-        }
-        let (t, l) = if l.iter().any(|&x| x < NEAR_EDGE) { self.canonical(t, l, u, v) } else { (t, l) };
+            self.canonical(t, l, u, v)
+        } else {
+            (t, l)
+        };
         let tri = &self.tris[t as usize];
         // Near the hull, the float coordinates cannot tell inside from outside.
         for k in 0..3 {
@@ -279,6 +285,12 @@ impl Triangulation {
             }
             None => self.outside(u, v, None),
         }
+    }
+
+    /// The node exactly at (u, v), if any: binary search on u.
+    fn node_at(&self, u: f64, v: f64) -> Option<usize> {
+        let start = self.by_u.partition_point(|p| p.0 < u);
+        self.by_u[start..].iter().take_while(|p| p.0 == u).find(|p| p.1 == v).map(|p| p.2)
     }
 
     fn tri_of(&self, f: FixedFaceHandle<spade::handles::InnerTag>) -> u32 {

@@ -134,7 +134,9 @@ fn header_errors() {
     let (line, m) = refused(&with_line(3, |l| l.replacen(" 5774 ", " 5774 oops ", 1)));
     assert!(line == 3 && m.contains("'oops'") && m.contains("not a number"), "{m}");
     let (line, m) = refused(&with_line(3, |l| l.replacen(" 5774 ", " -5774 ", 1)));
-    assert!(line == 3 && m.contains("Teff of column 2") && m.contains("> 0"), "{m}");
+    assert!(line == 3 && m.contains("Teff of column 2: -5774") && m.contains("100 K to 1e6 K"), "{m}");
+    let (line, m) = refused(&with_line(4, |l| l.replacen(" 4.438 ", " 7.8e46 ", 1)));
+    assert!(line == 4 && m.contains("log g of column 2: 7.8e46, expected a stellar log g"), "{m}");
     let (line, m) = refused(&with_line(7, |l| l.replacen(" 0.030 ", " NaN ", 1)));
     assert!(line == 7 && m.contains("sigma_alpha of column 2: NaN"), "{m}");
     let (line, m) = refused(&with_line(5, |l| l.replacen("0.00", "0.50", 1)));
@@ -168,6 +170,8 @@ fn table_errors() {
     assert!(line == 9 && m.contains("row has 39 numbers"), "{m}");
     let (line, m) = refused(&with_line(10, |l| l.replacen("-4.8", "-4.9", 1)));
     assert!(line == 10 && m.contains("does not increase"), "{m}");
+    let (line, m) = refused(&with_line(88, |l| with_field(l, 0, "1.0D50")));
+    assert!(line == 88 && m.contains("log10 tau = 1e50 is out of range"), "{m}");
     let (line, m) = refused(&with_line(12, |l| with_field(l, 1, "inf")));
     assert!(line == 12 && m.contains("q of column 1 is inf"), "{m}");
     let (line, m) = refused(&with_line(12, |l| l.replacen('D', "Q", 1)));

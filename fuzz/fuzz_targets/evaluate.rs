@@ -1,0 +1,55 @@
+//! Every exported routine on arbitrary doubles, through the C ABI: IERR is one
+//! of the documented codes, negative IERR means NaN outputs, IERR >= 0 means
+//! finite outputs, and nothing panics. The grid is the synthetic curved one
+//! (tests/common/synthetic.rs), loaded once.
+#![no_main]
+
+#[path = "../../tests/common/synthetic.rs"]
+mod synthetic;
+
+use libfuzzer_sys::fuzz_target;
+use std::sync::Once;
+use trampedach::ffi;
+
+static INIT: Once = Once::new();
+
+fn load() {
+    INIT.call_once(|| {
+        let path = std::env::temp_dir().join(format!("trampedach-fuzz-{}.dat", std::process::id()));
+        std::fs::write(&path, synthetic::grid_text(synthetic::Form::Curved, synthetic::Alpha::Table1)).unwrap();
+        let p = path.to_str().unwrap();
+        let mut ierr = 99;
+        unsafe { ffi::ttau_init_(p.as_ptr().cast(), &mut ierr, p.len()) };
+        assert_eq!(ierr, 0);
+    });
+}
+
+fn honest(ierr: i32, outs: &[f64]) {
+    assert!(matches!(ierr, -5..=1), "undocumented IERR {ierr}");
+    assert_ne!(ierr, -5, "internal error");
+    for v in outs {
+        assert!(if ierr < 0 { v.is_nan() } else { v.is_finite() }, "output {v} with IERR {ierr}");
+    }
+}
+
+fuzz_target!(|data: &[u8]| {
+    load();
+    if data.len() < 24 {
+        return;
+    }
+    let f = |k: usize| f64::from_le_bytes(data[8 * k..8 * k + 8].try_into().unwrap());
+    let (teff, log_g, x) = (f(0), f(1), f(2));
+    let (mut a, mut b, mut ierr) = (0.0, 0.0, 0);
+    unsafe {
+        ffi::alpha_interp_(&teff, &log_g, &mut a, &mut ierr);
+        honest(ierr, &[a]);
+        ffi::alpha_sigma_(&teff, &log_g, &mut a, &mut ierr);
+        honest(ierr, &[a]);
+        ffi::hopf_q_(&teff, &log_g, &x, &mut a, &mut b, &mut ierr);
+        honest(ierr, &[a, b]);
+        ffi::t_of_tau_(&teff, &log_g, &x, &mut a, &mut b, &mut ierr);
+        honest(ierr, &[a, b]);
+        ffi::tau_of_t_(&teff, &log_g, &x, &mut a, &mut ierr);
+        honest(ierr, &[a]);
+    }
+});

@@ -1,0 +1,209 @@
+//! Bad data files through the C ABI, by TTAU_INIT and by TRAMPEDACH_DATA.
+//!
+//! The grid is loaded once per process, so each case runs in a child process:
+//! this test binary re-runs itself with the ignored test `child` selected and
+//! the case in its environment. The child calls the exported functions as a
+//! Fortran code would and prints one `RESULT <ierr> <message>` line per call.
+
+mod common;
+
+use std::ffi::c_char;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use common::synthetic::{self, Alpha, Form};
+use trampedach::ffi;
+
+/// One call's IERR and the thread's message after it.
+fn report(ierr: i32) {
+    let mut buf = vec![b' '; 600];
+    unsafe { ffi::ttau_errmsg_(buf.as_mut_ptr().cast::<c_char>(), buf.len()) };
+    let msg = String::from_utf8_lossy(&buf).trim_end().to_string();
+    println!("RESULT {ierr} {msg}");
+}
+
+fn init(path: &str) -> i32 {
+    let mut ierr = 99;
+    unsafe { ffi::ttau_init_(path.as_ptr().cast::<c_char>(), &mut ierr, path.len()) };
+    ierr
+}
+
+fn alpha() -> i32 {
+    let (mut a, mut ierr) = (0.0, 99);
+    unsafe { ffi::alpha_interp_(&5774.0, &4.438, &mut a, &mut ierr) };
+    assert!(if ierr < 0 { a.is_nan() } else { a.is_finite() }, "alpha {a} with IERR {ierr}");
+    ierr
+}
+
+fn hopf() -> i32 {
+    let (mut q, mut d, mut ierr) = (0.0, 0.0, 99);
+    unsafe { ffi::hopf_q_(&5774.0, &4.438, &0.5, &mut q, &mut d, &mut ierr) };
+    assert!(if ierr < 0 { q.is_nan() && d.is_nan() } else { q.is_finite() }, "q {q} with IERR {ierr}");
+    ierr
+}
+
+/// Runs only in a child process started by `run`.
+#[test]
+#[ignore = "run in a child process by the bad-file tests"]
+fn child() {
+    let path = std::env::var("TRAMPEDACH_CHILD_PATH").expect("started by run()");
+    let by_init = std::env::var("TRAMPEDACH_CHILD_MODE").unwrap() == "init";
+    if by_init {
+        report(init(&path));
+    }
+    report(alpha());
+    report(alpha());
+    report(hopf());
+    report(init(&path));
+    report(init("/another/TtauFeH0.dat"));
+    let mut n = 0;
+    unsafe { ffi::ttau_load_count_(&mut n) };
+    println!("LOADS {n}");
+}
+
+/// (IERR, message) of each call in the child, and its load count.
+fn run(path: &Path, by_init: bool) -> (Vec<(i32, String)>, i32) {
+    let mut cmd = Command::new(std::env::current_exe().unwrap());
+    cmd.args(["child", "--exact", "--ignored", "--nocapture", "--test-threads=1"])
+        .env("TRAMPEDACH_CHILD_PATH", path)
+        .env("TRAMPEDACH_CHILD_MODE", if by_init { "init" } else { "env" })
+        .env_remove("TRAMPEDACH_VERBOSE");
+    if by_init {
+        cmd.env_remove("TRAMPEDACH_DATA");
+    } else {
+        cmd.env("TRAMPEDACH_DATA", path);
+    }
+    let out = cmd.output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "child failed for {}:\n{stdout}\n{}", path.display(), String::from_utf8_lossy(&out.stderr));
+    // Silent: the library wrote nothing to stderr (the harness writes nothing there either).
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "", "stderr of the child");
+    let results = stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("RESULT "))
+        .map(|l| {
+            let (code, msg) = l.split_once(' ').unwrap_or((l, ""));
+            (code.parse().unwrap(), msg.to_string())
+        })
+        .collect();
+    let loads = stdout.lines().find_map(|l| l.strip_prefix("LOADS ")).expect("load count").parse().unwrap();
+    (results, loads)
+}
+
+struct Dir(PathBuf);
+impl Drop for Dir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn text() -> String {
+    synthetic::grid_text(Form::Linear, Alpha::Table1)
+}
+
+fn with_line(n: usize, f: impl Fn(&str) -> String) -> String {
+    text().lines().enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() } + "\n").collect()
+}
+
+fn with_field(line: &str, k: usize, value: &str) -> String {
+    let mut f: Vec<&str> = line.split_whitespace().collect();
+    f[k] = value;
+    f.join(" ")
+}
+
+/// Garbage: bytes from a generator, invalid as text.
+fn garbage(bytes: usize) -> Vec<u8> {
+    let mut rng = common::Rng(42);
+    let mut v = Vec::with_capacity(bytes + 8);
+    while v.len() < bytes {
+        v.extend_from_slice(&rng.next_u64().to_le_bytes());
+    }
+    v.truncate(bytes);
+    v
+}
+
+/// Every later call gets the same -2 and the same message; another path -4.
+fn assert_refused(path: &Path, by_init: bool, line: Option<usize>, reason: &str) {
+    let (results, loads) = run(path, by_init);
+    assert_eq!(loads, 1, "one load");
+    let (first_code, first_msg) = &results[0];
+    let name = path.display().to_string();
+    assert_eq!(*first_code, -2, "{name}: {first_msg}");
+    assert!(first_msg.contains(&name), "message names the file: {first_msg}");
+    if let Some(n) = line {
+        assert!(first_msg.contains(&format!("{name}, line {n}: ")), "message names line {n}: {first_msg}");
+    }
+    assert!(first_msg.contains(reason), "message says '{reason}': {first_msg}");
+    let (last, before) = results.split_last().unwrap();
+    for (code, msg) in before {
+        assert_eq!((*code, msg), (-2, first_msg), "every later call: same -2, same message");
+    }
+    assert_eq!(last.0, -4, "TTAU_INIT with another path after the load: {}", last.1);
+}
+
+#[test]
+fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
+    let dir = Dir(std::env::temp_dir().join(format!("trampedach-bad-files-{}", std::process::id())));
+    std::fs::create_dir_all(&dir.0).unwrap();
+    let t = text();
+    let header_only = "title\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\n[Fe/H] 0 0 0\nalpha MLT 1.7 1.7 1.7\nsigma alpha 0.02 0.02 0.02\n";
+    let cases: Vec<(&str, Vec<u8>, Option<usize>, &str)> = vec![
+        ("empty", Vec::new(), Some(1), "empty file"),
+        ("cut", t.as_bytes()[..t.len() - 200].to_vec(), Some(88), "expected 38"),
+        ("token", with_line(12, |l| with_field(l, 5, "0.4x1")).into_bytes(), Some(12), "'0.4x1' (field 6) is not a number"),
+        ("too_few", with_line(9, |l| with_field(l, 37, "")).into_bytes(), Some(9), "row has 37 numbers, expected 38"),
+        ("too_many", with_line(9, |l| format!("{l} 0.5")).into_bytes(), Some(9), "row has 39 numbers, expected 38"),
+        ("counts", with_line(4, |l| with_field(l, 38, "")).into_bytes(), Some(4), "log g row has 36 values, expected 37"),
+        ("nan", with_line(20, |l| with_field(l, 3, "NaN")).into_bytes(), Some(20), "q of column 3 is NaN"),
+        ("inf", with_line(21, |l| with_field(l, 4, "-Inf")).into_bytes(), Some(21), "q of column 4 is -inf"),
+        ("tau_order", with_line(30, |l| with_field(l, 0, "-2.9")).into_bytes(), Some(30), "does not increase"),
+        (
+            "duplicate",
+            with_line(3, |l| with_field(l, 3, "5774")).lines().enumerate().map(|(i, l)| if i == 3 { with_field(l, 4, "4.438") } else { l.to_string() } + "\n").collect::<String>().into_bytes(),
+            Some(3),
+            "columns 2 and 3 are the same point",
+        ),
+        ("collinear", format!("{header_only}-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n").into_bytes(), Some(2), "on one line"),
+        ("two_points", b"t\nTeff 5000 6000\n".to_vec(), Some(2), "at least three simulations"),
+        ("mixed_feh", with_line(5, |l| with_field(l, 9, "-0.50")).into_bytes(), Some(5), "mixed [Fe/H]"),
+        ("garbage_50MB", garbage(50 << 20), Some(1), "not text"),
+    ];
+    for (name, bytes, line, reason) in &cases {
+        let path = dir.0.join(format!("{name}.dat"));
+        std::fs::write(&path, bytes).unwrap();
+        for by_init in [true, false] {
+            assert_refused(&path, by_init, *line, reason);
+        }
+    }
+    for by_init in [true, false] {
+        assert_refused(&dir.0.join("missing.dat"), by_init, None, "No such file");
+        assert_refused(&dir.0, by_init, None, "is a directory");
+    }
+}
+
+#[test]
+fn windows_line_endings_load() {
+    let dir = Dir(std::env::temp_dir().join(format!("trampedach-crlf-{}", std::process::id())));
+    std::fs::create_dir_all(&dir.0).unwrap();
+    let path = dir.0.join("crlf.dat");
+    std::fs::write(&path, text().replace('\n', "\r\n")).unwrap();
+    for by_init in [true, false] {
+        let (results, loads) = run(&path, by_init);
+        assert_eq!(loads, 1);
+        // init (when by TTAU_INIT), alpha, alpha, q, init with the same path: all 0;
+        // another path: -4.
+        let (last, before) = results.split_last().unwrap();
+        assert!(before.iter().all(|(c, _)| *c == 0), "{results:?}");
+        assert_eq!(last.0, -4);
+        assert!(last.1.contains("already loaded from file") && last.1.contains("crlf.dat"), "{}", last.1);
+    }
+}
+
+#[test]
+fn blank_path_is_an_invalid_argument() {
+    // In this process nothing is loaded by a blank path: TTAU_INIT refuses it first.
+    assert_eq!(init("        "), -1);
+    let mut n = -1;
+    unsafe { ffi::ttau_load_count_(&mut n) };
+    assert_eq!(n, 0, "a refused TTAU_INIT loads nothing");
+}

@@ -1,0 +1,58 @@
+/* Bad and extreme arguments through the C ABI, from the table
+ * tests/bad_args.txt (expected IERR per case), on the SYNTHETIC linear grid
+ * loaded through TRAMPEDACH_DATA. Usage: bad_args tests/bad_args.txt */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "trampedach.h"
+
+int main(int argc, char **argv) {
+    FILE *f = argc > 1 ? fopen(argv[1], "r") : NULL;
+    if (!f) {
+        printf("usage: bad_args TABLE\n0 passed, 1 failed\n");
+        return 1;
+    }
+    char line[256], routine[32], arg[16], token[64];
+    int expected, npass = 0, nfail = 0, lineno = 0;
+    while (fgets(line, sizeof line, f)) {
+        lineno++;
+        if (line[0] == '#' || sscanf(line, "%31s %15s %63s %d", routine, arg, token, &expected) != 4) continue;
+        double value = strtod(token, NULL);
+        double in[3] = {5774.0, 4.438, strcmp(routine, "TAU_OF_T") == 0 ? 6000.0 : 0.5};
+        int k = strcmp(arg, "TEFF") == 0 ? 0 : strcmp(arg, "LOGG") == 0 ? 1 : 2;
+        in[k] = value;
+        double out[2] = {12345.0, 12345.0};
+        int nout = 1, ierr = 99;
+        if (strcmp(routine, "ALPHA_INTERP") == 0) {
+            alpha_interp_(&in[0], &in[1], &out[0], &ierr);
+        } else if (strcmp(routine, "ALPHA_SIGMA") == 0) {
+            alpha_sigma_(&in[0], &in[1], &out[0], &ierr);
+        } else if (strcmp(routine, "HOPF_Q") == 0) {
+            hopf_q_(&in[0], &in[1], &in[2], &out[0], &out[1], &ierr);
+            nout = 2;
+        } else if (strcmp(routine, "T_OF_TAU") == 0) {
+            t_of_tau_(&in[0], &in[1], &in[2], &out[0], &out[1], &ierr);
+            nout = 2;
+        } else if (strcmp(routine, "TAU_OF_T") == 0) {
+            tau_of_t_(&in[0], &in[1], &in[2], &out[0], &ierr);
+        } else {
+            printf("FAIL: line %d: unknown routine %s\n", lineno, routine);
+            nfail++;
+            continue;
+        }
+        int ok = ierr == expected;
+        for (int j = 0; j < nout; j++) ok = ok && (expected < 0 ? isnan(out[j]) : isfinite(out[j]));
+        if (ok) {
+            npass++;
+        } else {
+            nfail++;
+            printf("FAIL: line %d: %s %s = %s: IERR %d (expected %d), outputs %g %g\n", lineno, routine, arg, token,
+                   ierr, expected, out[0], nout > 1 ? out[1] : 0.0);
+        }
+    }
+    fclose(f);
+    printf("%d passed, %d failed\n", npass, nfail);
+    return nfail != 0 || npass < 100;
+}

@@ -1,0 +1,69 @@
+! Bad and extreme arguments through the Fortran interfaces, from the table
+! tests/bad_args.txt (expected IERR per case), on the SYNTHETIC linear grid
+! loaded by TTAU_INIT. Usage: bad_args_f90 TABLE GRID
+program bad_args_f90
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_nan, ieee_is_finite
+  use trampedach
+  implicit none
+  integer, parameter :: dp = kind(1d0)
+  character(len=512) :: table, grid
+  character(len=256) :: line
+  character(len=32) :: routine, arg, token
+  real(dp) :: in(3), out(2), value
+  integer :: expected, ierr, ios, k, nout, npass = 0, nfail = 0, lineno = 0
+  logical :: ok
+
+  call get_command_argument(1, table)
+  call get_command_argument(2, grid)
+  call ttau_init(grid, ierr)
+  if (ierr /= ttau_ok) then
+    write (*, '(a)') 'FAIL: cannot load '//trim(grid)
+    write (*, '(a)') '0 passed, 1 failed'
+    stop 1
+  end if
+  open (10, file=table, status='old', action='read')
+  do
+    read (10, '(a)', iostat=ios) line
+    if (ios /= 0) exit
+    lineno = lineno + 1
+    if (line(1:1) == '#' .or. len_trim(line) == 0) cycle
+    read (line, *) routine, arg, token, expected
+    read (token, *) value
+    in = [5774.0_dp, 4.438_dp, 0.5_dp]
+    if (routine == 'TAU_OF_T') in(3) = 6000.0_dp
+    select case (arg)
+    case ('TEFF'); k = 1
+    case ('LOGG'); k = 2
+    case default; k = 3
+    end select
+    in(k) = value
+    out = 12345.0_dp
+    nout = 1
+    ierr = 99
+    select case (routine)
+    case ('ALPHA_INTERP'); call alpha_interp(in(1), in(2), out(1), ierr)
+    case ('ALPHA_SIGMA'); call alpha_sigma(in(1), in(2), out(1), ierr)
+    case ('HOPF_Q'); call hopf_q(in(1), in(2), in(3), out(1), out(2), ierr); nout = 2
+    case ('T_OF_TAU'); call t_of_tau(in(1), in(2), in(3), out(1), out(2), ierr); nout = 2
+    case ('TAU_OF_T'); call tau_of_t(in(1), in(2), in(3), out(1), ierr)
+    end select
+    ok = ierr == expected
+    if (expected < 0) then
+      ok = ok .and. all(ieee_is_nan(out(1:nout)))
+    else
+      ok = ok .and. all(ieee_is_finite(out(1:nout)))
+    end if
+    ! The table's subnormal really is one here.
+    if (token(1:6) == '4.9406') ok = ok .and. value > 0 .and. value < 1e-300_dp
+    if (ok) then
+      npass = npass + 1
+    else
+      nfail = nfail + 1
+      write (*, '(a, i0, 5a, i0, a, i0, a, 2es12.4)') 'FAIL: line ', lineno, ': ', trim(routine), ' ', trim(arg), &
+           ' = '//trim(token)//': IERR ', ierr, ' (expected ', expected, '), outputs ', out(1:nout)
+    end if
+  end do
+  close (10)
+  write (*, '(i0, a, i0, a)') npass, ' passed, ', nfail, ' failed'
+  if (nfail /= 0 .or. npass < 100) stop 1
+end program bad_args_f90
