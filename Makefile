@@ -29,7 +29,7 @@ LDLIBS  := -L$(LIBDIR) -ltrampedach -Wl,-rpath,$(LIBDIR)
 FRESH_HEADER = $(shell ls -t target/release/build/trampedach-*/out/trampedach.h 2>/dev/null | head -n 1)
 
 # Every name a Fortran or C caller may link against.
-SYMBOLS := alpha_interp_ hopf_q_ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
+SYMBOLS := alpha_interp_ hopf_q_ hopf_q_vec_ hopf_q_vec__ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
            ttau_init_ ttau_errmsg_ ttau_init_c ttau_errmsg_c ttau_load_count_ \
            alpha_interp__ hopf_q__ tau_of_t__ t_of_tau__ alpha_sigma__ \
            ttau_init__ ttau_errmsg__

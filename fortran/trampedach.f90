@@ -25,7 +25,7 @@ module trampedach
   integer, parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT after the grid was loaded
   integer, parameter, public :: ttau_internal = -5       ! a bug in trampedach, caught
 
-  public :: alpha_interp, alpha_sigma, hopf_q, t_of_tau, tau_of_t
+  public :: alpha_interp, alpha_sigma, hopf_q, hopf_q_vec, t_of_tau, tau_of_t
   public :: ttau_init, ttau_errmsg, ttau_load_count
 
   interface
@@ -52,6 +52,16 @@ module trampedach
       real(c_double), intent(out) :: q, dqdtau
       integer(c_int), intent(out) :: ierr
     end subroutine hopf_q
+
+    ! q and dq/dtau at n depths for one (teff, logg), located once.
+    subroutine hopf_q_vec(teff, logg, n, tau, q, dqdtau, ierr) bind(C, name='hopf_q_vec_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg
+      integer(c_int), intent(in) :: n
+      real(c_double), intent(in) :: tau(n)
+      real(c_double), intent(out) :: q(n), dqdtau(n)
+      integer(c_int), intent(out) :: ierr
+    end subroutine hopf_q_vec
 
     ! T and dT/dtau from T^4 = 3/4 Teff^4 (tau + q(tau)).
     subroutine t_of_tau(teff, logg, tau, t, dtdtau, ierr) bind(C, name='t_of_tau_')

@@ -99,6 +99,26 @@ void hopf_q_(const double *teff,
              int *ierr);
 
 /*
+ HOPF_Q at N depths TAU(1..N) for one (TEFF, LOGG), into Q(1..N) and
+ DQDTAU(1..N): for building a whole atmosphere, the point is located once.
+
+ Fortran: `CALL HOPF_Q_VEC(TEFF, LOGG, N, TAU, Q, DQDTAU, IERR)`.
+ IERR as HOPF_Q, for the whole call: -1 if N < 0 or any TAU(K) is not a
+ finite number > 0 (TTAU_ERRMSG gives the first bad value); on IERR < 0
+ every Q(K) and DQDTAU(K) is NaN.
+
+ # Safety
+ `tau`, `q` and `dqdtau` must be valid for N doubles; other pointers as HOPF_Q.
+ */
+void hopf_q_vec_(const double *teff,
+                 const double *logg,
+                 const int *n,
+                 const double *tau,
+                 double *q,
+                 double *dqdtau,
+                 int *ierr);
+
+/*
  Temperature T (K) and dT/dtau at Rosseland optical depth TAU from
  T^4 = (3/4) TEFF^4 [TAU + q(TAU)].
 
@@ -218,6 +238,20 @@ void hopf_q__(const double *teff,
               double *q,
               double *dqdtau,
               int *ierr);
+
+/*
+ Alias of `hopf_q_vec_` for `-fsecond-underscore` (g77, f2c).
+
+ # Safety
+ As `hopf_q_vec_`.
+ */
+void hopf_q_vec__(const double *teff,
+                  const double *logg,
+                  const int *n,
+                  const double *tau,
+                  double *q,
+                  double *dqdtau,
+                  int *ierr);
 
 /*
  Alias of `t_of_tau_` for `-fsecond-underscore` (g77, f2c).

@@ -122,6 +122,20 @@ macro_rules! ffi_panic_boundary {
     };
 }
 
+/// The IERR of a routine's outcome, recording the error for TTAU_ERRMSG.
+fn status(outcome: std::thread::Result<Result<Location, Error>>) -> c_int {
+    match outcome {
+        Ok(Ok(Location::Inside)) => IERR_OK,
+        Ok(Ok(Location::Outside(o))) => {
+            let e = Error::Outside { teff: o.teff, log_g: o.log_g, nearest_teff: o.nearest_teff, nearest_log_g: o.nearest_log_g };
+            debug_assert_eq!(e.code(), IERR_OUTSIDE);
+            record(e)
+        }
+        Ok(Err(e)) => record(e),
+        Err(payload) => record(panic_error(payload)),
+    }
+}
+
 /// Run a numeric routine: write its N real outputs and IERR, or NaN and a
 /// negative IERR on error or panic.
 ///
@@ -132,24 +146,18 @@ unsafe fn boundary<const N: usize>(
     outs: [*mut f64; N],
     body: impl FnOnce() -> Result<([f64; N], Location), Error>,
 ) {
-    let result = match guarded(|| {
+    let mut values = [f64::NAN; N];
+    let code = status(guarded(|| {
         if outs.iter().any(|p| p.is_null()) {
             return Err(Error::InvalidArgument { name: "output", value: f64::NAN, expected: "a non-null pointer" });
         }
-        body()
-    }) {
-        Ok(r) => r,
-        Err(payload) => Err(panic_error(payload)),
-    };
-    let (values, code) = match result {
-        Ok((values, Location::Inside)) => (values, IERR_OK),
-        Ok((values, Location::Outside(o))) => {
-            let e = Error::Outside { teff: o.teff, log_g: o.log_g, nearest_teff: o.nearest_teff, nearest_log_g: o.nearest_log_g };
-            debug_assert_eq!(e.code(), IERR_OUTSIDE);
-            (values, record(e))
-        }
-        Err(e) => ([f64::NAN; N], record(e)),
-    };
+        let (v, location) = body()?;
+        values = v;
+        Ok(location)
+    }));
+    if code < 0 {
+        values = [f64::NAN; N];
+    }
     for (p, v) in outs.into_iter().zip(values) {
         if !p.is_null() {
             // SAFETY: non-null output pointers are valid for writes (caller contract).
@@ -297,6 +305,57 @@ pub unsafe extern "C" fn hopf_q_(
             let h = grid()?.hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
             Ok(([h.value.q, h.value.dq_dtau], h.location))
         })
+    }
+}
+
+/// HOPF_Q at N depths TAU(1..N) for one (TEFF, LOGG), into Q(1..N) and
+/// DQDTAU(1..N): for building a whole atmosphere, the point is located once.
+///
+/// Fortran: `CALL HOPF_Q_VEC(TEFF, LOGG, N, TAU, Q, DQDTAU, IERR)`.
+/// IERR as HOPF_Q, for the whole call: -1 if N < 0 or any TAU(K) is not a
+/// finite number > 0 (TTAU_ERRMSG gives the first bad value); on IERR < 0
+/// every Q(K) and DQDTAU(K) is NaN.
+///
+/// # Safety
+/// `tau`, `q` and `dqdtau` must be valid for N doubles; other pointers as HOPF_Q.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hopf_q_vec_(
+    teff: *const f64,
+    logg: *const f64,
+    n: *const c_int,
+    tau: *const f64,
+    q: *mut f64,
+    dqdtau: *mut f64,
+    ierr: *mut c_int,
+) {
+    // SAFETY: n is null or valid (caller contract).
+    let len = if n.is_null() { -1 } else { unsafe { *n } };
+    let arrays = len > 0 && !tau.is_null() && !q.is_null() && !dqdtau.is_null();
+    let (tau_s, q_s, dq_s): (&[f64], &mut [f64], &mut [f64]) = if arrays {
+        // SAFETY: non-null arrays of len doubles (caller contract).
+        unsafe {
+            let len = len as usize;
+            (std::slice::from_raw_parts(tau, len), std::slice::from_raw_parts_mut(q, len), std::slice::from_raw_parts_mut(dqdtau, len))
+        }
+    } else {
+        (&[], &mut [], &mut [])
+    };
+    let code = status(guarded(|| {
+        if !(arrays || len == 0) {
+            let value = if n.is_null() { f64::NAN } else { len as f64 };
+            return Err(Error::InvalidArgument { name: "n", value, expected: "n >= 0, and non-null arrays of length n" });
+        }
+        // SAFETY: as in `arg`.
+        let (teff, logg) = unsafe { (arg(teff, "teff")?, arg(logg, "log_g")?) };
+        grid()?.hopf_q_many(teff, logg, tau_s, q_s, dq_s)
+    }));
+    if code < 0 {
+        q_s.fill(f64::NAN);
+        dq_s.fill(f64::NAN);
+    }
+    if !ierr.is_null() {
+        // SAFETY: non-null and valid (caller contract).
+        unsafe { *ierr = code };
     }
 }
 
@@ -457,6 +516,23 @@ pub unsafe extern "C" fn hopf_q__(
     ierr: *mut c_int,
 ) {
     unsafe { hopf_q_(teff, logg, tau, q, dqdtau, ierr) }
+}
+
+/// Alias of `hopf_q_vec_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `hopf_q_vec_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn hopf_q_vec__(
+    teff: *const f64,
+    logg: *const f64,
+    n: *const c_int,
+    tau: *const f64,
+    q: *mut f64,
+    dqdtau: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe { hopf_q_vec_(teff, logg, n, tau, q, dqdtau, ierr) }
 }
 
 /// Alias of `t_of_tau_` for `-fsecond-underscore` (g77, f2c).

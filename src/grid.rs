@@ -234,6 +234,33 @@ impl Grid {
         Ok(Interp { value: table.eval(&w.nodes, &w.w, tau), location })
     }
 
+    /// q and dq/dtau at many depths `tau` for one (Teff, log g): the point
+    /// is located once. Writes `q[k]`, `dq_dtau[k]` for each `tau[k]`; all
+    /// three slices must have the same length. On an error nothing is written.
+    pub fn hopf_q_many(
+        &self,
+        teff: f64,
+        log_g: f64,
+        tau: &[f64],
+        q: &mut [f64],
+        dq_dtau: &mut [f64],
+    ) -> Result<Location, Error> {
+        if q.len() != tau.len() || dq_dtau.len() != tau.len() {
+            return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
+        }
+        if let Some(&bad) = tau.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
+            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a finite number > 0 at every depth" });
+        }
+        let (w, location) = self.weights(teff, log_g)?;
+        let table = self.hopf_table()?;
+        for k in 0..tau.len() {
+            let h = table.eval(&w.nodes, &w.w, tau[k]);
+            q[k] = h.q;
+            dq_dtau[k] = h.dq_dtau;
+        }
+        Ok(location)
+    }
+
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
         let h = self.hopf_q(teff, log_g, tau)?;

@@ -407,3 +407,23 @@ fn tau_of_t_is_bracketed_to_1e_12_where_the_relation_resolves_it() {
     }
     assert_eq!(tightest, 1e-12, "some depths are checked at 1e-12");
 }
+
+#[test]
+fn hopf_q_many_equals_hopf_q_at_each_depth() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let tau: Vec<f64> = (0..120).map(|k| 10f64.powf(-6.0 + 0.09 * k as f64)).collect();
+    let (mut q, mut d) = (vec![0.0; tau.len()], vec![0.0; tau.len()]);
+    for &(teff, log_g) in &[(5400.0, 4.1), (9000.0, 4.0)] {
+        let location = grid.hopf_q_many(teff, log_g, &tau, &mut q, &mut d).unwrap();
+        for k in 0..tau.len() {
+            let h = grid.hopf_q(teff, log_g, tau[k]).unwrap();
+            assert_eq!((q[k], d[k]), (h.value.q, h.value.dq_dtau));
+            assert_eq!(location, h.location);
+        }
+    }
+    let mut bad = tau.clone();
+    bad[7] = f64::NAN;
+    assert!(matches!(grid.hopf_q_many(5400.0, 4.1, &bad, &mut q, &mut d), Err(Error::InvalidArgument { name: "tau", .. })));
+    assert!(grid.hopf_q_many(5400.0, 4.1, &tau, &mut q[..3], &mut d).is_err());
+    assert!(matches!(Grid::embedded().hopf_q_many(5400.0, 4.1, &tau, &mut q, &mut d), Err(Error::NoHopfTable { .. })));
+}

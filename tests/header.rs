@@ -35,7 +35,7 @@ fn header_declares_every_required_symbol_with_documentation() {
     for required in [
         "alpha_interp_", "hopf_q_", "tau_of_t_", "tau_of_T_", "t_of_tau_", "alpha_sigma_", "ttau_init_", "ttau_errmsg_",
         "alpha_interp__", "hopf_q__", "tau_of_t__", "t_of_tau__", "alpha_sigma__", "ttau_init__", "ttau_errmsg__",
-        "ttau_init_c", "ttau_errmsg_c",
+        "ttau_init_c", "ttau_errmsg_c", "hopf_q_vec_", "hopf_q_vec__", "ttau_load_count_",
     ] {
         assert!(names.iter().any(|n| n == required), "{required} missing from the header");
     }
@@ -83,7 +83,7 @@ fn fortran_module_binds_every_primary_export() {
 #[test]
 fn readme_documents_every_primary_export_and_code() {
     let readme = repo("README.md");
-    for name in ["ALPHA_INTERP", "ALPHA_SIGMA", "HOPF_Q", "T_OF_TAU", "TAU_OF_T", "TTAU_INIT", "TTAU_ERRMSG"] {
+    for name in ["ALPHA_INTERP", "ALPHA_SIGMA", "HOPF_Q", "HOPF_Q_VEC", "TTAU_LOAD_COUNT", "T_OF_TAU", "TAU_OF_T", "TTAU_INIT", "TTAU_ERRMSG"] {
         assert!(readme.contains(&format!("CALL {name}(")), "README lacks CALL {name}(");
     }
     for code in ["| `0` |", "| `1` |", "| `-1` |", "| `-2` |", "| `-3` |", "| `-4` |", "| `-5` |"] {

@@ -13,6 +13,8 @@ program synthetic_f90
   character(len=256) :: msg
   real(dp) :: teff, logg, tau, q, dq, t, dt, back, x, worst
   real(dp) :: qc, dqc, fd
+  real(dp) :: taus(91), qv(91), dqv(91)
+  integer :: same
   real(dp), parameter :: points(2, 6) = reshape([ &
        5774.0_dp, 4.438_dp, 5000.0_dp, 4.0_dp, 4800.0_dp, 3.0_dp, &
        6000.0_dp, 4.2_dp, 5500.0_dp, 3.5_dp, 4600.0_dp, 4.6_dp], [2, 6])
@@ -75,6 +77,26 @@ program synthetic_f90
     call t_of_tau(teff, logg, tau, t, dt, ierr)
     call check(ierr == ttau_ok .and. abs(t - teff) < 1e-12_dp * teff, 'T(tau_eff) = Teff')
   end do
+
+  ! HOPF_Q_VEC: a whole atmosphere in one call equals HOPF_Q depth by depth.
+  taus = [(10.0_dp**(-5.5_dp + 0.1_dp * i), i = 0, 90)]
+  call hopf_q_vec(5400.0_dp, 4.1_dp, size(taus), taus, qv, dqv, ierr)
+  call check(ierr == ttau_ok, 'HOPF_Q_VEC succeeds')
+  same = 0
+  do i = 1, size(taus)
+    call hopf_q(5400.0_dp, 4.1_dp, taus(i), q, dq, k)
+    if (q == qv(i) .and. dq == dqv(i)) same = same + 1
+  end do
+  call check(same == size(taus), 'HOPF_Q_VEC equals HOPF_Q at every depth')
+  call hopf_q_vec(9000.0_dp, 4.1_dp, size(taus), taus, qv, dqv, ierr)
+  call check(ierr == ttau_outside .and. all(qv == qv), 'HOPF_Q_VEC outside gives 1')
+  taus(50) = -1
+  call hopf_q_vec(5400.0_dp, 4.1_dp, size(taus), taus, qv, dqv, ierr)
+  call check(ierr == ttau_invalid .and. all(qv /= qv) .and. all(dqv /= dqv), 'HOPF_Q_VEC bad depth: -1, all NaN')
+  call hopf_q_vec(5400.0_dp, 4.1_dp, -3, taus, qv, dqv, ierr)
+  call check(ierr == ttau_invalid, 'HOPF_Q_VEC with N < 0 gives -1')
+  call hopf_q_vec(5400.0_dp, 4.1_dp, 0, taus, qv, dqv, ierr)
+  call check(ierr == ttau_ok, 'HOPF_Q_VEC with N = 0 does nothing')
 
   ! Below T(tau -> 0): no solution, NaN.
   call tau_of_t(5774.0_dp, 4.438_dp, 3000.0_dp, tau, ierr)
