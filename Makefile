@@ -6,6 +6,7 @@
 #   make demo       alpha for a few stars and over the grid (embedded data)
 #   make data       fetch TtauFeH0.dat from the CDS archive into data/
 #   make header     regenerate include/trampedach.h after changing src/ffi.rs
+#   make bench      ns per call through the .so, cold start, and SciPy for comparison
 #   make test-valgrind  the Fortran and C harnesses under valgrind
 #   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
 #   make install PREFIX=/usr/local
@@ -36,7 +37,7 @@ SYMBOLS := alpha_interp_ hopf_q_ hopf_q_vec_ hopf_q_vec__ tau_of_t_ tau_of_T_ t_
 
 CDS_DIR := http://cdsarc.u-strasbg.fr/ftp/J/MNRAS/442/805
 
-.PHONY: all lib check-header header test cargo-test harness symbols demo data install clean test-valgrind fuzz
+.PHONY: all lib check-header header test cargo-test harness symbols demo data install clean test-valgrind fuzz bench
 
 all: lib check-header
 
@@ -127,6 +128,22 @@ test-valgrind: $(HARNESS)
 	$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(VALGRIND) $(BUILD)/test_abi
 	$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(VALGRIND) $(BUILD)/bad_args tests/bad_args.txt
 	$(QUIET) $(VALGRIND) $(BUILD)/bad_args_f90 tests/bad_args.txt $(LINEAR)
+
+# Benchmark: C through the shared library, as Fortran calls it; SciPy in a
+# venv of its own (benchmark-only, skipped with a message when pip cannot
+# reach PyPI).
+BENCH_VENV := target/bench-venv
+bench: lib $(BUILD)/synthetic_curved.dat
+	$(CC) -O2 -shared -fPIC -o $(BUILD)/libnoop.so bench/noop.c
+	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/cold_start bench/cold_start.c $(LDLIBS)
+	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/bench_abi bench/bench_abi.c $(LDLIBS) \
+	  -L$(BUILD) -lnoop -Wl,-rpath,$(CURDIR)/$(BUILD) -lm
+	@$(QUIET) $(BUILD)/bench_abi $(BUILD)/synthetic_curved.dat $(BUILD)/cold_start
+	@echo
+	@if [ ! -x $(BENCH_VENV)/bin/python ] || ! $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
+	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
+	if $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then $(BENCH_VENV)/bin/python bench/scipy_alpha.py; \
+	else echo "(SciPy not available: pip could not install it; the comparison row is skipped)"; fi
 
 # cargo fuzz needs nightly-only compiler flags; RUSTC_BOOTSTRAP=1 lets the
 # stable toolchain accept them (no nightly toolchain is needed).

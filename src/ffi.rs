@@ -201,24 +201,42 @@ fn path_string(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
 
-/// Write `text` into a Fortran CHARACTER*(len), blank-padded or truncated.
+/// A Fortran CHARACTER*(len) being filled: text is cut at `len` bytes, never
+/// in the middle of a UTF-8 sequence, and the rest is blank-padded. Messages
+/// are formatted straight into it, without allocating.
+struct FortranStr<'a> {
+    out: &'a mut [u8],
+    used: usize,
+}
+
+impl std::fmt::Write for FortranStr<'_> {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        let room = self.out.len() - self.used;
+        let mut n = s.len().min(room);
+        while n > 0 && n < s.len() && !s.is_char_boundary(n) {
+            n -= 1;
+        }
+        self.out[self.used..self.used + n].copy_from_slice(&s.as_bytes()[..n]);
+        self.used += n;
+        if n < s.len() { Err(std::fmt::Error) } else { Ok(()) }
+    }
+}
+
+/// Write `text` into a Fortran CHARACTER*(len), blank-padded or cut.
 ///
 /// # Safety
 /// `p` must be valid for `len` bytes of writes.
-unsafe fn write_fortran_str(p: *mut c_char, len: usize, text: &str) {
+unsafe fn write_fortran_str(p: *mut c_char, len: usize, text: &dyn std::fmt::Display) {
     if p.is_null() || len == 0 {
         return;
     }
     // SAFETY: valid for len bytes (caller contract).
     let out = unsafe { std::slice::from_raw_parts_mut(p.cast::<u8>(), len) };
-    let src = text.as_bytes();
-    // Never cut a UTF-8 sequence in half.
-    let mut n = src.len().min(len);
-    while n > 0 && n < src.len() && (src[n] & 0xC0) == 0x80 {
-        n -= 1;
-    }
-    out[..n].copy_from_slice(&src[..n]);
-    out[n..].fill(b' ');
+    let mut w = FortranStr { out, used: 0 };
+    // An Err only means the text was cut to fit.
+    let _ = std::fmt::Write::write_fmt(&mut w, format_args!("{text}"));
+    let used = w.used;
+    out[used..].fill(b' ');
 }
 
 fn init(path: &[u8]) -> Result<(), Error> {
@@ -242,8 +260,9 @@ fn init(path: &[u8]) -> Result<(), Error> {
     loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
 }
 
-fn errmsg() -> String {
-    LAST_ERROR.with(|l| l.borrow().as_ref().map(|e| e.to_string()).unwrap_or_default())
+/// This thread's last error, if any (a cheap clone: strings are shared).
+fn last_error() -> Option<Error> {
+    LAST_ERROR.with(|l| l.borrow().clone())
 }
 
 /// Mixing-length parameter alpha at (TEFF in K, LOGG = log10 g in cgs).
@@ -440,8 +459,15 @@ pub unsafe extern "C" fn ttau_init_c(path: *const c_char, path_len: size_t, ierr
 /// `msg` must be valid for `msg_len` bytes of writes.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: size_t) {
-    let text = guarded(errmsg).unwrap_or_else(|_| "internal error in trampedach while formatting a message".into());
-    unsafe { write_fortran_str(msg, msg_len, &text) }
+    let written = guarded(|| match last_error() {
+        // SAFETY: msg is valid for msg_len bytes (caller contract).
+        Some(e) => unsafe { write_fortran_str(msg, msg_len, &e) },
+        None => unsafe { write_fortran_str(msg, msg_len, &"") },
+    });
+    if written.is_err() {
+        // SAFETY: as above.
+        unsafe { write_fortran_str(msg, msg_len, &"internal error in trampedach while formatting a message") };
+    }
 }
 
 /// TTAU_ERRMSG with the length as an explicit argument, for `bind(C)`
@@ -587,12 +613,12 @@ mod tests {
         let s = b"abc   ";
         assert_eq!(unsafe { fortran_str(s.as_ptr().cast(), s.len()) }, b"abc");
         let mut buf = [0u8; 8];
-        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), buf.len(), "hello") };
+        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), buf.len(), &"hello") };
         assert_eq!(&buf, b"hello   ");
-        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 3, "hello") };
+        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 3, &"hello") };
         assert_eq!(&buf[..3], b"hel");
         // A two-byte character is not cut in half.
-        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 2, "aé") };
+        unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 2, &"aé") };
         assert_eq!(&buf[..2], b"a ");
     }
 
@@ -604,6 +630,6 @@ mod tests {
         unsafe { boundary(&mut ierr, [&mut out as *mut f64], || -> Result<([f64; 1], Location), Error> { panic!("boom") }) };
         assert_eq!(ierr, crate::error::IERR_INTERNAL);
         assert!(out.is_nan());
-        assert!(errmsg().contains("boom"), "{}", errmsg());
+        assert!(last_error().unwrap().to_string().contains("boom"));
     }
 }

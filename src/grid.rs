@@ -101,6 +101,8 @@ pub struct Grid {
     hopf: Option<HopfTable>,
     tri: Triangulation,
     source: Source,
+    /// `source` as text, for messages made without allocating.
+    source_text: Arc<str>,
 }
 
 impl std::fmt::Debug for Grid {
@@ -119,7 +121,7 @@ impl Grid {
     pub fn embedded() -> Grid {
         let nodes = data::parse_table1(data::TABLE1);
         let tri = Triangulation::new(&coordinates(&nodes)).expect("Table 1 triangulates");
-        Grid { nodes, hopf: None, tri, source: Source::Embedded }
+        Grid::assemble(nodes, None, tri, Source::Embedded)
     }
 
     /// Read a data file in the layout of `TtauFeH0.dat`.
@@ -151,7 +153,12 @@ impl Grid {
         let hopf = HopfTable::new(&columns).map_err(|(k, i, what)| {
             Error::parse(&file, columns.lines[i], format!("column {} (Teff = {}): {what}", k + 1, nodes[k].teff))
         })?;
-        Ok(Grid { nodes, hopf: Some(hopf), tri, source })
+        Ok(Grid::assemble(nodes, Some(hopf), tri, source))
+    }
+
+    fn assemble(nodes: Vec<Node>, hopf: Option<HopfTable>, tri: Triangulation, source: Source) -> Grid {
+        let source_text = source.to_string().into();
+        Grid { nodes, hopf, tri, source, source_text }
     }
 
     /// Where this grid came from.
@@ -192,6 +199,7 @@ impl Grid {
     }
 
     /// Interpolation weights at (Teff in K, log g in cgs dex).
+    #[inline(always)]
     fn weights(&self, teff: f64, log_g: f64) -> Result<(Weights, Location), Error> {
         let teff = error::positive("teff", teff)?;
         let log_g = error::finite("log_g", log_g)?;
@@ -203,6 +211,7 @@ impl Grid {
         Ok((w, location))
     }
 
+    #[inline(always)]
     fn node_value(&self, teff: f64, log_g: f64, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
         let (w, location) = self.weights(teff, log_g)?;
         // At a node the weights are exactly (1, 0, 0): the tabulated value.
@@ -211,6 +220,7 @@ impl Grid {
     }
 
     /// Mixing-length parameter alpha at (Teff in K, log g in cgs dex).
+    #[inline(always)]
     pub fn alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
         self.node_value(teff, log_g, |n| n.alpha)
     }
@@ -221,12 +231,13 @@ impl Grid {
     }
 
     fn hopf_table(&self) -> Result<&HopfTable, Error> {
-        self.hopf.as_ref().ok_or_else(|| Error::NoHopfTable { source: self.source.to_string().into() })
+        self.hopf.as_ref().ok_or_else(|| Error::NoHopfTable { source: Arc::clone(&self.source_text) })
     }
 
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and Rosseland
     /// optical depth tau > 0. Beyond the table q is held at its end value
     /// and dq/dtau = 0.
+    #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
         let tau = error::positive("tau", tau)?;
         let (w, location) = self.weights(teff, log_g)?;
@@ -262,6 +273,7 @@ impl Grid {
     }
 
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
+    #[inline]
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
         let h = self.hopf_q(teff, log_g, tau)?;
         let (t, dt_dtau) = hopf::temperature(teff, tau, h.value);

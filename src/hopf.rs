@@ -9,7 +9,7 @@
 use std::f64::consts::LN_10;
 
 use crate::data::HopfColumns;
-use crate::steffen::{self, Hermite};
+use crate::steffen;
 
 /// q and its derivative at one depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,15 +20,22 @@ pub struct Hopf {
     pub dq_dtau: f64,
 }
 
-/// Tabulated q with Steffen slopes, node-major (`q[k * n + i]`).
+/// Tabulated q with Steffen slopes, node-major: `qm[k * n + i]` is
+/// (q, dq/dx) of node k at depth i, x = log10 tau, so that one interval of
+/// one node is 32 contiguous bytes.
 #[derive(Clone, Debug)]
 pub(crate) struct HopfTable {
     log_tau: Vec<f64>,
     tau: Vec<f64>,
     n: usize,
+    qm: Vec<[f64; 2]>,
+    /// Node-major q alone, for `column`.
     q: Vec<f64>,
-    /// dq/dx at the tabulated depths, x = log10 tau.
-    dq_dx: Vec<f64>,
+    /// 1 / (x[i+1] - x[i]).
+    inv_h: Vec<f64>,
+    /// (x0, 1/dx) when the log10 tau grid is uniform (to 1e-9 of a step):
+    /// the interval is then found by arithmetic, not by search.
+    uniform: Option<(f64, f64)>,
     /// tau + q(tau) increases with tau for every node, so it does for any
     /// convex combination of nodes and tau_of_t has exactly one root.
     monotone: bool,
@@ -43,7 +50,7 @@ impl HopfTable {
         let n = x.len();
         let tau: Vec<f64> = x.iter().map(|&v| 10f64.powf(v)).collect();
         let mut q = Vec::with_capacity(n * columns.q.len());
-        let mut dq_dx = Vec::with_capacity(q.capacity());
+        let mut qm = Vec::with_capacity(q.capacity());
         let mut monotone = true;
         for (k, col) in columns.q.iter().enumerate() {
             let m = steffen::slopes(x, col);
@@ -63,9 +70,12 @@ impl HopfTable {
                 }
             }
             q.extend_from_slice(col);
-            dq_dx.extend_from_slice(&m);
+            qm.extend(col.iter().zip(&m).map(|(&a, &b)| [a, b]));
         }
-        Ok(HopfTable { log_tau: x.clone(), tau, n, q, dq_dx, monotone })
+        let dx = (x[n - 1] - x[0]) / (n - 1) as f64;
+        let uniform = x.iter().enumerate().all(|(i, &v)| (v - (x[0] + i as f64 * dx)).abs() <= 1e-9 * dx).then_some((x[0], 1.0 / dx));
+        let inv_h = x.windows(2).map(|p| 1.0 / (p[1] - p[0])).collect();
+        Ok(HopfTable { log_tau: x.clone(), tau, n, qm, q, inv_h, uniform, monotone })
     }
 
     /// The tabulated log10 tau.
@@ -81,28 +91,50 @@ impl HopfTable {
     /// Weighted q at table row i.
     #[inline]
     fn q_row(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> f64 {
-        (0..3).map(|k| w[k] * self.q[nodes[k] * self.n + i]).sum()
+        w[0] * self.qm[nodes[0] * self.n + i][0] + w[1] * self.qm[nodes[1] * self.n + i][0] + w[2] * self.qm[nodes[2] * self.n + i][0]
     }
 
-    /// q and dq/dx at x in interval i (x[i] <= x <= x[i+1]).
-    #[inline]
-    fn in_interval(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize, x: f64) -> (f64, f64) {
-        let h = self.log_tau[i + 1] - self.log_tau[i];
-        let basis = Hermite::new((x - self.log_tau[i]) / h, h);
-        let mut q = 0.0;
-        let mut d = 0.0;
+    /// The weighted cubic on interval i: q is linear in the nodes' data, so
+    /// the three nodes' end values and slopes are combined first.
+    #[inline(always)]
+    fn cubic(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Cubic {
+        let mut c = [0.0; 4];
         for k in 0..3 {
             let j = nodes[k] * self.n + i;
-            let (qk, dk) = basis.eval(self.q[j], self.dq_dx[j], self.q[j + 1], self.dq_dx[j + 1]);
-            q += w[k] * qk;
-            d += w[k] * dk;
+            let ([q0, m0], [q1, m1]) = (self.qm[j], self.qm[j + 1]);
+            c[0] += w[k] * q0;
+            c[1] += w[k] * m0;
+            c[2] += w[k] * q1;
+            c[3] += w[k] * m1;
         }
-        (q, d)
+        let h = self.log_tau[i + 1] - self.log_tau[i];
+        Cubic { x0: self.log_tau[i], h, inv_h: self.inv_h[i], q0: c[0], m0: c[1], q1: c[2], m1: c[3] }
+    }
+
+    /// The interval i with x[i] <= x <= x[i+1], for x inside the table.
+    #[inline]
+    fn interval(&self, x: f64) -> usize {
+        let last = self.n - 2;
+        match self.uniform {
+            Some((x0, inv_dx)) => {
+                let mut i = (((x - x0) * inv_dx) as usize).min(last);
+                // The tabulated x are decimal numbers, not exact multiples:
+                // settle the last ulp against the table itself.
+                if i > 0 && x < self.log_tau[i] {
+                    i -= 1;
+                } else if i < last && x > self.log_tau[i + 1] {
+                    i += 1;
+                }
+                i
+            }
+            None => (self.log_tau.partition_point(|&v| v <= x) - 1).min(last),
+        }
     }
 
     /// q and dq/dtau at tau > 0 for the weighted nodes.
+    #[inline]
     pub(crate) fn eval(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64) -> Hopf {
-        let x = tau.log10();
+        let x = log10(tau);
         let last = self.n - 1;
         if !(x >= self.log_tau[0]) {
             return Hopf { q: self.q_row(nodes, w, 0), dq_dtau: 0.0 };
@@ -110,9 +142,7 @@ impl HopfTable {
         if x > self.log_tau[last] {
             return Hopf { q: self.q_row(nodes, w, last), dq_dtau: 0.0 };
         }
-        // First row with log_tau > x, minus one: x in [x[i], x[i+1]].
-        let i = (self.log_tau.partition_point(|&v| v <= x) - 1).min(last - 1);
-        let (q, dq_dx) = self.in_interval(nodes, w, i, x);
+        let (q, dq_dx) = self.cubic(nodes, w, self.interval(x)).eval(x);
         Hopf { q, dq_dtau: dq_dx / (tau * LN_10) }
     }
 
@@ -145,38 +175,75 @@ impl HopfTable {
         }
     }
 
-    /// Bracketed Newton iteration in x = log10 tau on interval i, where
-    /// g(x) = 10^x + q(x) - r changes sign from - to +.
+    /// Bracketed Newton iteration for tau on interval i, where
+    /// g(tau) = tau + q(tau) - r changes sign from - to +. In tau, g is
+    /// nearly linear (deep, q constant) or concave (near the surface), so
+    /// Newton from the secant converges in a few steps.
     fn newton(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize, r: f64) -> f64 {
-        let (mut a, mut b) = (self.log_tau[i], self.log_tau[i + 1]);
-        let (ga, gb) = (self.tau[i] + self.q_row(nodes, w, i) - r, self.tau[i + 1] + self.q_row(nodes, w, i + 1) - r);
-        // Start from the secant through the bracket ends.
-        let mut x = a + (b - a) * (-ga / (gb - ga));
+        let cubic = self.cubic(nodes, w, i);
+        let (mut a, mut b) = (self.tau[i], self.tau[i + 1]);
+        let (ga, gb) = (a + cubic.q0 - r, b + cubic.q1 - r);
+        let mut tau = a + (b - a) * (-ga / (gb - ga));
         for _ in 0..100 {
-            let (q, dq_dx) = self.in_interval(nodes, w, i, x);
-            let tau = 10f64.powf(x);
+            let x = log10(tau);
+            let (q, dq_dx) = cubic.eval(x);
             let g = tau + q - r;
             if g == 0.0 {
                 break;
             }
             if g < 0.0 {
-                a = x;
+                a = tau;
             } else {
-                b = x;
+                b = tau;
             }
-            let dg = tau * LN_10 + dq_dx;
-            let mut next = x - g / dg;
+            let dg = 1.0 + dq_dx / (tau * LN_10);
+            let mut next = tau - g / dg;
             if !(next > a && next < b) {
                 next = 0.5 * (a + b);
             }
-            let step = (next - x).abs();
-            x = next;
-            // 4e-16 in x is 1e-15 relative in tau: at the resolution of f64.
-            if step <= 4e-16 * x.abs().max(1.0) || b - a <= 4e-16 * x.abs().max(1.0) {
+            let step = (next - tau).abs();
+            tau = next;
+            // At the resolution of a double.
+            if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
                 break;
             }
         }
-        10f64.powf(x)
+        tau
+    }
+}
+
+/// log10 by the natural logarithm, which is faster than `log10` in glibc;
+/// at most an ulp or two different, which only the tau interpolant sees.
+#[inline(always)]
+fn log10(x: f64) -> f64 {
+    x.ln() * std::f64::consts::LOG10_E
+}
+
+/// The cubic Hermite interpolant of one interval, in x = log10 tau.
+#[derive(Clone, Copy, Debug)]
+struct Cubic {
+    x0: f64,
+    h: f64,
+    inv_h: f64,
+    q0: f64,
+    m0: f64,
+    q1: f64,
+    m1: f64,
+}
+
+impl Cubic {
+    /// (q, dq/dx) at x.
+    #[inline(always)]
+    fn eval(&self, x: f64) -> (f64, f64) {
+        let t = (x - self.x0) * self.inv_h;
+        let dq = self.q1 - self.q0;
+        let (hm0, hm1) = (self.h * self.m0, self.h * self.m1);
+        // q0 + t hm0 + t^2 (3 dq - 2 hm0 - hm1) + t^3 (hm0 + hm1 - 2 dq)
+        let c2 = 3.0 * dq - 2.0 * hm0 - hm1;
+        let c3 = hm0 + hm1 - 2.0 * dq;
+        let q = self.q0 + t * (hm0 + t * (c2 + t * c3));
+        let dq_dx = (hm0 + t * (2.0 * c2 + 3.0 * t * c3)) * self.inv_h;
+        (q, dq_dx)
     }
 }
 
@@ -200,4 +267,33 @@ pub(crate) fn temperature(teff: f64, tau: f64, h: Hopf) -> (f64, f64) {
     let s = tau + h.q;
     let t = teff * (0.75 * s).sqrt().sqrt();
     (t, 0.25 * t * (1.0 + h.dq_dtau) / s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(x: Vec<f64>) -> HopfTable {
+        let q = vec![x.iter().map(|v| 0.6 + 0.1 * v.tanh()).collect()];
+        let lines = (0..x.len()).collect();
+        HopfTable::new(&HopfColumns { log_tau: x, q, lines }).unwrap()
+    }
+
+    #[test]
+    fn interval_by_arithmetic_equals_interval_by_search() {
+        let uniform = table((-50..=30).map(|i| i as f64 / 10.0).collect());
+        assert!(uniform.uniform.is_some());
+        let irregular = table(vec![-5.0, -4.0, -2.5, -1.0, 0.0, 0.3, 2.0]);
+        assert!(irregular.uniform.is_none());
+        for t in [&uniform, &irregular] {
+            let x = &t.log_tau;
+            let mut probes: Vec<f64> = x.clone();
+            probes.extend(x.iter().map(|v| v.next_up()).chain(x.iter().map(|v| v.next_down())));
+            probes.extend((0..=8000).map(|k| -5.0 + k as f64 * 1e-3));
+            for p in probes.into_iter().filter(|p| *p >= x[0] && *p <= x[x.len() - 1]) {
+                let i = t.interval(p);
+                assert!(x[i] <= p && p <= x[i + 1], "x = {p}: interval {i} is [{}, {}]", x[i], x[i + 1]);
+            }
+        }
+    }
 }

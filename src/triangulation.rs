@@ -56,7 +56,7 @@ struct Tri {
 }
 
 impl Tri {
-    #[inline]
+    #[inline(always)]
     fn barycentric(&self, u: f64, v: f64) -> [f64; 3] {
         let du = u - self.origin.0;
         let dv = v - self.origin.1;
@@ -80,10 +80,9 @@ impl HasPosition for Vertex {
 }
 
 thread_local! {
-    /// Last triangle this thread ended a walk in: consecutive calls from a
-    /// stellar code are close together. Only a starting point: the result
-    /// never depends on it.
-    static LAST_TRIANGLE: Cell<u32> = const { Cell::new(0) };
+    /// (bucket, triangle) of this thread's last point inside the grid. Only
+    /// a starting point for the next: the result never depends on it.
+    static LAST: Cell<(u32, u32)> = const { Cell::new((u32::MAX, 0)) };
 }
 
 /// A triangulated grid of points (u, v) = (log10 Teff, log10 g).
@@ -98,6 +97,10 @@ pub(crate) struct Triangulation {
     face_to_tri: Vec<u32>,
     /// (u, v, index) of the points, sorted by u, for exact node lookup.
     by_u: Vec<(f64, f64, usize)>,
+    buckets: Buckets,
+    /// Bounding box of the points.
+    lo: (f64, f64),
+    hi: (f64, f64),
     delaunay: DelaunayTriangulation<Vertex>,
 }
 
@@ -167,7 +170,22 @@ impl Triangulation {
         hull.rotate_left(start);
         let mut by_u: Vec<(f64, f64, usize)> = points.iter().enumerate().map(|(i, p)| (p.0, p.1, i)).collect();
         by_u.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-        Ok(Triangulation { points: points.to_vec(), tris, incident, hull, face_to_tri, by_u, delaunay })
+        let lo = points.iter().fold((f64::INFINITY, f64::INFINITY), |a, p| (a.0.min(p.0), a.1.min(p.1)));
+        let hi = points.iter().fold((f64::NEG_INFINITY, f64::NEG_INFINITY), |a, p| (a.0.max(p.0), a.1.max(p.1)));
+        let mut tri = Triangulation {
+            points: points.to_vec(),
+            tris,
+            incident,
+            hull,
+            face_to_tri,
+            by_u,
+            buckets: Buckets { origin: lo, scale: (0.0, 0.0), start: Vec::new() },
+            lo,
+            hi,
+            delaunay,
+        };
+        tri.buckets = Buckets::new(&tri);
+        Ok(tri)
     }
 
     /// Triangles as counter-clockwise triples of point indices.
@@ -182,19 +200,45 @@ impl Triangulation {
 
     /// Weights for interpolating at (u, v). The result depends on the point
     /// only, never on which triangle this thread used last.
+    #[inline(always)]
     pub(crate) fn locate(&self, u: f64, v: f64) -> Weights {
-        let start = LAST_TRIANGLE.with(|c| c.get());
-        let start = if (start as usize) < self.tris.len() { start } else { 0 };
-        let w = match self.walk(start, u, v) {
-            Walk::Inside(t, l) => self.inside(t, l, u, v),
-            Walk::Outside(t, k, l) => {
-                // Beyond hull edge k of triangle t by more than rounding: outside.
+        // Beyond the bounding box is beyond the hull; this also keeps the
+        // barycentric arithmetic below free of overflow.
+        if !(u >= self.lo.0 && u <= self.hi.0 && v >= self.lo.1 && v <= self.hi.1) {
+            return self.outside(u, v);
+        }
+        // Start from the triangle at the centre of the point's bucket, or,
+        // when the point is in the same bucket as this thread's last one,
+        // from the triangle that held that point: consecutive calls of a
+        // stellar code are close together.
+        let bucket = self.buckets.index(u, v);
+        let (last_bucket, last_tri) = LAST.with(Cell::get);
+        let start = if bucket == last_bucket { last_tri } else { self.buckets.start[bucket as usize] };
+        let tri = &self.tris[start as usize];
+        let l = tri.barycentric(u, v);
+        if l[0] >= NEAR_EDGE && l[1] >= NEAR_EDGE && l[2] >= NEAR_EDGE {
+            if bucket != last_bucket {
+                LAST.with(|c| c.set((bucket, start)));
+            }
+            return Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None };
+        }
+        self.locate_from(start, bucket, u, v)
+    }
+
+    #[inline(never)]
+    fn locate_from(&self, start: u32, bucket: u32, u: f64, v: f64) -> Weights {
+        match self.walk(start, u, v) {
+            Walk::Inside(t, l) => {
+                LAST.with(|c| c.set((bucket, t)));
+                self.inside(t, l, u, v)
+            }
+            Walk::Outside(_, k, l) => {
+                // Beyond hull edge k by more than rounding: outside.
                 // Within rounding, let spade's exact predicates decide.
-                if l[k] > -NEAR_EDGE { self.robust(u, v) } else { self.outside(u, v, Some(t)) }
+                if l[k] > -NEAR_EDGE { self.robust(u, v) } else { self.outside(u, v) }
             }
             Walk::Lost => self.robust(u, v),
-        };
-        w
+        }
     }
 
     fn walk(&self, start: u32, u: f64, v: f64) -> Walk {
@@ -240,7 +284,6 @@ impl Triangulation {
                 return self.robust(u, v);
             }
         }
-        LAST_TRIANGLE.with(|c| c.set(t));
         Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None }
     }
 
@@ -283,7 +326,7 @@ impl Triangulation {
                 let (t, l) = self.canonical(t, l, u, v);
                 Weights { nodes: self.tris[t as usize].v.map(|i| i as usize), w: l, outside: None }
             }
-            None => self.outside(u, v, None),
+            None => self.outside(u, v),
         }
     }
 
@@ -300,10 +343,16 @@ impl Triangulation {
     /// Outside the hull: the nearest point of the hull boundary, and linear
     /// weights along the edge it lies on. Ties go to the first edge in hull
     /// order, so the answer depends on the point only.
-    fn outside(&self, u: f64, v: f64, last: Option<u32>) -> Weights {
-        if let Some(t) = last {
-            LAST_TRIANGLE.with(|c| c.set(t));
-        }
+    #[cold]
+    fn outside(&self, u: f64, v: f64) -> Weights {
+        // Far away (log g = 1e300, say), bring the point in along the line
+        // to the grid's centre, so that squared distances cannot overflow:
+        // at 1e6 grid sizes the nearest hull point is already the one in that
+        // direction.
+        let centre = (0.5 * (self.lo.0 + self.hi.0), 0.5 * (self.lo.1 + self.hi.1));
+        let (du, dv) = (u - centre.0, v - centre.1);
+        let far = du.abs().max(dv.abs());
+        let (u, v) = if far > 1e6 { (centre.0 + du * (1e6 / far), centre.1 + dv * (1e6 / far)) } else { (u, v) };
         let n = self.hull.len();
         let mut best = (f64::INFINITY, 0, 0.0);
         for k in 0..n {
@@ -321,6 +370,53 @@ impl Triangulation {
         let (a, b) = (self.points[i], self.points[j]);
         let nearest = (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1));
         Weights { nodes: [i, j, j], w: [1.0 - s, s, 0.0], outside: Some(nearest) }
+    }
+}
+
+/// A uniform grid of buckets over the points' bounding box, each with the
+/// triangle nearest its centre: a walk from there takes a step or two.
+#[derive(Clone, Debug)]
+struct Buckets {
+    origin: (f64, f64),
+    /// Buckets per unit of u and of v.
+    scale: (f64, f64),
+    start: Vec<u32>,
+}
+
+const BUCKETS: usize = 128;
+
+impl Buckets {
+    /// Buckets for `tri` (whose own buckets are not used): each centre is
+    /// found by a walk from its neighbour's triangle, a step or two each.
+    fn new(tri: &Triangulation) -> Buckets {
+        let (lo, hi) = (tri.lo, tri.hi);
+        let n = BUCKETS as f64;
+        // A zero extent cannot occur for a triangulated set, but keep it finite.
+        let scale = (n / (hi.0 - lo.0).max(f64::MIN_POSITIVE), n / (hi.1 - lo.1).max(f64::MIN_POSITIVE));
+        let mut start = Vec::with_capacity(BUCKETS * BUCKETS);
+        let mut prev = 0;
+        for j in 0..BUCKETS {
+            for i in 0..BUCKETS {
+                let c = (lo.0 + (i as f64 + 0.5) / scale.0, lo.1 + (j as f64 + 0.5) / scale.1);
+                // The containing triangle, or for a centre outside the hull
+                // the one at the hull edge where the walk stopped.
+                prev = match tri.walk(prev, c.0, c.1) {
+                    Walk::Inside(t, _) | Walk::Outside(t, _, _) => t,
+                    Walk::Lost => prev,
+                };
+                start.push(prev);
+            }
+            prev = start[j * BUCKETS];
+        }
+        Buckets { origin: lo, scale, start }
+    }
+
+    #[inline(always)]
+    fn index(&self, u: f64, v: f64) -> u32 {
+        // `as usize` saturates (NaN -> 0), and min() clamps: any point maps to a bucket.
+        let i = (((u - self.origin.0) * self.scale.0).max(0.0) as usize).min(BUCKETS - 1);
+        let j = (((v - self.origin.1) * self.scale.1).max(0.0) as usize).min(BUCKETS - 1);
+        (j * BUCKETS + i) as u32
     }
 }
 
@@ -409,6 +505,8 @@ mod tests {
                     _ => t.robust(u, v),
                 };
                 assert_eq!(w, reference, "point ({u}, {v}) from triangle {start}");
+                LAST.with(|c| c.set((t.buckets.index(u, v), start)));
+                assert_eq!(t.locate(u, v), reference, "point ({u}, {v}) after triangle {start}");
             }
         }
     }

@@ -1,0 +1,38 @@
+"""make bench: SciPy's LinearNDInterpolator on the same Delaunay points
+(log10 Teff, log g of Table 1) for alpha, vectorised, per point: what a
+modeller might otherwise reach for. Benchmark-only; never needed by make test."""
+import pathlib
+import sys
+import time
+
+import numpy as np
+from scipy.interpolate import LinearNDInterpolator
+from scipy.spatial import Delaunay
+
+root = pathlib.Path(__file__).resolve().parent.parent
+rows = [l.split() for l in (root / "data/trampedach2014_table1.dat").read_text().splitlines() if l and not l.startswith("#")]
+pts = np.array([[np.log10(float(r[2])), float(r[4])] for r in rows])
+alpha = np.array([float(r[6]) for r in rows])
+
+t0 = time.perf_counter()
+tri = Delaunay(pts)
+interp = LinearNDInterpolator(tri, alpha)
+build = time.perf_counter() - t0
+
+rng = np.random.default_rng(1)
+n = 1_000_000
+u = rng.uniform(pts[:, 0].min(), pts[:, 0].max(), 3 * n)
+v = rng.uniform(pts[:, 1].min(), pts[:, 1].max(), 3 * n)
+xy = np.column_stack([u, v])
+xy = xy[tri.find_simplex(xy) >= 0][:n]
+
+def one(points):
+    t = time.perf_counter()
+    interp(points)
+    return (time.perf_counter() - t) / len(points) * 1e9
+
+vec = sorted(one(xy) for _ in range(7))
+single = sorted(one(xy[i : i + 1]) for i in range(2000))
+print(f"| SciPy {sys.modules['scipy'].__version__:<6} | LinearNDInterpolator, (a), 1e6 points at once | {vec[3]:8.1f} | {vec[0]:6.1f} | {vec[-1]:6.1f} |")
+print(f"| SciPy        | LinearNDInterpolator, one point per call     | {single[len(single) // 2]:8.1f} | {single[0]:6.1f} | {single[-1]:6.1f} |")
+print(f"(SciPy triangulation and interpolator built in {build * 1e3:.2f} ms)")

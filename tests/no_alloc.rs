@@ -1,0 +1,104 @@
+//! No heap allocation on any evaluation path after the load: every exported
+//! routine, on success, outside the grid and on every error, and TTAU_ERRMSG,
+//! is run under a global allocator that counts this thread's allocations.
+
+mod common;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::c_char;
+
+use common::synthetic::{self, Alpha, Form};
+use trampedach::ffi;
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
+
+/// One round of every routine with good, outside and bad arguments.
+/// Returns how often each IERR from -5 to 1 occurred.
+fn every_path(rounds: usize) -> [usize; 7] {
+    let mut seen = [0usize; 7];
+    let points = [(5400.0, 4.1), (4300.0, 2.5), (9000.0, 4.0), (f64::NAN, 4.0), (-1.0, 4.0), (5774.0, 4.438)];
+    let taus = [1e-7, 1e-4, 0.3, 2.0, 1e3, 1e9, 0.0, -1.0, f64::INFINITY];
+    let temps = [100.0, 5000.0, 6000.0, 1e5, 1e300, f64::NAN];
+    let depths: Vec<f64> = (0..50).map(|k| 10f64.powf(-5.0 + 0.18 * k as f64)).collect();
+    let (mut q, mut d) = (vec![0.0; 50], vec![0.0; 50]);
+    let mut msg = [b' '; 300];
+    let before = allocations();
+    for _ in 0..rounds {
+        for &(teff, logg) in &points {
+            let (mut a, mut b, mut ierr) = (0.0, 0.0, 0);
+            unsafe {
+                ffi::alpha_interp_(&teff, &logg, &mut a, &mut ierr);
+                seen[(ierr + 5) as usize] += 1;
+                ffi::alpha_sigma_(&teff, &logg, &mut a, &mut ierr);
+                seen[(ierr + 5) as usize] += 1;
+                for tau in taus {
+                    ffi::hopf_q_(&teff, &logg, &tau, &mut a, &mut b, &mut ierr);
+                    seen[(ierr + 5) as usize] += 1;
+                    ffi::t_of_tau_(&teff, &logg, &tau, &mut a, &mut b, &mut ierr);
+                    seen[(ierr + 5) as usize] += 1;
+                }
+                for t in temps {
+                    ffi::tau_of_t_(&teff, &logg, &t, &mut a, &mut ierr);
+                    seen[(ierr + 5) as usize] += 1;
+                }
+                let n = depths.len() as i32;
+                ffi::hopf_q_vec_(&teff, &logg, &n, depths.as_ptr(), q.as_mut_ptr(), d.as_mut_ptr(), &mut ierr);
+                seen[(ierr + 5) as usize] += 1;
+                ffi::ttau_errmsg_(msg.as_mut_ptr().cast::<c_char>(), msg.len());
+            }
+        }
+    }
+    assert_eq!(allocations() - before, 0, "allocations on the evaluation paths");
+    seen
+}
+
+#[test]
+fn no_allocation_after_the_load() {
+    let dir = std::env::temp_dir().join(format!("trampedach-no-alloc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("grid.dat");
+    std::fs::write(&path, synthetic::grid_text(Form::Curved, Alpha::Table1)).unwrap();
+    let p = path.to_str().unwrap();
+    let mut ierr = 99;
+    unsafe { ffi::ttau_init_(p.as_ptr().cast::<c_char>(), &mut ierr, p.len()) };
+    assert_eq!(ierr, 0);
+    // The counter itself works: a Vec allocates.
+    let before = allocations();
+    let v = std::hint::black_box(vec![1u8; 100]);
+    assert!(allocations() > before && v.len() == 100);
+    // First round: this thread's thread-locals are set up (once per thread).
+    let warm = every_path(1);
+    // Every path was taken: IERR 0, 1, -1 and -3 all occurred.
+    for code in [0, 1, -1, -3] {
+        assert!(warm[(code + 5) as usize] > 0, "IERR {code} never occurred: {warm:?}");
+    }
+    let seen = every_path(100);
+    assert_eq!(seen, warm.map(|n| 100 * n));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
