@@ -30,7 +30,9 @@ LDLIBS  := -L$(LIBDIR) -ltrampedach -Wl,-rpath,$(LIBDIR)
 FRESH_HEADER = $(shell ls -t target/release/build/trampedach-*/out/trampedach.h 2>/dev/null | head -n 1)
 
 # Every name a Fortran or C caller may link against.
-SYMBOLS := alpha_interp_ hopf_q_ hopf_q_vec_ hopf_q_vec__ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
+SYMBOLS := alpha_interp_ alpha_interp_d_ alpha_interp_d__ t_of_tau_d_ t_of_tau_d__ \
+           ttau_set_relation_ ttau_set_relation__ ttau_set_relation_c \
+           hopf_q_ hopf_q_vec_ hopf_q_vec__ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
            ttau_init_ ttau_errmsg_ ttau_init_c ttau_errmsg_c ttau_load_count_ \
            alpha_interp__ hopf_q__ tau_of_t__ t_of_tau__ alpha_sigma__ \
            ttau_init__ ttau_errmsg__
@@ -77,6 +79,9 @@ $(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f lib | $(BUILD)
 $(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f lib | $(BUILD)
 	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LIBDIR)/libtrampedach.a -lgcc_s -lutil -lrt -lpthread -lm -ldl
 
+$(BUILD)/relation_f77: tests/fortran/relation_f77.f lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LDLIBS)
+
 $(BUILD)/synthetic_f90: fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 lib | $(BUILD)
 	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(LDLIBS)
 
@@ -98,15 +103,18 @@ define run_quiet
 	  exit $$rc
 endef
 
-HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static synthetic_f90 test_abi \
+HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static relation_f77 synthetic_f90 test_abi \
              bad_args bad_args_f90 threads_omp synthetic_linear.dat synthetic_curved.dat)
-QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE
+QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE -u TRAMPEDACH_TTAU
 LINEAR  := $(BUILD)/synthetic_linear.dat
 
 harness: $(HARNESS)
 	$(call run_quiet,Fortran 77 on the embedded default,$(QUIET) $(BUILD)/embedded_f77)
 	$(call run_quiet,Fortran 77 with -fsecond-underscore,$(QUIET) $(BUILD)/embedded_f77_us2)
 	$(call run_quiet,Fortran 77 linked statically,$(QUIET) $(BUILD)/embedded_f77_static)
+	$(call run_quiet,Fortran 77: TTAU_SET_RELATION and the derivative routines,$(QUIET) $(BUILD)/relation_f77 set)
+	$(call run_quiet,Fortran 77: TRAMPEDACH_TTAU=krishna_swamy,$(QUIET) TRAMPEDACH_TTAU=krishna_swamy $(BUILD)/relation_f77 env)
+	$(call run_quiet,Fortran 77: TRAMPEDACH_TTAU=milne (unknown),$(QUIET) TRAMPEDACH_TTAU=milne $(BUILD)/relation_f77 badenv)
 	$(call run_quiet,Fortran 90 module on the synthetic grid via TTAU_INIT,$(QUIET) $(BUILD)/synthetic_f90 $(LINEAR))
 	$(call run_quiet,C on the synthetic grid via TRAMPEDACH_DATA,$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/test_abi)
 	$(call run_quiet,C bad arguments (tests/bad_args.txt),$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt)

@@ -22,11 +22,11 @@ module trampedach
   integer, parameter, public :: ttau_invalid = -1        ! NaN, Inf, Teff <= 0, tau <= 0, T <= 0
   integer, parameter, public :: ttau_no_data = -2        ! no Hopf table, or data file unreadable
   integer, parameter, public :: ttau_no_solution = -3    ! TAU_OF_T: T at or below T(tau -> 0)
-  integer, parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT after the grid was loaded
+  integer, parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT / TTAU_SET_RELATION too late
   integer, parameter, public :: ttau_internal = -5       ! a bug in trampedach, caught
 
-  public :: alpha_interp, alpha_sigma, hopf_q, hopf_q_vec, t_of_tau, tau_of_t
-  public :: ttau_init, ttau_errmsg, ttau_load_count
+  public :: alpha_interp, alpha_interp_d, alpha_sigma, hopf_q, hopf_q_vec, t_of_tau, t_of_tau_d, tau_of_t
+  public :: ttau_init, ttau_set_relation, ttau_errmsg, ttau_load_count
 
   interface
     ! Mixing-length parameter alpha at (teff, logg).
@@ -36,6 +36,14 @@ module trampedach
       real(c_double), intent(out) :: alpha
       integer(c_int), intent(out) :: ierr
     end subroutine alpha_interp
+
+    ! alpha and d alpha / d ln Teff, d alpha / d log g.
+    subroutine alpha_interp_d(teff, logg, alpha, dadlnteff, dadlogg, ierr) bind(C, name='alpha_interp_d_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg
+      real(c_double), intent(out) :: alpha, dadlnteff, dadlogg
+      integer(c_int), intent(out) :: ierr
+    end subroutine alpha_interp_d
 
     ! Standard deviation of alpha at (teff, logg).
     subroutine alpha_sigma(teff, logg, sigma, ierr) bind(C, name='alpha_sigma_')
@@ -71,6 +79,14 @@ module trampedach
       integer(c_int), intent(out) :: ierr
     end subroutine t_of_tau
 
+    ! T and dT/dtau, dT/dTeff, dT/dlog g.
+    subroutine t_of_tau_d(teff, logg, tau, t, dtdtau, dtdteff, dtdlogg, ierr) bind(C, name='t_of_tau_d_')
+      import :: c_double, c_int
+      real(c_double), intent(in) :: teff, logg, tau
+      real(c_double), intent(out) :: t, dtdtau, dtdteff, dtdlogg
+      integer(c_int), intent(out) :: ierr
+    end subroutine t_of_tau_d
+
     ! tau at which the T(tau) relation gives t.
     subroutine tau_of_t(teff, logg, t, tau, ierr) bind(C, name='tau_of_t_')
       import :: c_double, c_int
@@ -92,6 +108,13 @@ module trampedach
       integer(c_int), intent(out) :: ierr
     end subroutine ttau_init_c
 
+    subroutine ttau_set_relation_c(name, name_len, ierr) bind(C, name='ttau_set_relation_c')
+      import :: c_char, c_size_t, c_int
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_size_t), value :: name_len
+      integer(c_int), intent(out) :: ierr
+    end subroutine ttau_set_relation_c
+
     subroutine ttau_errmsg_c(msg, msg_len) bind(C, name='ttau_errmsg_c')
       import :: c_char, c_size_t
       character(kind=c_char), intent(out) :: msg(*)
@@ -109,6 +132,16 @@ contains
     call ttau_init_c(path, int(len(path), c_size_t), cierr)
     ierr = cierr
   end subroutine ttau_init
+
+  ! Choose the T(tau) relation before first use: grid, grid_solar,
+  ! trampedach_solar, eddington, krishna_swamy, val_c.
+  subroutine ttau_set_relation(name, ierr)
+    character(len=*), intent(in) :: name
+    integer, intent(out) :: ierr
+    integer(c_int) :: cierr
+    call ttau_set_relation_c(name, int(len(name), c_size_t), cierr)
+    ierr = cierr
+  end subroutine ttau_set_relation
 
   ! Message of this thread's last non-zero ierr, blank-padded to len(msg).
   subroutine ttau_errmsg(msg)

@@ -43,7 +43,8 @@
 #define TRAMPEDACH_IERR_NO_SOLUTION -3
 
 /*
- TTAU_INIT called after the grid was already loaded from another source.
+ TTAU_INIT called after the grid was already loaded from another source,
+ or TTAU_SET_RELATION after another relation was already in use.
  */
 #define TRAMPEDACH_IERR_ALREADY_LOADED -4
 
@@ -51,6 +52,13 @@
  Internal error: a bug in trampedach was caught at the library boundary.
  */
 #define TRAMPEDACH_IERR_INTERNAL -5
+
+/*
+ A T(tau) relation, written as its Hopf function q(tau).
+ */
+typedef struct TRAMPEDACH_Relation TRAMPEDACH_Relation;
+
+
 
 #ifdef __cplusplus
 extern "C" {
@@ -191,6 +199,69 @@ void ttau_errmsg_(char *msg, size_t msg_len);
 void ttau_errmsg_c(char *msg, size_t msg_len);
 
 /*
+ alpha and its partial derivatives d alpha / d ln Teff and d alpha / d log g
+ (constant inside a triangle; on an edge those of the lowest-numbered
+ triangle holding the point, at a node those of the lowest-numbered
+ triangle at the node; outside, those of the hull value along the nearest
+ hull edge, zero where that is a hull vertex).
+
+ Fortran: `CALL ALPHA_INTERP_D(TEFF, LOGG, ALPHA, DADLNTEFF, DADLOGG, IERR)`.
+ IERR as ALPHA_INTERP.
+
+ # Safety
+ Every pointer must be null or point to a valid variable of its type.
+ */
+void alpha_interp_d_(const double *teff,
+                     const double *logg,
+                     double *alpha,
+                     double *dadlnteff,
+                     double *dadlogg,
+                     int *ierr);
+
+/*
+ T and its partial derivatives with respect to TAU, TEFF (K) and LOGG,
+ from the active T(tau) relation, like the T(tau) laws of CESAM-style codes.
+
+ Fortran: `CALL T_OF_TAU_D(TEFF, LOGG, TAU, T, DTDTAU, DTDTEFF, DTDLOGG, IERR)`.
+ IERR as T_OF_TAU.
+
+ # Safety
+ Every pointer must be null or point to a valid variable of its type.
+ */
+void t_of_tau_d_(const double *teff,
+                 const double *logg,
+                 const double *tau,
+                 double *t,
+                 double *dtdtau,
+                 double *dtdteff,
+                 double *dtdlogg,
+                 int *ierr);
+
+/*
+ Choose the T(tau) relation of HOPF_Q, HOPF_Q_VEC, T_OF_TAU, T_OF_TAU_D
+ and TAU_OF_T, before the first of them is called. NAME (case-insensitive,
+ trailing blanks ignored): grid (default), grid_solar, trampedach_solar,
+ eddington, krishna_swamy, val_c. Overrides TRAMPEDACH_TTAU.
+
+ Fortran: `CALL TTAU_SET_RELATION(NAME, IERR)`. IERR: 0 (also when that
+ relation is already in use), -1 unknown name (the message lists the valid
+ ones), -4 another relation is already in use.
+
+ # Safety
+ `name` must be valid for `name_len` bytes; `ierr` null or valid.
+ */
+void ttau_set_relation_(const char *name, int *ierr, size_t name_len);
+
+/*
+ TTAU_SET_RELATION with the length as an explicit argument, for `bind(C)`
+ interfaces and C callers.
+
+ # Safety
+ As `ttau_set_relation_`.
+ */
+void ttau_set_relation_c(const char *name, size_t name_len, int *ierr);
+
+/*
  How many times this process has loaded the grid: 0 before the first
  call, 1 after it, never more (the load is done once, whatever the number
  of threads). A diagnostic for tests; it does not load anything.
@@ -273,6 +344,42 @@ void t_of_tau__(const double *teff,
  As `tau_of_t_`.
  */
 void tau_of_t__(const double *teff, const double *logg, const double *t, double *tau, int *ierr);
+
+/*
+ Alias of `alpha_interp_d_` for `-fsecond-underscore` (g77, f2c).
+
+ # Safety
+ As `alpha_interp_d_`.
+ */
+void alpha_interp_d__(const double *teff,
+                      const double *logg,
+                      double *alpha,
+                      double *dadlnteff,
+                      double *dadlogg,
+                      int *ierr);
+
+/*
+ Alias of `t_of_tau_d_` for `-fsecond-underscore` (g77, f2c).
+
+ # Safety
+ As `t_of_tau_d_`.
+ */
+void t_of_tau_d__(const double *teff,
+                  const double *logg,
+                  const double *tau,
+                  double *t,
+                  double *dtdtau,
+                  double *dtdteff,
+                  double *dtdlogg,
+                  int *ierr);
+
+/*
+ Alias of `ttau_set_relation_` for `-fsecond-underscore` (g77, f2c).
+
+ # Safety
+ As `ttau_set_relation_`.
+ */
+void ttau_set_relation__(const char *name, int *ierr, size_t name_len);
 
 /*
  Alias of `ttau_init_` for `-fsecond-underscore` (g77, f2c).

@@ -20,7 +20,8 @@ pub const IERR_INVALID: i32 = -1;
 pub const IERR_NO_DATA: i32 = -2;
 /// No solution: TAU_OF_T with T at or below T(tau -> 0).
 pub const IERR_NO_SOLUTION: i32 = -3;
-/// TTAU_INIT called after the grid was already loaded from another source.
+/// TTAU_INIT called after the grid was already loaded from another source,
+/// or TTAU_SET_RELATION after another relation was already in use.
 pub const IERR_ALREADY_LOADED: i32 = -4;
 /// Internal error: a bug in trampedach was caught at the library boundary.
 pub const IERR_INTERNAL: i32 = -5;
@@ -53,6 +54,16 @@ pub enum Error {
         nearest_teff: f64,
         /// log10 g (cgs) of the nearest hull point.
         nearest_log_g: f64,
+    },
+    /// A T(tau) relation name that is not one of [`crate::Relation::ALL`].
+    UnknownRelation {
+        /// The name given.
+        name: Arc<str>,
+    },
+    /// The relation needs the solar simulation (30), which the grid lacks.
+    NoSolarSimulation {
+        /// Description of the loaded source.
+        source: Arc<str>,
     },
     /// The grid has alpha only (the embedded Table 1); q(tau) needs the data file.
     NoHopfTable {
@@ -89,6 +100,13 @@ pub enum Error {
         /// The source in use.
         loaded: Arc<str>,
     },
+    /// TTAU_SET_RELATION after another relation was already in use.
+    RelationFixed {
+        /// The relation asked for.
+        requested: &'static str,
+        /// The relation in use.
+        active: &'static str,
+    },
     /// A bug: a panic caught at the library boundary.
     Internal {
         /// Panic payload, if it was a string.
@@ -100,11 +118,12 @@ impl Error {
     /// The IERR code of this error (see the `IERR_*` constants).
     pub fn code(&self) -> i32 {
         match self {
-            Error::InvalidArgument { .. } => IERR_INVALID,
+            Error::InvalidArgument { .. } | Error::UnknownRelation { .. } => IERR_INVALID,
+            Error::NoSolarSimulation { .. } => IERR_NO_DATA,
             Error::Outside { .. } => IERR_OUTSIDE,
             Error::NoHopfTable { .. } | Error::Io { .. } | Error::Parse { .. } => IERR_NO_DATA,
             Error::NoSolution { .. } => IERR_NO_SOLUTION,
-            Error::AlreadyLoaded { .. } => IERR_ALREADY_LOADED,
+            Error::AlreadyLoaded { .. } | Error::RelationFixed { .. } => IERR_ALREADY_LOADED,
             Error::Internal { .. } => IERR_INTERNAL,
         }
     }
@@ -136,6 +155,18 @@ impl fmt::Display for Error {
                 Number(*teff),
                 Number(*log_g)
             ),
+            Error::UnknownRelation { name } => {
+                write!(f, "invalid argument: unknown T(tau) relation '{name}'; valid names:")?;
+                for (k, r) in crate::Relation::ALL.iter().enumerate() {
+                    write!(f, "{} {}", if k == 0 { "" } else { "," }, r.name())?;
+                }
+                Ok(())
+            }
+            Error::NoSolarSimulation { source } => write!(
+                f,
+                "the grid_solar relation needs the solar simulation (Teff = 5774 K, log g = 4.438), \
+                 which {source} does not have"
+            ),
             Error::NoHopfTable { source } => {
                 write!(f, "no Hopf-function table loaded (source: {source}); {GET_DATA_HINT}")
             }
@@ -151,6 +182,11 @@ impl fmt::Display for Error {
                 f,
                 "TTAU_INIT({requested}) too late: the grid is already loaded from {loaded}; \
                  call TTAU_INIT before any other routine"
+            ),
+            Error::RelationFixed { requested, active } => write!(
+                f,
+                "TTAU_SET_RELATION('{requested}') too late: the T(tau) relation '{active}' is already in use \
+                 (fixed by the first call that uses q, or by TRAMPEDACH_TTAU); call TTAU_SET_RELATION first"
             ),
             Error::Internal { message } => {
                 write!(f, "internal error in trampedach (please report): {message}")

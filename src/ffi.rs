@@ -11,7 +11,8 @@
 //! The grid is loaded and triangulated once, on the first call of any
 //! routine: from the path given to `TTAU_INIT`, else from the file named by
 //! `TRAMPEDACH_DATA`, else from the embedded Table 1. The outcome of that one
-//! load, grid or error, is kept for the life of the process.
+//! load, grid or error, is kept for the life of the process. The T(tau)
+//! relation is fixed likewise, by `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
 
 use std::cell::{Cell, RefCell};
 use libc::{c_char, c_int, size_t};
@@ -23,6 +24,7 @@ use once_cell::sync::OnceCell;
 
 use crate::error::{Error, IERR_OK, IERR_OUTSIDE};
 use crate::grid::{Grid, Location};
+use crate::relation::Relation;
 
 /// The one load of the process: what was asked for, and its outcome.
 struct Loaded {
@@ -82,6 +84,33 @@ fn load(path: Option<String>) -> Loaded {
 
 fn grid() -> Result<&'static Grid, Error> {
     LOADED.get_or_init(|| load(None)).grid.as_ref().map_err(Clone::clone)
+}
+
+/// The T(tau) relation of the process: chosen by TTAU_SET_RELATION, else
+/// by TRAMPEDACH_TTAU (read once, by the first call that uses q), else the grid.
+static RELATION: OnceCell<Result<Relation, Error>> = OnceCell::new();
+
+fn relation() -> Result<Relation, Error> {
+    RELATION
+        .get_or_init(|| match std::env::var("TRAMPEDACH_TTAU") {
+            Ok(name) if !name.trim().is_empty() => Relation::from_name(&name),
+            _ => Ok(Relation::Grid),
+        })
+        .clone()
+}
+
+fn set_relation(name: &[u8]) -> Result<(), Error> {
+    let wanted = Relation::from_name(&String::from_utf8_lossy(name))?;
+    let mut set_here = false;
+    let active = RELATION.get_or_init(|| {
+        set_here = true;
+        Ok(wanted)
+    });
+    match active {
+        Ok(r) if set_here || *r == wanted => Ok(()),
+        Ok(r) => Err(Error::RelationFixed { requested: wanted.name(), active: r.name() }),
+        Err(_) => Err(Error::RelationFixed { requested: wanted.name(), active: "(invalid TRAMPEDACH_TTAU)" }),
+    }
 }
 
 fn verbose() -> bool {
@@ -321,7 +350,7 @@ pub unsafe extern "C" fn hopf_q_(
 ) {
     unsafe {
         boundary(ierr, [q, dqdtau], || {
-            let h = grid()?.hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            let h = grid()?.ttau(relation()?).hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
             Ok(([h.value.q, h.value.dq_dtau], h.location))
         })
     }
@@ -366,7 +395,7 @@ pub unsafe extern "C" fn hopf_q_vec_(
         }
         // SAFETY: as in `arg`.
         let (teff, logg) = unsafe { (arg(teff, "teff")?, arg(logg, "log_g")?) };
-        grid()?.hopf_q_many(teff, logg, tau_s, q_s, dq_s)
+        grid()?.ttau(relation()?).hopf_q_many(teff, logg, tau_s, q_s, dq_s)
     }));
     if code < 0 {
         q_s.fill(f64::NAN);
@@ -396,7 +425,7 @@ pub unsafe extern "C" fn t_of_tau_(
 ) {
     unsafe {
         boundary(ierr, [t, dtdtau], || {
-            let r = grid()?.t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            let r = grid()?.ttau(relation()?).t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
             Ok(([r.value.t, r.value.dt_dtau], r.location))
         })
     }
@@ -413,7 +442,7 @@ pub unsafe extern "C" fn t_of_tau_(
 pub unsafe extern "C" fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
     unsafe {
         boundary(ierr, [tau], || {
-            let r = grid()?.tau_of_t(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
+            let r = grid()?.ttau(relation()?).tau_of_t(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
             Ok(([r.value], r.location))
         })
     }
@@ -478,6 +507,92 @@ pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: size_t) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn ttau_errmsg_c(msg: *mut c_char, msg_len: size_t) {
     unsafe { ttau_errmsg_(msg, msg_len) }
+}
+
+/// alpha and its partial derivatives d alpha / d ln Teff and d alpha / d log g
+/// (constant inside a triangle; on an edge those of the lowest-numbered
+/// triangle holding the point, at a node those of the lowest-numbered
+/// triangle at the node; outside, those of the hull value along the nearest
+/// hull edge, zero where that is a hull vertex).
+///
+/// Fortran: `CALL ALPHA_INTERP_D(TEFF, LOGG, ALPHA, DADLNTEFF, DADLOGG, IERR)`.
+/// IERR as ALPHA_INTERP.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn alpha_interp_d_(
+    teff: *const f64,
+    logg: *const f64,
+    alpha: *mut f64,
+    dadlnteff: *mut f64,
+    dadlogg: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe {
+        boundary(ierr, [alpha, dadlnteff, dadlogg], || {
+            let a = grid()?.alpha_d(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+            Ok(([a.value.alpha, a.value.dalpha_dln_teff, a.value.dalpha_dlog_g], a.location))
+        })
+    }
+}
+
+/// T and its partial derivatives with respect to TAU, TEFF (K) and LOGG,
+/// from the active T(tau) relation, like the T(tau) laws of CESAM-style codes.
+///
+/// Fortran: `CALL T_OF_TAU_D(TEFF, LOGG, TAU, T, DTDTAU, DTDTEFF, DTDLOGG, IERR)`.
+/// IERR as T_OF_TAU.
+///
+/// # Safety
+/// Every pointer must be null or point to a valid variable of its type.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn t_of_tau_d_(
+    teff: *const f64,
+    logg: *const f64,
+    tau: *const f64,
+    t: *mut f64,
+    dtdtau: *mut f64,
+    dtdteff: *mut f64,
+    dtdlogg: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe {
+        boundary(ierr, [t, dtdtau, dtdteff, dtdlogg], || {
+            let r = grid()?.ttau(relation()?).t_of_tau_d(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            let v = r.value;
+            Ok(([v.t, v.dt_dtau, v.dt_dteff, v.dt_dlog_g], r.location))
+        })
+    }
+}
+
+/// Choose the T(tau) relation of HOPF_Q, HOPF_Q_VEC, T_OF_TAU, T_OF_TAU_D
+/// and TAU_OF_T, before the first of them is called. NAME (case-insensitive,
+/// trailing blanks ignored): grid (default), grid_solar, trampedach_solar,
+/// eddington, krishna_swamy, val_c. Overrides TRAMPEDACH_TTAU.
+///
+/// Fortran: `CALL TTAU_SET_RELATION(NAME, IERR)`. IERR: 0 (also when that
+/// relation is already in use), -1 unknown name (the message lists the valid
+/// ones), -4 another relation is already in use.
+///
+/// # Safety
+/// `name` must be valid for `name_len` bytes; `ierr` null or valid.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_set_relation_(name: *const c_char, ierr: *mut c_int, name_len: size_t) {
+    let code = ffi_panic_boundary!({ set_relation(unsafe { fortran_str(name, name_len) }) });
+    if !ierr.is_null() {
+        // SAFETY: non-null and valid (caller contract).
+        unsafe { *ierr = code };
+    }
+}
+
+/// TTAU_SET_RELATION with the length as an explicit argument, for `bind(C)`
+/// interfaces and C callers.
+///
+/// # Safety
+/// As `ttau_set_relation_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_set_relation_c(name: *const c_char, name_len: size_t, ierr: *mut c_int) {
+    unsafe { ttau_set_relation_(name, ierr, name_len) }
 }
 
 /// How many times this process has loaded the grid: 0 before the first
@@ -584,6 +699,49 @@ pub unsafe extern "C" fn t_of_tau__(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn tau_of_t__(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
     unsafe { tau_of_t_(teff, logg, t, tau, ierr) }
+}
+
+/// Alias of `alpha_interp_d_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `alpha_interp_d_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn alpha_interp_d__(
+    teff: *const f64,
+    logg: *const f64,
+    alpha: *mut f64,
+    dadlnteff: *mut f64,
+    dadlogg: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe { alpha_interp_d_(teff, logg, alpha, dadlnteff, dadlogg, ierr) }
+}
+
+/// Alias of `t_of_tau_d_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `t_of_tau_d_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn t_of_tau_d__(
+    teff: *const f64,
+    logg: *const f64,
+    tau: *const f64,
+    t: *mut f64,
+    dtdtau: *mut f64,
+    dtdteff: *mut f64,
+    dtdlogg: *mut f64,
+    ierr: *mut c_int,
+) {
+    unsafe { t_of_tau_d_(teff, logg, tau, t, dtdtau, dtdteff, dtdlogg, ierr) }
+}
+
+/// Alias of `ttau_set_relation_` for `-fsecond-underscore` (g77, f2c).
+///
+/// # Safety
+/// As `ttau_set_relation_`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ttau_set_relation__(name: *const c_char, ierr: *mut c_int, name_len: size_t) {
+    unsafe { ttau_set_relation_(name, ierr, name_len) }
 }
 
 /// Alias of `ttau_init_` for `-fsecond-underscore` (g77, f2c).

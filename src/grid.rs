@@ -6,7 +6,10 @@ use std::sync::Arc;
 
 use crate::data::{self, HeaderLines, Node};
 use crate::error::{self, Error};
+use std::f64::consts::LN_10;
+
 use crate::hopf::{self, Hopf, HopfTable};
+use crate::relation::Relation;
 use crate::triangulation::{Triangulation, TriangulationError, Weights};
 
 /// Where a grid came from.
@@ -103,6 +106,8 @@ pub struct Grid {
     source: Source,
     /// `source` as text, for messages made without allocating.
     source_text: Arc<str>,
+    /// Index of the solar simulation (30), for the grid_solar relation.
+    sun: Option<usize>,
 }
 
 impl std::fmt::Debug for Grid {
@@ -158,7 +163,8 @@ impl Grid {
 
     fn assemble(nodes: Vec<Node>, hopf: Option<HopfTable>, tri: Triangulation, source: Source) -> Grid {
         let source_text = source.to_string().into();
-        Grid { nodes, hopf, tri, source, source_text }
+        let sun = nodes.iter().position(|n| n.sim == Some(30));
+        Grid { nodes, hopf, tri, source, source_text, sun }
     }
 
     /// Where this grid came from.
@@ -235,37 +241,146 @@ impl Grid {
     }
 
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and Rosseland
-    /// optical depth tau > 0. Beyond the table q is held at its end value
-    /// and dq/dtau = 0.
+    /// optical depth tau > 0, interpolated in the grid. Beyond the table q
+    /// is held at its end value and dq/dtau = 0.
+    #[inline]
+    pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
+        self.ttau(Relation::Grid).hopf_q(teff, log_g, tau)
+    }
+
+    /// [`Grid::hopf_q`] at many depths `tau` for one (Teff, log g), located once.
+    pub fn hopf_q_many(&self, teff: f64, log_g: f64, tau: &[f64], q: &mut [f64], dq_dtau: &mut [f64]) -> Result<Location, Error> {
+        self.ttau(Relation::Grid).hopf_q_many(teff, log_g, tau, q, dq_dtau)
+    }
+
+    /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)], q from the grid.
+    #[inline]
+    pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
+        self.ttau(Relation::Grid).t_of_tau(teff, log_g, tau)
+    }
+
+    /// The Rosseland optical depth at which the grid's T(tau) relation gives
+    /// T (K). [`Error::NoSolution`] for T at or below T(tau -> 0).
+    pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
+        self.ttau(Relation::Grid).tau_of_t(teff, log_g, t)
+    }
+
+    /// tau_eff, where T = Teff: tau_eff + q(tau_eff) = 4/3.
+    pub fn tau_eff(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
+        self.tau_of_t(teff, log_g, teff)
+    }
+
+    /// alpha and its partial derivatives with respect to ln Teff and log g.
+    /// They are constant inside a triangle; on an edge they are those of the
+    /// lowest-numbered triangle that holds the point, at a node those of the
+    /// lowest-numbered triangle at the node; outside, those of the hull value
+    /// along the nearest hull edge (zero where that is a hull vertex).
+    pub fn alpha_d(&self, teff: f64, log_g: f64) -> Result<Interp<AlphaD>, Error> {
+        let (w, location) = self.weights(teff, log_g)?;
+        let g = self.tri.gradient(&w);
+        let alpha = (0..3).map(|k| w.w[k] * self.nodes[w.nodes[k]].alpha).sum();
+        let du: f64 = (0..3).map(|k| g.du[k] * self.nodes[g.nodes[k]].alpha).sum();
+        let dv: f64 = (0..3).map(|k| g.dv[k] * self.nodes[g.nodes[k]].alpha).sum();
+        Ok(Interp { value: AlphaD { alpha, dalpha_dln_teff: du / LN_10, dalpha_dlog_g: dv }, location })
+    }
+
+    /// The T(tau) relation `relation` on this grid: q(tau), T(tau) and
+    /// tau(T) as that relation gives them.
+    pub fn ttau(&self, relation: Relation) -> Ttau<'_> {
+        Ttau { grid: self, relation }
+    }
+}
+
+/// alpha and its partial derivatives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlphaD {
+    /// Mixing-length parameter.
+    pub alpha: f64,
+    /// d alpha / d ln Teff.
+    pub dalpha_dln_teff: f64,
+    /// d alpha / d log10 g.
+    pub dalpha_dlog_g: f64,
+}
+
+/// T and its partial derivatives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TemperatureD {
+    /// Temperature, K.
+    pub t: f64,
+    /// dT/dtau at fixed (Teff, log g), K.
+    pub dt_dtau: f64,
+    /// dT/dTeff at fixed (tau, log g).
+    pub dt_dteff: f64,
+    /// dT/d log10 g at fixed (tau, Teff), K.
+    pub dt_dlog_g: f64,
+}
+
+/// Where q comes from for one call.
+enum QSource<'a> {
+    /// Weighted simulations of the table.
+    Table(&'a HopfTable, Weights),
+    /// A closed-form relation.
+    Analytic(Relation),
+}
+
+/// One T(tau) relation on one grid (see [`Grid::ttau`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Ttau<'a> {
+    grid: &'a Grid,
+    relation: Relation,
+}
+
+impl<'a> Ttau<'a> {
+    /// The relation.
+    pub fn relation(&self) -> Relation {
+        self.relation
+    }
+
+    /// Where q comes from at (Teff, log g), and whether that was inside the grid.
+    #[inline(always)]
+    fn source(&self, teff: f64, log_g: f64) -> Result<(QSource<'a>, Location), Error> {
+        let g = self.grid;
+        match self.relation {
+            Relation::Grid => {
+                let (w, location) = g.weights(teff, log_g)?;
+                Ok((QSource::Table(g.hopf_table()?, w), location))
+            }
+            Relation::GridSolar => {
+                error::positive("teff", teff)?;
+                error::finite("log_g", log_g)?;
+                let table = g.hopf_table()?;
+                let sun = g.sun.ok_or_else(|| Error::NoSolarSimulation { source: Arc::clone(&g.source_text) })?;
+                Ok((QSource::Table(table, g.tri.node_weights(sun)), Location::Inside))
+            }
+            analytic => {
+                error::positive("teff", teff)?;
+                error::finite("log_g", log_g)?;
+                Ok((QSource::Analytic(analytic), Location::Inside))
+            }
+        }
+    }
+
+    /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0.
     #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
         let tau = error::positive("tau", tau)?;
-        let (w, location) = self.weights(teff, log_g)?;
-        let table = self.hopf_table()?;
-        Ok(Interp { value: table.eval(&w.nodes, &w.w, tau), location })
+        let (source, location) = self.source(teff, log_g)?;
+        Ok(Interp { value: q_at(&source, tau), location })
     }
 
     /// q and dq/dtau at many depths `tau` for one (Teff, log g): the point
     /// is located once. Writes `q[k]`, `dq_dtau[k]` for each `tau[k]`; all
     /// three slices must have the same length. On an error nothing is written.
-    pub fn hopf_q_many(
-        &self,
-        teff: f64,
-        log_g: f64,
-        tau: &[f64],
-        q: &mut [f64],
-        dq_dtau: &mut [f64],
-    ) -> Result<Location, Error> {
+    pub fn hopf_q_many(&self, teff: f64, log_g: f64, tau: &[f64], q: &mut [f64], dq_dtau: &mut [f64]) -> Result<Location, Error> {
         if q.len() != tau.len() || dq_dtau.len() != tau.len() {
             return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
         }
         if let Some(&bad) = tau.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
             return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a finite number > 0 at every depth" });
         }
-        let (w, location) = self.weights(teff, log_g)?;
-        let table = self.hopf_table()?;
+        let (source, location) = self.source(teff, log_g)?;
         for k in 0..tau.len() {
-            let h = table.eval(&w.nodes, &w.w, tau[k]);
+            let h = q_at(&source, tau[k]);
             q[k] = h.q;
             dq_dtau[k] = h.dq_dtau;
         }
@@ -277,25 +392,61 @@ impl Grid {
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
         let h = self.hopf_q(teff, log_g, tau)?;
         let (t, dt_dtau) = hopf::temperature(teff, tau, h.value);
-        if !(t.is_finite() && dt_dtau.is_finite()) {
-            return Err(Error::InvalidArgument { name: "tau", value: tau, expected: "Teff and tau for which T is within the range of a double" });
-        }
+        check_temperature(tau, t, dt_dtau)?;
         Ok(h.map(|_| Temperature { t, dt_dtau }))
     }
 
-    /// The Rosseland optical depth at which the T(tau) relation gives T (K).
+    /// T and its partial derivatives with respect to tau, Teff and log g, as
+    /// the T(tau) laws of CESAM-style codes give them. The derivatives in
+    /// Teff and log g include how q changes across the grid (see
+    /// [`Grid::alpha_d`] for which triangle is used on an edge); they are
+    /// zero for the relations that do not depend on (Teff, log g).
+    pub fn t_of_tau_d(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<TemperatureD>, Error> {
+        let tau = error::positive("tau", tau)?;
+        let (source, location) = self.source(teff, log_g)?;
+        let h = q_at(&source, tau);
+        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
+        check_temperature(tau, t, dt_dtau)?;
+        // d q / d(u, v) at fixed tau, u = log10 Teff, v = log10 g.
+        let (dq_du, dq_dv) = match (&source, self.relation) {
+            (QSource::Table(table, w), Relation::Grid) => {
+                let gr = self.grid.tri.gradient(w);
+                let qk = gr.nodes.map(|n| table.eval(&[n, n, n], &[1.0, 0.0, 0.0], tau).q);
+                ((0..3).map(|k| gr.du[k] * qk[k]).sum(), (0..3).map(|k| gr.dv[k] * qk[k]).sum())
+            }
+            _ => (0.0, 0.0),
+        };
+        let s = tau + h.q;
+        let dt_dq = 0.25 * t / s;
+        let value = TemperatureD {
+            t,
+            dt_dtau,
+            dt_dteff: t / teff + dt_dq * dq_du / (teff * LN_10),
+            dt_dlog_g: dt_dq * dq_dv,
+        };
+        if !(value.dt_dteff.is_finite() && value.dt_dlog_g.is_finite()) {
+            // A Teff so small (or large) that dT/dTeff leaves the doubles.
+            return Err(Error::InvalidArgument { name: "teff", value: teff, expected: "a Teff for which dT/dTeff is within the range of a double" });
+        }
+        Ok(Interp { value, location })
+    }
+
+    /// The Rosseland optical depth at which the relation gives T (K).
     /// [`Error::NoSolution`] for T at or below T(tau -> 0).
     pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
         let t = error::positive("t", t)?;
-        let (w, location) = self.weights(teff, log_g)?;
-        let table = self.hopf_table()?;
+        let (source, location) = self.source(teff, log_g)?;
         let ratio = t / teff;
         let r = 4.0 / 3.0 * (ratio * ratio) * (ratio * ratio);
         if !r.is_finite() {
             // tau would be about r: beyond the range of a double.
             return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
         }
-        match table.solve(&w.nodes, &w.w, r) {
+        let solved = match &source {
+            QSource::Table(table, w) => table.solve(&w.nodes, &w.w, r),
+            QSource::Analytic(rel) => solve_analytic(*rel, r),
+        };
+        match solved {
             Ok(tau) => Ok(Interp { value: tau, location }),
             Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),
         }
@@ -305,6 +456,59 @@ impl Grid {
     pub fn tau_eff(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
         self.tau_of_t(teff, log_g, teff)
     }
+}
+
+#[inline(always)]
+fn q_at(source: &QSource<'_>, tau: f64) -> Hopf {
+    match source {
+        QSource::Table(table, w) => table.eval(&w.nodes, &w.w, tau),
+        QSource::Analytic(rel) => rel.analytic(tau).expect("analytic relation"),
+    }
+}
+
+fn check_temperature(tau: f64, t: f64, dt_dtau: f64) -> Result<(), Error> {
+    if t.is_finite() && dt_dtau.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::InvalidArgument { name: "tau", value: tau, expected: "Teff and tau for which T is within the range of a double" })
+    }
+}
+
+/// The tau > 0 with tau + q(tau) = r for an analytic relation (whose q
+/// increases with tau, so there is at most one); `Err(q0)` below T(tau -> 0).
+fn solve_analytic(relation: Relation, r: f64) -> Result<f64, f64> {
+    let (q0, q_inf) = relation.analytic_limits().expect("analytic relation");
+    if !(r > q0) {
+        return Err(q0);
+    }
+    // q0 <= q <= q_inf brackets the root.
+    let (mut a, mut b) = ((r - q_inf).max(0.0), r - q0);
+    if q0 == q_inf {
+        return Ok(b);
+    }
+    let mut tau = 0.5 * (a + b);
+    for _ in 0..200 {
+        let h = relation.analytic(tau).expect("analytic relation");
+        let g = tau + h.q - r;
+        if g == 0.0 {
+            break;
+        }
+        if g < 0.0 {
+            a = tau;
+        } else {
+            b = tau;
+        }
+        let mut next = tau - g / (1.0 + h.dq_dtau);
+        if !(next > a && next < b) {
+            next = 0.5 * (a + b);
+        }
+        let step = (next - tau).abs();
+        tau = next;
+        if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
+            break;
+        }
+    }
+    Ok(tau)
 }
 
 /// (log10 Teff, log10 g) of each node: the paper's triangulation coordinates, unscaled.

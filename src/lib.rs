@@ -24,10 +24,12 @@ pub mod error;
 pub mod ffi;
 mod grid;
 mod hopf;
+mod relation;
 mod steffen;
 mod triangulation;
 
 pub use data::Node;
 pub use error::Error;
-pub use grid::{Grid, Interp, Location, Outside, Source, Temperature, same_simulation};
+pub use grid::{AlphaD, Grid, Interp, Location, Outside, Source, Temperature, TemperatureD, Ttau, same_simulation};
 pub use hopf::Hopf;
+pub use relation::{Relation, hyp2f1_1c};

@@ -42,6 +42,18 @@ pub(crate) struct Weights {
     pub w: [f64; 3],
     /// `None` inside the hull; for a point outside, the nearest hull point (u, v).
     pub outside: Option<(f64, f64)>,
+    /// The triangle the weights belong to (for a node: the lowest-numbered
+    /// triangle at it), or HULL for a point outside.
+    pub tri: u32,
+}
+
+/// Derivatives of the weights of a point with respect to u and v: f(u, v) =
+/// sum f(nodes[k]) w[k] has df/du = sum f(nodes[k]) du[k].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct WeightGradient {
+    pub nodes: [usize; 3],
+    pub du: [f64; 3],
+    pub dv: [f64; 3],
 }
 
 #[derive(Clone, Debug)]
@@ -220,7 +232,7 @@ impl Triangulation {
             if bucket != last_bucket {
                 LAST.with(|c| c.set((bucket, start)));
             }
-            return Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None };
+            return Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None, tri: start };
         }
         self.locate_from(start, bucket, u, v)
     }
@@ -271,7 +283,7 @@ impl Triangulation {
             // Near an edge or a vertex. A node is reproduced exactly, not to
             // rounding, whichever triangle the walk ended in.
             if let Some(i) = self.node_at(u, v) {
-                return node(i);
+                return self.node(i);
             }
             self.canonical(t, l, u, v)
         } else {
@@ -284,7 +296,7 @@ impl Triangulation {
                 return self.robust(u, v);
             }
         }
-        Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None }
+        Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None, tri: t }
     }
 
     /// Among the triangles that accept (u, v) with all coordinates >= 0 and
@@ -310,7 +322,7 @@ impl Triangulation {
     fn robust(&self, u: f64, v: f64) -> Weights {
         let face = match self.delaunay.locate(Point2::new(u, v)) {
             PositionInTriangulation::OnVertex(h) => {
-                return node(self.delaunay.vertex(h).data().idx);
+                return self.node(self.delaunay.vertex(h).data().idx);
             }
             PositionInTriangulation::OnFace(f) => Some(f),
             PositionInTriangulation::OnEdge(e) => {
@@ -324,7 +336,7 @@ impl Triangulation {
                 let t = self.tri_of(f);
                 let l = self.tris[t as usize].barycentric(u, v);
                 let (t, l) = self.canonical(t, l, u, v);
-                Weights { nodes: self.tris[t as usize].v.map(|i| i as usize), w: l, outside: None }
+                Weights { nodes: self.tris[t as usize].v.map(|i| i as usize), w: l, outside: None, tri: t }
             }
             None => self.outside(u, v),
         }
@@ -369,7 +381,38 @@ impl Triangulation {
         let (i, j) = (self.hull[k], self.hull[(k + 1) % n]);
         let (a, b) = (self.points[i], self.points[j]);
         let nearest = (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1));
-        Weights { nodes: [i, j, j], w: [1.0 - s, s, 0.0], outside: Some(nearest) }
+        Weights { nodes: [i, j, j], w: [1.0 - s, s, 0.0], outside: Some(nearest), tri: HULL }
+    }
+
+    /// Exactly at node i.
+    pub(crate) fn node_weights(&self, i: usize) -> Weights {
+        self.node(i)
+    }
+
+    fn node(&self, i: usize) -> Weights {
+        Weights { nodes: [i, i, i], w: [1.0, 0.0, 0.0], outside: None, tri: self.incident[i][0] }
+    }
+
+    /// How the weights change with (u, v). Inside: those of the triangle of
+    /// `w` (on an edge, the lowest-numbered triangle that holds the point; at
+    /// a node, the lowest-numbered triangle at the node). Outside: those of
+    /// the nearest hull point as it slides along its hull edge, and zero
+    /// where it is a hull vertex.
+    pub(crate) fn gradient(&self, w: &Weights) -> WeightGradient {
+        if w.tri != HULL {
+            let t = &self.tris[w.tri as usize];
+            let i = t.inv;
+            return WeightGradient {
+                nodes: t.v.map(|k| k as usize),
+                du: [-(i[0] + i[2]), i[0], i[2]],
+                dv: [-(i[1] + i[3]), i[1], i[3]],
+            };
+        }
+        let (a, b) = (self.points[w.nodes[0]], self.points[w.nodes[1]]);
+        let (eu, ev) = (b.0 - a.0, b.1 - a.1);
+        let s = w.w[1];
+        let (ds_du, ds_dv) = if s > 0.0 && s < 1.0 { (eu / (eu * eu + ev * ev), ev / (eu * eu + ev * ev)) } else { (0.0, 0.0) };
+        WeightGradient { nodes: w.nodes, du: [-ds_du, ds_du, 0.0], dv: [-ds_dv, ds_dv, 0.0] }
     }
 }
 
@@ -418,10 +461,6 @@ impl Buckets {
         let j = (((v - self.origin.1) * self.scale.1).max(0.0) as usize).min(BUCKETS - 1);
         (j * BUCKETS + i) as u32
     }
-}
-
-fn node(i: usize) -> Weights {
-    Weights { nodes: [i, i, i], w: [1.0, 0.0, 0.0], outside: None }
 }
 
 enum Walk {

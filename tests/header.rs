@@ -36,6 +36,7 @@ fn header_declares_every_required_symbol_with_documentation() {
         "alpha_interp_", "hopf_q_", "tau_of_t_", "tau_of_T_", "t_of_tau_", "alpha_sigma_", "ttau_init_", "ttau_errmsg_",
         "alpha_interp__", "hopf_q__", "tau_of_t__", "t_of_tau__", "alpha_sigma__", "ttau_init__", "ttau_errmsg__",
         "ttau_init_c", "ttau_errmsg_c", "hopf_q_vec_", "hopf_q_vec__", "ttau_load_count_",
+        "alpha_interp_d_", "alpha_interp_d__", "t_of_tau_d_", "t_of_tau_d__", "ttau_set_relation_", "ttau_set_relation__", "ttau_set_relation_c",
     ] {
         assert!(names.iter().any(|n| n == required), "{required} missing from the header");
     }
@@ -73,7 +74,7 @@ fn fortran_module_binds_every_primary_export() {
         // Aliases (tau_of_T_ and the double-underscore names) and the routines
         // with a hidden length (served by the module procedures over the _c
         // variants) have no interface of their own.
-        if name.ends_with("__") || name == "tau_of_T_" || name == "ttau_init_" || name == "ttau_errmsg_" {
+        if name.ends_with("__") || ["tau_of_T_", "ttau_init_", "ttau_errmsg_", "ttau_set_relation_"].contains(&name.as_str()) {
             continue;
         }
         assert!(module.contains(&format!("name='{name}'")), "no bind(C, name='{name}') interface in the module");
@@ -83,7 +84,7 @@ fn fortran_module_binds_every_primary_export() {
 #[test]
 fn readme_documents_every_primary_export_and_code() {
     let readme = repo("README.md");
-    for name in ["ALPHA_INTERP", "ALPHA_SIGMA", "HOPF_Q", "HOPF_Q_VEC", "TTAU_LOAD_COUNT", "T_OF_TAU", "TAU_OF_T", "TTAU_INIT", "TTAU_ERRMSG"] {
+    for name in ["ALPHA_INTERP", "ALPHA_SIGMA", "HOPF_Q", "HOPF_Q_VEC", "TTAU_LOAD_COUNT", "ALPHA_INTERP_D", "T_OF_TAU_D", "TTAU_SET_RELATION", "T_OF_TAU", "TAU_OF_T", "TTAU_INIT", "TTAU_ERRMSG"] {
         assert!(readme.contains(&format!("CALL {name}(")), "README lacks CALL {name}(");
     }
     for code in ["| `0` |", "| `1` |", "| `-1` |", "| `-2` |", "| `-3` |", "| `-4` |", "| `-5` |"] {

@@ -57,10 +57,15 @@ fn every_path(rounds: usize) -> [usize; 7] {
                 seen[(ierr + 5) as usize] += 1;
                 ffi::alpha_sigma_(&teff, &logg, &mut a, &mut ierr);
                 seen[(ierr + 5) as usize] += 1;
+                let (mut c, mut e) = (0.0, 0.0);
+                ffi::alpha_interp_d_(&teff, &logg, &mut a, &mut b, &mut c, &mut ierr);
+                seen[(ierr + 5) as usize] += 1;
                 for tau in taus {
                     ffi::hopf_q_(&teff, &logg, &tau, &mut a, &mut b, &mut ierr);
                     seen[(ierr + 5) as usize] += 1;
                     ffi::t_of_tau_(&teff, &logg, &tau, &mut a, &mut b, &mut ierr);
+                    seen[(ierr + 5) as usize] += 1;
+                    ffi::t_of_tau_d_(&teff, &logg, &tau, &mut a, &mut b, &mut c, &mut e, &mut ierr);
                     seen[(ierr + 5) as usize] += 1;
                 }
                 for t in temps {

@@ -51,5 +51,10 @@ fuzz_target!(|data: &[u8]| {
         honest(ierr, &[a, b]);
         ffi::tau_of_t_(&teff, &log_g, &x, &mut a, &mut ierr);
         honest(ierr, &[a]);
+        let (mut c, mut d) = (0.0, 0.0);
+        ffi::alpha_interp_d_(&teff, &log_g, &mut a, &mut b, &mut c, &mut ierr);
+        honest(ierr, &[a, b, c]);
+        ffi::t_of_tau_d_(&teff, &log_g, &x, &mut a, &mut b, &mut c, &mut d, &mut ierr);
+        honest(ierr, &[a, b, c, d]);
     }
 });

@@ -23,7 +23,7 @@ int main(int argc, char **argv) {
         double in[3] = {5774.0, 4.438, strcmp(routine, "TAU_OF_T") == 0 ? 6000.0 : 0.5};
         int k = strcmp(arg, "TEFF") == 0 ? 0 : strcmp(arg, "LOGG") == 0 ? 1 : 2;
         in[k] = value;
-        double out[2] = {12345.0, 12345.0};
+        double out[4] = {12345.0, 12345.0, 12345.0, 12345.0};
         int nout = 1, ierr = 99;
         if (strcmp(routine, "ALPHA_INTERP") == 0) {
             alpha_interp_(&in[0], &in[1], &out[0], &ierr);
@@ -35,6 +35,12 @@ int main(int argc, char **argv) {
         } else if (strcmp(routine, "T_OF_TAU") == 0) {
             t_of_tau_(&in[0], &in[1], &in[2], &out[0], &out[1], &ierr);
             nout = 2;
+        } else if (strcmp(routine, "ALPHA_INTERP_D") == 0) {
+            alpha_interp_d_(&in[0], &in[1], &out[0], &out[1], &out[2], &ierr);
+            nout = 3;
+        } else if (strcmp(routine, "T_OF_TAU_D") == 0) {
+            t_of_tau_d_(&in[0], &in[1], &in[2], &out[0], &out[1], &out[2], &out[3], &ierr);
+            nout = 4;
         } else if (strcmp(routine, "TAU_OF_T") == 0) {
             tau_of_t_(&in[0], &in[1], &in[2], &out[0], &ierr);
         } else {
@@ -54,5 +60,5 @@ int main(int argc, char **argv) {
     }
     fclose(f);
     printf("%d passed, %d failed\n", npass, nfail);
-    return nfail != 0 || npass < 100;
+    return nfail != 0 || npass < 150;
 }

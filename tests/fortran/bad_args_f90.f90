@@ -9,7 +9,7 @@ program bad_args_f90
   character(len=512) :: table, grid
   character(len=256) :: line
   character(len=32) :: routine, arg, token
-  real(dp) :: in(3), out(2), value
+  real(dp) :: in(3), out(4), value
   integer :: expected, ierr, ios, k, nout, npass = 0, nfail = 0, lineno = 0
   logical :: ok
 
@@ -46,6 +46,8 @@ program bad_args_f90
     case ('HOPF_Q'); call hopf_q(in(1), in(2), in(3), out(1), out(2), ierr); nout = 2
     case ('T_OF_TAU'); call t_of_tau(in(1), in(2), in(3), out(1), out(2), ierr); nout = 2
     case ('TAU_OF_T'); call tau_of_t(in(1), in(2), in(3), out(1), ierr)
+    case ('ALPHA_INTERP_D'); call alpha_interp_d(in(1), in(2), out(1), out(2), out(3), ierr); nout = 3
+    case ('T_OF_TAU_D'); call t_of_tau_d(in(1), in(2), in(3), out(1), out(2), out(3), out(4), ierr); nout = 4
     end select
     ok = ierr == expected
     if (expected < 0) then
@@ -65,5 +67,5 @@ program bad_args_f90
   end do
   close (10)
   write (*, '(i0, a, i0, a)') npass, ' passed, ', nfail, ' failed'
-  if (nfail /= 0 .or. npass < 100) stop 1
+  if (nfail /= 0 .or. npass < 150) stop 1
 end program bad_args_f90

@@ -1,0 +1,262 @@
+//! The T(tau) relations a stellar code may choose, in the form q(tau)
+//! (REFERENCE.md, section 3): the simulation grid, the solar simulation at
+//! every (Teff, log g), and the classic analytic ones.
+
+use std::f64::consts::{LN_10, PI};
+use std::sync::Arc;
+
+use crate::error::Error;
+use crate::hopf::Hopf;
+
+/// A T(tau) relation, written as its Hopf function q(tau).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Relation {
+    /// q interpolated in the triangulated grid of simulations (needs the data file).
+    Grid,
+    /// The solar simulation's q (simulation 30) at every (Teff, log g): the
+    /// paper's "scaled solar" relation (needs the data file).
+    GridSolar,
+    /// Ball (2021, RNAAS 5, 7) fit to the solar simulation, full form.
+    TrampedachSolar,
+    /// Grey (Eddington): q = 2/3.
+    Eddington,
+    /// Krishna Swamy (1966, ApJ 145, 174).
+    KrishnaSwamy,
+    /// VAL-C (Vernazza, Avrett & Loeser 1981), as fitted in MESA (`solar_Hopf`).
+    ValC,
+}
+
+impl Relation {
+    /// Every relation, in the order of the documentation.
+    pub const ALL: [Relation; 6] = [
+        Relation::Grid,
+        Relation::GridSolar,
+        Relation::TrampedachSolar,
+        Relation::Eddington,
+        Relation::KrishnaSwamy,
+        Relation::ValC,
+    ];
+
+    /// The name used by `TRAMPEDACH_TTAU` and `TTAU_SET_RELATION`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Relation::Grid => "grid",
+            Relation::GridSolar => "grid_solar",
+            Relation::TrampedachSolar => "trampedach_solar",
+            Relation::Eddington => "eddington",
+            Relation::KrishnaSwamy => "krishna_swamy",
+            Relation::ValC => "val_c",
+        }
+    }
+
+    /// The relation of a name, case-insensitive, surrounding blanks ignored.
+    pub fn from_name(name: &str) -> Result<Relation, Error> {
+        let wanted = name.trim();
+        Relation::ALL
+            .into_iter()
+            .find(|r| r.name().eq_ignore_ascii_case(wanted))
+            .ok_or_else(|| Error::UnknownRelation { name: Arc::from(wanted) })
+    }
+
+    /// True for the relations that need the grid's Hopf-function table.
+    pub fn needs_table(self) -> bool {
+        matches!(self, Relation::Grid | Relation::GridSolar)
+    }
+
+    /// q and dq/dtau of an analytic relation; None for the grid-based ones.
+    pub(crate) fn analytic(self, tau: f64) -> Option<Hopf> {
+        let (q, dq_dtau) = match self {
+            Relation::Grid | Relation::GridSolar => return None,
+            Relation::Eddington => (2.0 / 3.0, 0.0),
+            Relation::KrishnaSwamy => two_exponentials(tau, 1.39, 0.815, 2.54, 0.025, 30.0),
+            Relation::ValC => two_exponentials(tau, 1.0361, 0.3134, 2.44799995, 0.29589999, 30.0),
+            Relation::TrampedachSolar => {
+                let x = tau.log10();
+                if x < BALL_X_MIN {
+                    (ball_q(BALL_X_MIN), 0.0)
+                } else {
+                    (ball_q(x), ball_dq_dx(x) / (tau * LN_10))
+                }
+            }
+        };
+        Some(Hopf { q, dq_dtau })
+    }
+
+    /// q(tau -> 0) and q(tau -> infinity) of an analytic relation.
+    pub(crate) fn analytic_limits(self) -> Option<(f64, f64)> {
+        match self {
+            Relation::Grid | Relation::GridSolar => None,
+            Relation::Eddington => Some((2.0 / 3.0, 2.0 / 3.0)),
+            Relation::KrishnaSwamy => Some((1.39 - 0.815 - 0.025, 1.39)),
+            Relation::ValC => Some((1.0361 - 0.3134 - 0.29589999, 1.0361)),
+            Relation::TrampedachSolar => Some((ball_q(BALL_X_MIN), ball_q(300.0))),
+        }
+    }
+}
+
+/// q = a - b exp(-k tau) - c exp(-m tau), and its derivative.
+fn two_exponentials(tau: f64, a: f64, b: f64, k: f64, c: f64, m: f64) -> (f64, f64) {
+    let (e1, e2) = ((-k * tau).exp(), (-m * tau).exp());
+    (a - b * e1 - c * e2, b * k * e1 + c * m * e2)
+}
+
+// Ball (2021) coefficients of the fit to the solar simulation.
+const C0: f64 = 0.6887302005929656;
+const C1: f64 = 0.0668697860833449;
+const A: f64 = 0.9262126497691250;
+const V: f64 = 0.7657856893402466;
+const B: f64 = 0.1148742902769433;
+const W: f64 = 0.0514999047169869;
+
+/// Above log10 tau = -5 (the top of the simulations) the fit's linear term
+/// would take q below zero by log10 tau ~ -10: q is held there instead, as
+/// for the grid beyond its table.
+pub(crate) const BALL_X_MIN: f64 = -5.0;
+
+/// dq/dx of the fit, x = log10 tau (Ball 2021).
+pub(crate) fn ball_dq_dx(x: f64) -> f64 {
+    // (c1 + e^((x-a)/v)) / (1 + e^((x-b)/w)), arranged not to overflow.
+    let s = (x - B) / W;
+    if s > 0.0 {
+        let e = (-s).exp();
+        (C1 * e + ((x - A) / V - s).exp()) / (1.0 + e)
+    } else {
+        (C1 + ((x - A) / V).exp()) / (1.0 + s.exp())
+    }
+}
+
+/// The full form of the fit, valid at every depth:
+/// q = c0 + c1 (x - w ln(e^(b/w) + e^(x/w))) + v e^((x-a)/v) 2F1(1, w/v; 1 + w/v; -e^((x-b)/w)).
+pub(crate) fn ball_q(x: f64) -> f64 {
+    let s = (x - B) / W; // ln z
+    // w ln(e^(b/w) + e^(x/w)) = max(x, b) + w ln(1 + e^(-|x - b|/w))
+    let softplus = x.max(B) + W * (-s.abs()).exp().ln_1p();
+    C0 + C1 * (x - softplus) + V * exp_times_2f1((x - A) / V, s)
+}
+
+/// The short form, valid only for x < 0.0741 (as MESA uses it).
+#[cfg(test)]
+fn ball_q_short(x: f64) -> f64 {
+    C0 + C1 * (x - B) + V * ((x - A) / V).exp()
+}
+
+/// e^p * 2F1(1, c; 1 + c; -z) with c = w/v and z = e^s, without overflow
+/// for large s (deep in the star, where the product tends to a constant).
+fn exp_times_2f1(p: f64, s: f64) -> f64 {
+    let c = W / V;
+    if s <= 2f64.ln() {
+        p.exp() * hyp2f1_1c(c, s.exp())
+    } else {
+        // 2F1(1,c;1+c;-z) = c pi / sin(pi c) z^-c - c / ((1-c)(1+z)) S(1-c, 1/(1+z)),
+        // and e^p z^-c = e^(p - c s); e^p / (1+z) = e^(p - ln(1+z)).
+        let ln_1pz = s + (-s).exp().ln_1p();
+        let first = c * PI / (PI * c).sin() * (p - c * s).exp();
+        let second = c / (1.0 - c) * (p - ln_1pz).exp() * pfaff_series(1.0 - c, (-ln_1pz).exp());
+        first - second
+    }
+}
+
+/// Gauss's 2F1(1, c; 1 + c; -z) for z >= 0 and 0 < c < 1.
+///
+/// z <= 2: the Pfaff transformation (1 + z)^-1 2F1(1, 1; 1 + c; z/(1+z)),
+/// a series of positive terms in y = z/(1+z) <= 2/3. z > 2: the transformation
+/// to 1/z, 2F1 = c pi / sin(pi c) z^-c - c/((1-c)(1+z)) 2F1(1, 1; 2 - c; 1/(1+z)).
+pub fn hyp2f1_1c(c: f64, z: f64) -> f64 {
+    assert!(c > 0.0 && c < 1.0 && z >= 0.0, "hyp2f1_1c: 0 < c < 1 and z >= 0");
+    if z <= 2.0 {
+        pfaff_series(c, z / (1.0 + z)) / (1.0 + z)
+    } else {
+        c * PI / (PI * c).sin() * z.powf(-c) - c / ((1.0 - c) * (1.0 + z)) * pfaff_series(1.0 - c, 1.0 / (1.0 + z))
+    }
+}
+
+/// 2F1(1, 1; 1 + c; y) = sum n! / (1+c)_n y^n for 0 <= y <= 2/3.
+fn pfaff_series(c: f64, y: f64) -> f64 {
+    let (mut term, mut sum) = (1.0, 1.0);
+    for n in 0..400 {
+        term *= (n as f64 + 1.0) / (n as f64 + 1.0 + c) * y;
+        sum += term;
+        if term < 1e-17 * sum {
+            break;
+        }
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 2F1(1, c; 1 + c; -z) = c * integral_0^1 t^(c-1) / (1 + z t) dt
+    ///                      = integral_0^1 ds / (1 + z s^(1/c)),
+    /// by composite Simpson on many points: slow, independent, accurate.
+    fn by_quadrature(c: f64, z: f64) -> f64 {
+        let n = 200_000;
+        let h = 1.0 / n as f64;
+        let f = |s: f64| 1.0 / (1.0 + z * s.powf(1.0 / c));
+        let mut sum = f(0.0) + f(1.0);
+        for k in 1..n {
+            sum += f(k as f64 * h) * if k % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        sum * h / 3.0
+    }
+
+    #[test]
+    fn hypergeometric_function_against_quadrature_and_known_values() {
+        let c = W / V;
+        for z in [0.0, 1e-8, 0.1, 0.5, 0.99, 1.0, 1.01, 1.9, 2.0, 2.01, 5.0, 30.0, 1e3, 1e6] {
+            let f = hyp2f1_1c(c, z);
+            let q = by_quadrature(c, z);
+            assert!((f - q).abs() < 1e-9 * q, "z = {z}: {f} vs quadrature {q}");
+        }
+        assert_eq!(hyp2f1_1c(c, 0.0), 1.0);
+        // c = 1/2: 2F1(1, 1/2; 3/2; -z) = atan(sqrt z) / sqrt z.
+        for z in [0.3f64, 1.0, 2.0, 3.0, 100.0, 1e10] {
+            let exact = z.sqrt().atan() / z.sqrt();
+            assert!((hyp2f1_1c(0.5, z) - exact).abs() < 2e-15 * exact, "c = 1/2, z = {z}");
+        }
+        // Continuous where the two methods meet.
+        let (below, above) = (hyp2f1_1c(c, 2.0), hyp2f1_1c(c, 2f64.next_up()));
+        assert!((below - above).abs() < 1e-15, "{below} vs {above}");
+    }
+
+    #[test]
+    fn ball_full_form_equals_short_form_where_they_coincide() {
+        for k in 0..=300 {
+            let x = -5.0 + 3.0 * k as f64 / 300.0; // -5 .. -2
+            let (full, short) = (ball_q(x), ball_q_short(x));
+            assert!((full - short).abs() < 1e-15, "x = {x}: {full} vs {short}");
+        }
+    }
+
+    #[test]
+    fn ball_full_form_has_the_published_derivative_and_a_deep_limit() {
+        // d/dx of the full form (centred difference) is Ball's dq/dx.
+        for k in 0..=400 {
+            let x = -5.0 + 25.0 * k as f64 / 400.0;
+            let h = 1e-5;
+            let fd = (ball_q(x + h) - ball_q(x - h)) / (2.0 * h);
+            let d = ball_dq_dx(x);
+            assert!((fd - d).abs() < 1e-8 * (1.0 + d.abs()), "x = {x}: {d} vs {fd}");
+        }
+        // Deep in the star q tends to a constant, about 0.956 (REFERENCE.md).
+        let deep = ball_q(300.0);
+        assert!((deep - 0.956).abs() < 0.001, "q(deep) = {deep}");
+        assert!((ball_q(50.0) - deep).abs() < 1e-12 && ball_dq_dx(300.0) == 0.0);
+        assert!(ball_q(1e6).is_finite() && ball_dq_dx(1e6).is_finite());
+    }
+
+    #[test]
+    fn names_are_case_insensitive_and_unknown_names_list_the_valid_ones() {
+        for r in Relation::ALL {
+            assert_eq!(Relation::from_name(&r.name().to_uppercase()), Ok(r));
+            assert_eq!(Relation::from_name(&format!("  {}  ", r.name())), Ok(r));
+        }
+        let e = Relation::from_name("milne").unwrap_err();
+        assert_eq!(e.code(), -1);
+        let m = e.to_string();
+        for r in Relation::ALL {
+            assert!(m.contains(r.name()), "{m}");
+        }
+    }
+}
