@@ -5,6 +5,7 @@
 #   make test       cargo test, then the Fortran 77, Fortran 90 and C harnesses
 #   make demo       alpha for a few stars and over the grid (embedded data)
 #   make data       fetch TtauFeH0.dat from the CDS archive into data/
+#   make tool       the ttau command-line tool (target/release/ttau)
 #   make header     regenerate include/trampedach.h after changing src/ffi.rs
 #   make bench      ns per call through the .so, cold start, and SciPy for comparison
 #   make test-valgrind  the Fortran and C harnesses under valgrind
@@ -39,12 +40,15 @@ SYMBOLS := alpha_interp_ alpha_interp_d_ alpha_interp_d__ t_of_tau_d_ t_of_tau_d
 
 CDS_DIR := http://cdsarc.u-strasbg.fr/ftp/J/MNRAS/442/805
 
-.PHONY: all lib check-header header test cargo-test harness symbols demo data install clean test-valgrind fuzz bench
+.PHONY: tool all lib check-header header test cargo-test harness symbols demo data install clean test-valgrind fuzz bench
 
 all: lib check-header
 
 lib:
 	$(CARGO) build --release --lib
+
+tool:
+	$(CARGO) build --release --features tool --bin ttau
 
 check-header: lib
 	@cmp -s "$(FRESH_HEADER)" include/trampedach.h || \
@@ -55,8 +59,9 @@ header: lib
 
 test: cargo-test all symbols harness
 
+# --features tool: the ttau tool and its tests (the library never needs it).
 cargo-test:
-	$(CARGO) test
+	$(CARGO) test --features tool
 
 symbols: lib
 	@missing=0; for s in $(SYMBOLS); do \

@@ -44,8 +44,10 @@ pub(crate) struct HopfColumns {
 }
 
 /// Where each header row of the CDS file was found, for messages.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub(crate) struct HeaderLines {
+    /// The file's first line.
+    pub title: String,
     pub teff: usize,
 }
 
@@ -158,9 +160,9 @@ pub(crate) fn parse_cds(
     file: &Arc<str>,
 ) -> Result<(Vec<Node>, HopfColumns, HeaderLines), Error> {
     let mut lines = lines;
-    if lines.next().transpose()?.is_none() {
+    let Some((_, title)) = lines.next().transpose()? else {
         return Err(Error::parse(file, 1, "empty file: expected a title line, then the Teff row"));
-    }
+    };
     let mut content = lines.filter(|l| !matches!(l, Ok((_, text)) if is_comment(text)));
 
     const ROWS: [&str; 5] = ["Teff", "log g", "[Fe/H]", "alpha", "sigma_alpha"];
@@ -310,7 +312,7 @@ pub(crate) fn parse_cds(
             format!("{} rows of q(tau) after the header, expected at least 2", log_tau.len()),
         ));
     }
-    Ok((nodes, HopfColumns { log_tau, q, lines: row_lines }, HeaderLines { teff: header_lines[0] }))
+    Ok((nodes, HopfColumns { log_tau, q, lines: row_lines }, HeaderLines { title: title.trim().to_string(), teff: header_lines[0] }))
 }
 
 #[cfg(test)]

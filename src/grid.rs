@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::data::{self, HeaderLines, Node};
+use crate::data::{self, Node};
 use crate::error::{self, Error};
 use std::f64::consts::LN_10;
 
@@ -108,6 +108,8 @@ pub struct Grid {
     source_text: Arc<str>,
     /// Index of the solar simulation (30), for the grid_solar relation.
     sun: Option<usize>,
+    /// First line of the data file.
+    title: Option<String>,
 }
 
 impl std::fmt::Debug for Grid {
@@ -154,17 +156,25 @@ impl Grid {
         };
         let (mut nodes, columns, lines) = data::parse_cds(lines, &file)?;
         name_simulations(&mut nodes);
-        let tri = Triangulation::new(&coordinates(&nodes)).map_err(|e| triangulation_error(&file, lines, e))?;
+        let tri = Triangulation::new(&coordinates(&nodes)).map_err(|e| triangulation_error(&file, lines.teff, e))?;
         let hopf = HopfTable::new(&columns).map_err(|(k, i, what)| {
             Error::parse(&file, columns.lines[i], format!("column {} (Teff = {}): {what}", k + 1, nodes[k].teff))
         })?;
-        Ok(Grid::assemble(nodes, Some(hopf), tri, source))
+        let mut grid = Grid::assemble(nodes, Some(hopf), tri, source);
+        grid.title = Some(lines.title);
+        Ok(grid)
     }
 
     fn assemble(nodes: Vec<Node>, hopf: Option<HopfTable>, tri: Triangulation, source: Source) -> Grid {
         let source_text = source.to_string().into();
         let sun = nodes.iter().position(|n| n.sim == Some(30));
-        Grid { nodes, hopf, tri, source, source_text, sun }
+        Grid { nodes, hopf, tri, source, source_text, sun, title: None }
+    }
+
+    /// The title line of the data file (None for the embedded table): a
+    /// synthetic test grid says so there.
+    pub fn title(&self) -> Option<&str> {
+        self.title.as_deref()
     }
 
     /// Where this grid came from.
@@ -529,14 +539,14 @@ pub fn same_simulation(a: &Node, b: &Node) -> bool {
     (a.teff - b.teff).abs() <= 0.5 && (a.log_g - b.log_g).abs() <= 5e-4
 }
 
-fn triangulation_error(file: &Arc<str>, lines: HeaderLines, e: TriangulationError) -> Error {
+fn triangulation_error(file: &Arc<str>, teff_line: usize, e: TriangulationError) -> Error {
     let message = match e {
         TriangulationError::TooFewPoints(n) => format!("{n} simulations: at least three are needed to triangulate"),
         TriangulationError::Duplicate(i, j) => format!("columns {} and {} are the same point (log10 Teff, log g)", i + 1, j + 1),
         TriangulationError::Collinear => "all simulations lie on one line in (log10 Teff, log g): no triangle can be formed".into(),
         TriangulationError::BadCoordinate(i) => format!("column {}: Teff or log g is not usable as a coordinate", i + 1),
     };
-    Error::parse(file, lines.teff, message)
+    Error::parse(file, teff_line, message)
 }
 
 #[cfg(test)]

@@ -1,0 +1,139 @@
+//! The `ttau` command-line tool, run as a user runs it (`--features tool`).
+#![cfg(feature = "tool")]
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use common::synthetic::{self, Alpha, Form};
+
+fn ttau(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ttau"))
+        .args(args)
+        .env_remove("TRAMPEDACH_DATA")
+        .env_remove("TRAMPEDACH_TTAU")
+        .output()
+        .unwrap();
+    (out.status.code().unwrap_or(-99), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+fn workdir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("trampedach-ttau-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn synthetic_file(dir: &std::path::Path) -> String {
+    let p = dir.join("synthetic.dat");
+    std::fs::write(&p, synthetic::grid_text(Form::Curved, Alpha::Table1)).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn values_with_ierr_in_words() {
+    let (code, out, _) = ttau(&["alpha", "5774", "4.438"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("alpha = 1.764000") && out.contains("sigma_alpha = 0.030000") && out.contains("IERR 0: inside the grid"), "{out}");
+    let (code, out, _) = ttau(&["alpha", "8000", "4.4"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("IERR 1: outside the grid, value of the nearest hull point"), "{out}");
+    let (code, out, _) = ttau(&["q", "5774", "4.438", "0.5"]);
+    assert_eq!(code, 1, "no Hopf table in the embedded default");
+    assert!(out.contains("IERR -2") && out.contains("TtauFeH0.dat"), "{out}");
+    let (code, out, _) = ttau(&["t", "5774", "4.438", "0.5", "-1", "--relation", "eddington"]);
+    assert_eq!(code, 1, "one depth was invalid");
+    let t = 5774.0 * (0.75f64 * (0.5 + 2.0 / 3.0)).powf(0.25);
+    assert!(out.contains(&format!("T = {t:.4} K")) && out.contains("IERR -1: invalid argument: tau = -1"), "{out}");
+    let (code, out, _) = ttau(&["tau-eff", "5774", "4.438", "--relation", "EDDINGTON"]);
+    assert!(code == 0 && out.contains("tau_eff = 0.6666666667"), "{out}");
+    let (code, _, err) = ttau(&["tau-eff", "5774", "4.438", "--relation", "milne"]);
+    assert!(code == 2 && err.contains("unknown T(tau) relation 'milne'"), "{err}");
+    let (code, _, err) = ttau(&["frobnicate"]);
+    assert!(code == 2 && err.contains("unknown command") && err.contains("usage:"), "{err}");
+}
+
+#[test]
+fn q_from_a_data_file() {
+    let dir = workdir("q");
+    let file = synthetic_file(&dir);
+    let (code, out, _) = ttau(&["q", "5000", "4.0", "1e-3", "1", "1e6", "--data", &file]);
+    assert_eq!(code, 0, "{out}");
+    assert_eq!(out.lines().filter(|l| l.starts_with("tau = ")).count(), 3, "{out}");
+    // The printed q is the library's.
+    let grid = trampedach::Grid::from_path(&file).unwrap();
+    let q = grid.hopf_q(5000.0, 4.0, 1.0).unwrap().value.q;
+    assert!(out.contains(&format!("q = {q:.10}")), "{out}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn grid_lists_nodes_and_triangles() {
+    let (code, out, _) = ttau(&["grid"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("# 37 simulations") && out.contains("# 59 Delaunay triangles"), "{out}");
+    let rows: Vec<&str> = out.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(rows.len(), 37 + 59);
+    assert!(rows[29].split_whitespace().collect::<Vec<_>>() == ["29", "30", "5774.0", "4.438", "1.764", "0.030"], "{}", rows[29]);
+    let grid = trampedach::Grid::embedded();
+    let first = grid.triangles()[0];
+    let t0: Vec<usize> = rows[37].split_whitespace().skip(1).take(3).map(|v| v.parse().unwrap()).collect();
+    assert_eq!(t0, first.to_vec());
+}
+
+/// Minimal structural checks of an SVG and a PNG file.
+fn assert_svg(path: &std::path::Path, min_rects: usize) {
+    let s = std::fs::read_to_string(path).unwrap();
+    assert!(s.trim_start().starts_with("<svg") || s.trim_start().starts_with("<?xml"), "not SVG");
+    assert!(s.trim_end().ends_with("</svg>"), "SVG not closed");
+    assert!(s.matches("<rect").count() >= min_rects, "{} rects", s.matches("<rect").count());
+    assert!(s.contains("<text"), "no text");
+}
+
+fn assert_png(path: &std::path::Path, size: (u32, u32)) {
+    let b = std::fs::read(path).unwrap();
+    assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
+    assert_eq!(&b[12..16], b"IHDR");
+    let w = u32::from_be_bytes(b[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(b[20..24].try_into().unwrap());
+    assert_eq!((w, h), size);
+    assert_eq!(&b[b.len() - 8..b.len() - 4], b"IEND", "PNG not complete");
+    assert!(b.len() > 10_000, "PNG suspiciously small");
+}
+
+#[test]
+fn maps_and_profiles_are_valid_pictures() {
+    let dir = workdir("pictures");
+    let file = synthetic_file(&dir);
+    for q in ["alpha", "sigma_alpha"] {
+        let svg = dir.join(format!("{q}.svg"));
+        let png = dir.join(format!("{q}.png"));
+        for (out, check) in [(&svg, true), (&png, false)] {
+            let (code, stdout, err) = ttau(&["map", "--quantity", q, "--out", out.to_str().unwrap()]);
+            assert_eq!(code, 0, "{stdout}{err}");
+            if check {
+                assert_svg(out, 150 * 110);
+            } else {
+                assert_png(out, (900, 640));
+            }
+        }
+    }
+    // tau_eff needs q: from the file it works, from the embedded table not.
+    let tau_eff = dir.join("tau_eff.png");
+    let (code, _, err) = ttau(&["map", "--quantity", "tau_eff", "--data", &file, "--out", tau_eff.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert_png(&tau_eff, (900, 640));
+    let (code, _, _) = ttau(&["map", "--quantity", "tau_eff", "--out", tau_eff.to_str().unwrap()]);
+    assert_eq!(code, 1, "tau_eff without q cannot be mapped");
+    let profile = dir.join("q.svg");
+    let (code, out, err) = ttau(&["profile", "5000", "3.5", "--data", &file, "--out", profile.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert_svg(&profile, 1);
+    let svg = std::fs::read_to_string(&profile).unwrap();
+    for name in ["grid", "grid_solar", "trampedach_solar", "eddington", "krishna_swamy", "val_c", "SYNTHETIC"] {
+        assert!(svg.contains(name), "profile legend or caption lacks {name}");
+    }
+    let (code, _, err) = ttau(&["map", "--out", dir.join("x.jpg").to_str().unwrap()]);
+    assert!(code == 2 && err.contains(".svg or .png"), "{err}");
+    std::fs::remove_dir_all(dir).unwrap();
+}
