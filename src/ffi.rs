@@ -193,8 +193,16 @@ unsafe fn boundary<const N: usize>(
             unsafe { *p = v };
         }
     }
+    unsafe { set_ierr(ierr, code) }
+}
+
+/// Write IERR, if the caller passed one.
+///
+/// # Safety
+/// `ierr` must be null or valid for a write.
+unsafe fn set_ierr(ierr: *mut c_int, code: c_int) {
     if !ierr.is_null() {
-        // SAFETY: as above.
+        // SAFETY: non-null and valid (caller contract).
         unsafe { *ierr = code };
     }
 }
@@ -401,10 +409,7 @@ pub unsafe extern "C" fn hopf_q_vec_(
         q_s.fill(f64::NAN);
         dq_s.fill(f64::NAN);
     }
-    if !ierr.is_null() {
-        // SAFETY: non-null and valid (caller contract).
-        unsafe { *ierr = code };
-    }
+    unsafe { set_ierr(ierr, code) }
 }
 
 /// Temperature T (K) and dT/dtau at Rosseland optical depth TAU from
@@ -461,10 +466,7 @@ pub unsafe extern "C" fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn ttau_init_(path: *const c_char, ierr: *mut c_int, path_len: size_t) {
     let code = ffi_panic_boundary!({ init(unsafe { fortran_str(path, path_len) }) });
-    if !ierr.is_null() {
-        // SAFETY: non-null and valid (caller contract).
-        unsafe { *ierr = code };
-    }
+    unsafe { set_ierr(ierr, code) }
 }
 
 /// TTAU_INIT with the length as an explicit argument, for `bind(C)`
@@ -579,10 +581,7 @@ pub unsafe extern "C" fn t_of_tau_d_(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn ttau_set_relation_(name: *const c_char, ierr: *mut c_int, name_len: size_t) {
     let code = ffi_panic_boundary!({ set_relation(unsafe { fortran_str(name, name_len) }) });
-    if !ierr.is_null() {
-        // SAFETY: non-null and valid (caller contract).
-        unsafe { *ierr = code };
-    }
+    unsafe { set_ierr(ierr, code) }
 }
 
 /// TTAU_SET_RELATION with the length as an explicit argument, for `bind(C)`

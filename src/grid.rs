@@ -492,32 +492,14 @@ fn solve_analytic(relation: Relation, r: f64) -> Result<f64, f64> {
         return Err(q0);
     }
     // q0 <= q <= q_inf brackets the root.
-    let (mut a, mut b) = ((r - q_inf).max(0.0), r - q0);
+    let (a, b) = ((r - q_inf).max(0.0), r - q0);
     if q0 == q_inf {
         return Ok(b);
     }
-    let mut tau = 0.5 * (a + b);
-    for _ in 0..200 {
+    let tau = hopf::safeguarded_newton(a, b, 0.5 * (a + b), |tau| {
         let h = relation.analytic(tau).expect("analytic relation");
-        let g = tau + h.q - r;
-        if g == 0.0 {
-            break;
-        }
-        if g < 0.0 {
-            a = tau;
-        } else {
-            b = tau;
-        }
-        let mut next = tau - g / (1.0 + h.dq_dtau);
-        if !(next > a && next < b) {
-            next = 0.5 * (a + b);
-        }
-        let step = (next - tau).abs();
-        tau = next;
-        if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
-            break;
-        }
-    }
+        (tau + h.q - r, 1.0 + h.dq_dtau)
+    });
     Ok(tau)
 }
 

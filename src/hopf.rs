@@ -181,35 +181,42 @@ impl HopfTable {
     /// Newton from the secant converges in a few steps.
     fn newton(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize, r: f64) -> f64 {
         let cubic = self.cubic(nodes, w, i);
-        let (mut a, mut b) = (self.tau[i], self.tau[i + 1]);
+        let (a, b) = (self.tau[i], self.tau[i + 1]);
         let (ga, gb) = (a + cubic.q0 - r, b + cubic.q1 - r);
-        let mut tau = a + (b - a) * (-ga / (gb - ga));
-        for _ in 0..100 {
-            let x = log10(tau);
-            let (q, dq_dx) = cubic.eval(x);
-            let g = tau + q - r;
-            if g == 0.0 {
-                break;
-            }
-            if g < 0.0 {
-                a = tau;
-            } else {
-                b = tau;
-            }
-            let dg = 1.0 + dq_dx / (tau * LN_10);
-            let mut next = tau - g / dg;
-            if !(next > a && next < b) {
-                next = 0.5 * (a + b);
-            }
-            let step = (next - tau).abs();
-            tau = next;
-            // At the resolution of a double.
-            if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
-                break;
-            }
-        }
-        tau
+        let start = a + (b - a) * (-ga / (gb - ga));
+        safeguarded_newton(a, b, start, |tau| {
+            let (q, dq_dx) = cubic.eval(log10(tau));
+            (tau + q - r, 1.0 + dq_dx / (tau * LN_10))
+        })
     }
+}
+
+/// The root of g in [a, b], where g(a) < 0 < g(b): Newton steps from
+/// `start`, bisection whenever a step would leave the shrinking bracket,
+/// to the resolution of a double. `g` returns (g, dg/dtau).
+pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(f64) -> (f64, f64)) -> f64 {
+    let mut tau = start;
+    for _ in 0..200 {
+        let (value, slope) = g(tau);
+        if value == 0.0 {
+            break;
+        }
+        if value < 0.0 {
+            a = tau;
+        } else {
+            b = tau;
+        }
+        let mut next = tau - value / slope;
+        if !(next > a && next < b) {
+            next = 0.5 * (a + b);
+        }
+        let step = (next - tau).abs();
+        tau = next;
+        if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
+            break;
+        }
+    }
+    tau
 }
 
 /// log10 by the natural logarithm, which is faster than `log10` in glibc;

@@ -7,11 +7,12 @@
 
 mod common;
 
+use common::{text, with_field, with_line};
+
 use std::ffi::c_char;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::synthetic::{self, Alpha, Form};
 use trampedach::ffi;
 
 /// One call's IERR and the thread's message after it.
@@ -95,20 +96,6 @@ impl Drop for Dir {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.0);
     }
-}
-
-fn text() -> String {
-    synthetic::grid_text(Form::Linear, Alpha::Table1)
-}
-
-fn with_line(n: usize, f: impl Fn(&str) -> String) -> String {
-    text().lines().enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() } + "\n").collect()
-}
-
-fn with_field(line: &str, k: usize, value: &str) -> String {
-    let mut f: Vec<&str> = line.split_whitespace().collect();
-    f[k] = value;
-    f.join(" ")
 }
 
 /// Garbage: bytes from a generator, invalid as text.

@@ -2,12 +2,10 @@
 
 mod common;
 
-use common::synthetic::{self, Alpha, Form};
-use trampedach::{Error, Grid};
+use common::{text, with_field, with_line};
 
-fn text() -> String {
-    synthetic::grid_text(Form::Linear, Alpha::Table1)
-}
+use common::synthetic::{Alpha, Form};
+use trampedach::{Error, Grid};
 
 /// Parse `text` and return the error, its line and its message.
 fn refused(text: &str) -> (usize, String) {
@@ -21,18 +19,6 @@ fn refused(text: &str) -> (usize, String) {
         Err(e) => panic!("expected a parse error, got {e:?}"),
         Ok(_) => panic!("expected a parse error, the text loaded"),
     }
-}
-
-/// A row with field `k` (0-based) replaced.
-fn with_field(line: &str, k: usize, value: &str) -> String {
-    let mut f: Vec<&str> = line.split_whitespace().collect();
-    f[k] = value;
-    f.join(" ")
-}
-
-/// The text with line `n` (1-based) replaced.
-fn with_line(n: usize, f: impl Fn(&str) -> String) -> String {
-    text().lines().enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() } + "\n").collect()
 }
 
 #[test]

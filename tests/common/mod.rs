@@ -82,3 +82,20 @@ pub fn points_inside(grid: &Grid, n: usize, margin: f64, seed: u64) -> Vec<(f64,
     }
     out
 }
+
+/// The text of the SYNTHETIC linear grid with Table 1's alpha: the base of the bad-file tests.
+pub fn text() -> String {
+    synthetic::grid_text(synthetic::Form::Linear, synthetic::Alpha::Table1)
+}
+
+/// `text()` with line `n` (1-based) replaced by `f` of it.
+pub fn with_line(n: usize, f: impl Fn(&str) -> String) -> String {
+    text().lines().enumerate().map(|(i, l)| if i + 1 == n { f(l) } else { l.to_string() } + "\n").collect()
+}
+
+/// A row with its whitespace-separated field `k` (0-based) replaced.
+pub fn with_field(line: &str, k: usize, value: &str) -> String {
+    let mut f: Vec<&str> = line.split_whitespace().collect();
+    f[k] = value;
+    f.join(" ")
+}
