@@ -496,7 +496,7 @@ fn solve_analytic(relation: Relation, r: f64) -> Result<f64, f64> {
     if q0 == q_inf {
         return Ok(b);
     }
-    let tau = hopf::safeguarded_newton(a, b, 0.5 * (a + b), |tau| {
+    let tau = hopf::safeguarded_newton(a, b, a + 0.5 * (b - a), |tau| {
         let h = relation.analytic(tau).expect("analytic relation");
         (tau + h.q - r, 1.0 + h.dq_dtau)
     });

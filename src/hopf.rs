@@ -208,7 +208,7 @@ pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(
         }
         let mut next = tau - value / slope;
         if !(next > a && next < b) {
-            next = 0.5 * (a + b);
+            next = a + 0.5 * (b - a);
         }
         let step = (next - tau).abs();
         tau = next;

@@ -534,6 +534,21 @@ mod tests {
     }
 
     #[test]
+    fn far_points_are_outside_whatever_the_last_triangle() {
+        // Found by the fuzzer: a walk with coordinates like 1e307 overflowed
+        // its barycentric arithmetic. Far points never reach the walk now.
+        let t = square();
+        for start in 0..t.tris.len() as u32 {
+            for &(u, v) in &[(5.86, 4.27e307), (-1e300, 0.5), (0.5, f64::MAX), (f64::MIN, f64::MIN)] {
+                LAST.with(|c| c.set((t.buckets.index(0.5, 0.5), start)));
+                let w = t.locate(u, v);
+                let (pu, pv) = w.outside.expect("far points are outside");
+                assert!(pu.is_finite() && pv.is_finite() && w.w.iter().all(|x| x.is_finite()), "({u}, {v}): {w:?}");
+            }
+        }
+    }
+
+    #[test]
     fn result_does_not_depend_on_the_starting_triangle() {
         let t = square();
         for &(u, v) in &[(0.4, 0.3), (0.2, 0.3), (0.5, 0.5), (0.0, 0.5), (0.7, 0.8)] {

@@ -142,3 +142,18 @@ fn temperature_derivatives_match_finite_differences_inside_triangles() {
     }
     assert!(checked > 400, "only {checked} points checked");
 }
+
+#[test]
+fn huge_t_over_teff_is_solved_or_refused_never_infinite() {
+    // Found by the fuzzer: (T/Teff)^4 just below the largest double made the
+    // bracket's midpoint overflow.
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    for r in Relation::ALL {
+        for (teff, t) in [(1.4313272524633536e-124, 1.519790396867279e-47), (1.0, 8.5e76), (1.0, 1.1e77)] {
+            match grid.ttau(r).tau_of_t(teff, 4.0, t) {
+                Ok(tau) => assert!(tau.value.is_finite() && tau.value > 1e300, "{}: tau {}", r.name(), tau.value),
+                Err(e) => assert_eq!(e.code(), -1, "{}: {e}", r.name()),
+            }
+        }
+    }
+}

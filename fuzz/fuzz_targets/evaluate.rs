@@ -12,6 +12,7 @@ use std::sync::Once;
 use trampedach::ffi;
 
 static INIT: Once = Once::new();
+static GRID: std::sync::OnceLock<trampedach::Grid> = std::sync::OnceLock::new();
 
 fn load() {
     INIT.call_once(|| {
@@ -39,6 +40,23 @@ fuzz_target!(|data: &[u8]| {
     }
     let f = |k: usize| f64::from_le_bytes(data[8 * k..8 * k + 8].try_into().unwrap());
     let (teff, log_g, x) = (f(0), f(1), f(2));
+    // Every relation through the Rust API (the C ABI has one per process).
+    let grid = GRID.get_or_init(|| {
+        trampedach::Grid::parse(&synthetic::grid_text(synthetic::Form::Curved, synthetic::Alpha::Table1), "fuzz").unwrap()
+    });
+    let code = |r: &Result<(), trampedach::Error>| r.as_ref().err().map_or(0, |e| e.code());
+    for rel in trampedach::Relation::ALL {
+        let t = grid.ttau(rel);
+        let r = t.hopf_q(teff, log_g, x).map(|h| assert!(h.value.q.is_finite() && h.value.dq_dtau.is_finite()));
+        assert_ne!(code(&r), -5);
+        let r = t.t_of_tau_d(teff, log_g, x).map(|v| {
+            let v = v.value;
+            assert!(v.t.is_finite() && v.dt_dtau.is_finite() && v.dt_dteff.is_finite() && v.dt_dlog_g.is_finite(), "{v:?}");
+        });
+        assert_ne!(code(&r), -5);
+        let r = t.tau_of_t(teff, log_g, x).map(|v| assert!(v.value > 0.0 && v.value.is_finite(), "tau {}", v.value));
+        assert_ne!(code(&r), -5);
+    }
     let (mut a, mut b, mut ierr) = (0.0, 0.0, 0);
     unsafe {
         ffi::alpha_interp_(&teff, &log_g, &mut a, &mut ierr);
