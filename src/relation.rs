@@ -161,6 +161,9 @@ fn exp_times_2f1(p: f64, s: f64) -> f64 {
 /// z <= 2: the Pfaff transformation (1 + z)^-1 2F1(1, 1; 1 + c; z/(1+z)),
 /// a series of positive terms in y = z/(1+z) <= 2/3. z > 2: the transformation
 /// to 1/z, 2F1 = c pi / sin(pi c) z^-c - c/((1-c)(1+z)) 2F1(1, 1; 2 - c; 1/(1+z)).
+///
+/// # Panics
+/// If c is not in (0, 1) or z is negative or NaN.
 pub fn hyp2f1_1c(c: f64, z: f64) -> f64 {
     assert!(c > 0.0 && c < 1.0 && z >= 0.0, "hyp2f1_1c: 0 < c < 1 and z >= 0");
     if z <= 2.0 {
