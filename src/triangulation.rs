@@ -225,7 +225,12 @@ impl Triangulation {
         // stellar code are close together.
         let bucket = self.buckets.index(u, v);
         let (last_bucket, last_tri) = LAST.with(Cell::get);
-        let start = if bucket == last_bucket { last_tri } else { self.buckets.start[bucket as usize] };
+        // The hint may come from another grid of this thread: check its range.
+        let start = if bucket == last_bucket && (last_tri as usize) < self.tris.len() {
+            last_tri
+        } else {
+            self.buckets.start[bucket as usize]
+        };
         let tri = &self.tris[start as usize];
         let l = tri.barycentric(u, v);
         if l[0] >= NEAR_EDGE && l[1] >= NEAR_EDGE && l[2] >= NEAR_EDGE {
@@ -531,6 +536,21 @@ mod tests {
         // Exactly on the hull is inside.
         assert!(t.locate(1.0, 0.3).outside.is_none());
         assert!(t.locate(0.5, 0.0).outside.is_none());
+    }
+
+    #[test]
+    fn a_hint_from_a_larger_grid_is_not_an_index_here() {
+        // Found by the fuzzer: one thread, two grids; the last triangle of the
+        // first was used as an index into the second.
+        let mut pts: Vec<(f64, f64)> = (0..40).map(|k| ((k % 7) as f64 + 0.01 * k as f64, (k / 7) as f64)).collect();
+        pts.push((3.3, 2.7));
+        let big = Triangulation::new(&pts).unwrap();
+        let small = Triangulation::new(&[(0.0, 0.0), (6.5, 0.0), (0.0, 5.7), (6.5, 5.7)]).unwrap();
+        assert!(big.tris.len() > 40 && small.tris.len() == 2);
+        for k in 0..big.tris.len() as u32 {
+            LAST.with(|c| c.set((small.buckets.index(3.0, 2.0), k)));
+            assert!(small.locate(3.0, 2.0).outside.is_none());
+        }
     }
 
     #[test]
