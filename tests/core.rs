@@ -72,6 +72,7 @@ fn triangulation_in_raw_log_coordinates_has_the_documented_shape() {
             smallest = smallest.min(cos.clamp(-1.0, 1.0).acos().to_degrees());
         }
     }
+    eprintln!("smallest triangle angle: {smallest:.4} deg");
     assert!(smallest > 0.005 && smallest < 0.02, "smallest angle {smallest} deg");
     // Every node is a vertex of some triangle.
     for k in 0..37 {
