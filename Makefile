@@ -74,27 +74,30 @@ $(BUILD):
 $(BUILD)/synthetic_%.dat: tests/common/synthetic.rs examples/synthetic_grid.rs | $(BUILD)
 	$(CARGO) run --quiet --release --example synthetic_grid -- $* > $@
 
-$(BUILD)/embedded_f77: tests/fortran/embedded_f77.f lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LDLIBS)
+# The pass/fail bookkeeping every Fortran test program links.
+CHECK := tests/fortran/check.f
 
-$(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -fsecond-underscore -o $@ $< $(LDLIBS)
+$(BUILD)/embedded_f77: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
+
+$(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -fsecond-underscore -o $@ $< $(CHECK) $(LDLIBS)
 
 # The same program against the static library, as codes without rpath link it.
-$(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LIBDIR)/libtrampedach.a -lgcc_s -lutil -lrt -lpthread -lm -ldl
+$(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LIBDIR)/libtrampedach.a -lgcc_s -lutil -lrt -lpthread -lm -ldl
 
-$(BUILD)/relation_f77: tests/fortran/relation_f77.f lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(LDLIBS)
+$(BUILD)/relation_f77: tests/fortran/relation_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
-$(BUILD)/synthetic_f90: fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 lib | $(BUILD)
-	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(LDLIBS)
+$(BUILD)/synthetic_f90: fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(CHECK) $(LDLIBS)
 
-$(BUILD)/bad_args_f90: fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 lib | $(BUILD)
-	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 $(LDLIBS)
+$(BUILD)/bad_args_f90: fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 $(CHECK) $(LDLIBS)
 
-$(BUILD)/threads_omp: fortran/trampedach.f90 tests/fortran/threads_omp.f90 lib | $(BUILD)
-	$(FC) $(FFLAGS) -fopenmp -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/threads_omp.f90 $(LDLIBS)
+$(BUILD)/threads_omp: fortran/trampedach.f90 tests/fortran/threads_omp.f90 $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -fopenmp -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/threads_omp.f90 $(CHECK) $(LDLIBS)
 
 $(BUILD)/%: tests/c/%.c include/trampedach.h lib | $(BUILD)
 	$(CC) $(CFLAGS) -Iinclude -o $@ $< $(LDLIBS) -lm

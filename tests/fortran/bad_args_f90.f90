@@ -10,16 +10,15 @@ program bad_args_f90
   character(len=256) :: line
   character(len=32) :: routine, arg, token
   real(dp) :: in(3), out(4), value
-  integer :: expected, ierr, ios, k, nout, npass = 0, nfail = 0, lineno = 0
+  integer :: expected, ierr, ios, k, nout, lineno = 0
   logical :: ok
 
   call get_command_argument(1, table)
   call get_command_argument(2, grid)
   call ttau_init(grid, ierr)
   if (ierr /= ttau_ok) then
-    write (*, '(a)') 'FAIL: cannot load '//trim(grid)
-    write (*, '(a)') '0 passed, 1 failed'
-    stop 1
+    call check(.false., 'load '//trim(grid))
+    call summary(1)
   end if
   open (10, file=table, status='old', action='read')
   do
@@ -57,15 +56,10 @@ program bad_args_f90
     end if
     ! The table's subnormal really is one here.
     if (token(1:6) == '4.9406') ok = ok .and. value > 0 .and. value < 1e-300_dp
-    if (ok) then
-      npass = npass + 1
-    else
-      nfail = nfail + 1
-      write (*, '(a, i0, 5a, i0, a, i0, a, 2es12.4)') 'FAIL: line ', lineno, ': ', trim(routine), ' ', trim(arg), &
-           ' = '//trim(token)//': IERR ', ierr, ' (expected ', expected, '), outputs ', out(1:nout)
-    end if
+    if (.not. ok) write (*, '(a, i0, 5a, i0, a, i0, a, 4es12.4)') 'line ', lineno, ': ', trim(routine), ' ', &
+         trim(arg), ' = '//trim(token)//': IERR ', ierr, ' (expected ', expected, '), outputs ', out(1:nout)
+    call check(ok, 'tests/bad_args.txt')
   end do
   close (10)
-  write (*, '(i0, a, i0, a)') npass, ' passed, ', nfail, ' failed'
-  if (nfail /= 0 .or. npass < 150) stop 1
+  call summary(150)
 end program bad_args_f90

@@ -10,9 +10,6 @@ C     with -fsecond-underscore (symbols alpha_interp__ ...).
       CHARACTER*10 SHORT
       CHARACTER*120 LINE
       CHARACTER*8 WORD, CTYPE
-      COMMON /COUNT/ NPASS, NFAIL
-      NPASS = 0
-      NFAIL = 0
       WORD = 'NaN'
       READ (WORD, *) XNAN
       WORD = 'Inf'
@@ -116,18 +113,5 @@ C     Too late to choose a file: the embedded grid is loaded.
       CALL CHECK(INDEX(MSG, 'data/TtauFeH0.dat)') .GT. 0,
      &     'TTAU_INIT path without trailing blanks')
 C
-      WRITE (*, '(I0, A, I0, A)') NPASS, ' passed, ', NFAIL, ' failed'
-      IF (NFAIL .NE. 0) STOP 1
-      END
-C
-      SUBROUTINE CHECK(OK, NAME)
-      LOGICAL OK
-      CHARACTER*(*) NAME
-      COMMON /COUNT/ NPASS, NFAIL
-      IF (OK) THEN
-         NPASS = NPASS + 1
-      ELSE
-         NFAIL = NFAIL + 1
-         WRITE (*, '(2A)') 'FAIL: ', NAME
-      END IF
+      CALL SUMMARY(1)
       END

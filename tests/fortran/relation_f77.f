@@ -7,9 +7,6 @@ C       relation_f77 badenv  with TRAMPEDACH_TTAU=milne in the environment
       IMPLICIT DOUBLE PRECISION (A-H,O-Z)
       CHARACTER*256 MSG
       CHARACTER*8 MODE
-      COMMON /COUNT/ NPASS, NFAIL
-      NPASS = 0
-      NFAIL = 0
       CALL GETARG(1, MODE)
       TEFF = 5774D0
       GLOG = 4.438D0
@@ -84,18 +81,5 @@ C     ALPHA_INTERP_D: inside a triangle the partials are the gradient.
       CALL CHECK(IERR .EQ. -1 .AND. A .NE. A .AND. DADT .NE. DADT
      &     .AND. DADG .NE. DADG, 'ALPHA_INTERP_D bad Teff: NaN')
 C
-      WRITE (*, '(I0, A, I0, A)') NPASS, ' passed, ', NFAIL, ' failed'
-      IF (NFAIL .NE. 0) STOP 1
-      END
-C
-      SUBROUTINE CHECK(OK, NAME)
-      LOGICAL OK
-      CHARACTER*(*) NAME
-      COMMON /COUNT/ NPASS, NFAIL
-      IF (OK) THEN
-         NPASS = NPASS + 1
-      ELSE
-         NFAIL = NFAIL + 1
-         WRITE (*, '(2A)') 'FAIL: ', NAME
-      END IF
+      CALL SUMMARY(1)
       END

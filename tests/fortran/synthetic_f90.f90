@@ -8,7 +8,7 @@ program synthetic_f90
   implicit none
   integer, parameter :: dp = kind(1d0)
   real(dp), parameter :: ln10 = log(10.0_dp)
-  integer :: npass = 0, nfail = 0, ierr, i, k
+  integer :: ierr, i, k
   character(len=512) :: path
   character(len=256) :: msg
   real(dp) :: teff, logg, tau, q, dq, t, dt, back, x, worst
@@ -116,8 +116,7 @@ program synthetic_f90
   call alpha_sigma(5774.0_dp, 4.438_dp, q, ierr)
   call check(ierr == ttau_ok .and. q == 0.030_dp, 'sigma of the Sun from the file')
 
-  write (*, '(i0, a, i0, a)') npass, ' passed, ', nfail, ' failed'
-  if (nfail /= 0) stop 1
+  call summary(1)
 
 contains
 
@@ -145,14 +144,4 @@ contains
     centred = (8 * (f(1) - f(-1)) - (f(2) - f(-2))) / (12 * d) / (10.0_dp**x * ln10)
   end function centred
 
-  subroutine check(ok, name)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: name
-    if (ok) then
-      npass = npass + 1
-    else
-      nfail = nfail + 1
-      write (*, '(2a)') 'FAIL: ', name
-    end if
-  end subroutine check
 end program synthetic_f90

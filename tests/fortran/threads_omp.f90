@@ -8,7 +8,7 @@ program threads_omp
   use trampedach
   implicit none
   integer, parameter :: dp = kind(1d0), nthreads = 8, n = 1000000
-  integer :: npass = 0, nfail = 0, loads, i, k, ierr
+  integer :: loads, i, k, ierr
   real(dp) :: first(4, 0:nthreads - 1)
   integer :: first_ierr(0:nthreads - 1)
   real(dp), allocatable :: pts(:, :), serial(:, :), parallel(:, :)
@@ -71,8 +71,7 @@ program threads_omp
   !$omp end parallel
   call check(all(own), 'each thread reads its own last error message')
 
-  write (*, '(i0, a, i0, a)') npass, ' passed, ', nfail, ' failed'
-  if (nfail /= 0) stop 1
+  call summary(1)
 
 contains
 
@@ -137,14 +136,4 @@ contains
     end select
   end function is_own
 
-  subroutine check(ok, name)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: name
-    if (ok) then
-      npass = npass + 1
-    else
-      nfail = nfail + 1
-      write (*, '(2a)') 'FAIL: ', name
-    end if
-  end subroutine check
 end program threads_omp
