@@ -1,16 +1,21 @@
 # trampedach: build, test, demo, data, install. See README.md.
 #
-#   make            release library (target/release/libtrampedach.{so,a}),
-#                   checks include/trampedach.h is what cbindgen generates
-#   make test       cargo test, then the Fortran 77, Fortran 90 and C harnesses
-#   make demo       alpha for a few stars and over the grid (embedded data)
+#   make            the libraries: target/release/libtrampedach.{so,a} and the
+#                   ILP64 twin libtrampedach_ilp64.{so,a} (8-byte INTEGERs)
+#   make demo       alpha for a few stars and over the grid (Fortran, or C
+#                   when gfortran is missing)
+#   make test       prerequisites first, then cargo test, clippy, the header
+#                   check, and the Fortran 77/90, C, ILP64, install, MESA and
+#                   ASTEC harnesses
 #   make data       fetch TtauFeH0.dat from the CDS archive into data/
 #   make tool       the ttau command-line tool (target/release/ttau)
-#   make header     regenerate include/trampedach.h after changing src/ffi.rs
-#   make bench      ns per call through the .so, cold start, and SciPy for comparison
+#   make header     regenerate include/trampedach.h with cbindgen
+#   make bench      ns per call through the .so, the atmosphere, cold start, SciPy
+#   make astec-ttau target/astec/ttau.o, the ASTEC T(tau) routine (examples/astec)
 #   make test-valgrind  the Fortran and C harnesses under valgrind
 #   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
-#   make install PREFIX=/usr/local
+#   make install PREFIX=/usr/local    (after make; builds nothing)
+#   make uninstall PREFIX=/usr/local
 
 CARGO  ?= cargo
 CC     ?= cc
@@ -19,63 +24,101 @@ ifeq ($(origin FC),default)
 FC := gfortran
 endif
 PREFIX ?= /usr/local
+CBINDGEN_VERSION := 0.29.4
+VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
+MAJOR   := $(firstword $(subst ., ,$(VERSION)))
 
 FFLAGS ?= -O2 -Wall
 CFLAGS ?= -O2 -std=c99 -Wall -Wextra -Werror
 
 LIBDIR  := $(CURDIR)/target/release
 LIB     := $(LIBDIR)/libtrampedach.so
+LIB64   := $(LIBDIR)/libtrampedach_ilp64.so
 BUILD   := target/harness
 LDLIBS  := -L$(LIBDIR) -ltrampedach -Wl,-rpath,$(LIBDIR)
-# The header cbindgen wrote during the last release build.
-FRESH_HEADER = $(shell ls -t target/release/build/trampedach-*/out/trampedach.h 2>/dev/null | head -n 1)
+LDLIBS64 := -L$(LIBDIR) -ltrampedach_ilp64 -Wl,-rpath,$(LIBDIR)
+# The native libraries a static link needs, as rustc reports them for a
+# static library of this toolchain (the crate's dependencies add none).
+NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
-# Every name a Fortran or C caller may link against.
-SYMBOLS := alpha_interp_ alpha_interp_d_ alpha_interp_d__ t_of_tau_d_ t_of_tau_d__ \
-           ttau_set_relation_ ttau_set_relation__ ttau_set_relation_c \
-           hopf_q_ hopf_q_vec_ hopf_q_vec__ tau_of_t_ tau_of_T_ t_of_tau_ alpha_sigma_ \
-           ttau_init_ ttau_errmsg_ ttau_init_c ttau_errmsg_c ttau_load_count_ \
-           alpha_interp__ hopf_q__ tau_of_t__ t_of_tau__ alpha_sigma__ \
-           ttau_init__ ttau_errmsg__
+CDS_URL := https://cdsarc.cds.unistra.fr/ftp/J/MNRAS/442/805
 
-CDS_DIR := http://cdsarc.u-strasbg.fr/ftp/J/MNRAS/442/805
+.PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo data \
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau
 
-.PHONY: tool all lib check-header header test cargo-test harness symbols demo data install clean test-valgrind fuzz bench
+all: lib
 
-all: lib check-header
-
+# The library, then its ILP64 twin (same symbols, 8-byte integers) built in
+# a target directory of its own and copied beside it. The .so.MAJOR links
+# let programs linked here find the SONAME at run time.
 lib:
 	$(CARGO) build --release --lib
+	$(CARGO) build --release --lib --features ilp64 --target-dir target/ilp64
+	cp target/ilp64/release/libtrampedach.so $(LIB64)
+	cp target/ilp64/release/libtrampedach.a $(LIBDIR)/libtrampedach_ilp64.a
+	ln -sf libtrampedach.so $(LIBDIR)/libtrampedach.so.$(MAJOR)
+	ln -sf libtrampedach_ilp64.so $(LIBDIR)/libtrampedach_ilp64.so.$(MAJOR)
+	@mkdir -p target
+	@echo 'fn main() {}' > target/empty.rs
+	@rustc --crate-type staticlib --print native-static-libs -o target/empty.a target/empty.rs 2>&1 \
+	  | sed -n 's/.*native-static-libs: //p' > target/native-static-libs.txt
 
 tool:
 	$(CARGO) build --release --features tool --bin ttau
 
-check-header: lib
-	@cmp -s "$(FRESH_HEADER)" include/trampedach.h || \
-	  { echo "include/trampedach.h is stale: run 'make header' and commit it"; exit 1; }
+# cbindgen reads src/ffi.rs with its macros expanded (RUSTC_BOOTSTRAP lets
+# the stable compiler print the expansion); its C++ guards get C89 comments.
+CBINDGEN = RUSTC_BOOTSTRAP=1 cbindgen --quiet --config cbindgen.toml --crate trampedach \
+           | sed -E 's@^((\#endif|\}) +)// (.*)$$@\1/* \3 */@'
 
-header: lib
-	cp "$(FRESH_HEADER)" include/trampedach.h
+header:
+	@cbindgen --version | grep -q "$(CBINDGEN_VERSION)" || { echo "make header needs cbindgen $(CBINDGEN_VERSION) (cargo install --locked cbindgen --version $(CBINDGEN_VERSION))"; exit 1; }
+	$(CBINDGEN) > include/trampedach.h
 
-test: cargo-test all symbols harness
+check-header:
+	@if cbindgen --version 2>/dev/null | grep -q "$(CBINDGEN_VERSION)"; then \
+	  $(CBINDGEN) > target/trampedach.h.fresh && cmp -s target/trampedach.h.fresh include/trampedach.h \
+	    && echo "include/trampedach.h is what cbindgen $(CBINDGEN_VERSION) generates" \
+	    || { echo "include/trampedach.h is stale: run 'make header' and commit it"; diff target/trampedach.h.fresh include/trampedach.h | head -20; exit 1; }; \
+	else echo "(cbindgen $(CBINDGEN_VERSION) not installed: header freshness not checked)"; fi
+
+prereqs:
+	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
+
+test: prereqs cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example
 
 # --features tool: the ttau tool and its tests (the library never needs it).
 cargo-test:
 	$(CARGO) test --features tool
 
-symbols: lib
-	@missing=0; for s in $(SYMBOLS); do \
-	  nm -D --defined-only $(LIB) | awk '{print $$3}' | grep -qx "$$s" || { echo "missing symbol: $$s"; missing=1; }; \
-	done; test $$missing = 0 && echo "nm -D: all $(words $(SYMBOLS)) symbols exported"
+clippy:
+	@if $(CARGO) clippy --version >/dev/null 2>&1; then \
+	  $(CARGO) clippy --quiet --all-targets --all-features -- -D warnings && echo "cargo clippy: clean"; \
+	else echo "(cargo clippy not installed: lints skipped)"; fi
+
+docs:
+	@RUSTDOCFLAGS="-D warnings" $(CARGO) doc --quiet --no-deps && echo "cargo doc: no warnings"
+
+# Every function of the header is exported, and nothing else (but Rust's own).
+symbols: lib | $(BUILD)
+	@sed -n -E 's/^(void|size_t|const char \*) ?\**([a-z_A-Z0-9]+)\(.*/\2/p' include/trampedach.h | sort > $(BUILD)/symbols-header.txt
+	@for l in $(LIB) $(LIB64); do \
+	  nm -D --defined-only $$l | awk '$$2 == "T" {print $$3}' | sort > $(BUILD)/symbols-lib.txt; \
+	  cmp -s $(BUILD)/symbols-header.txt $(BUILD)/symbols-lib.txt || { echo "$$l: exports differ from the header:"; diff $(BUILD)/symbols-header.txt $(BUILD)/symbols-lib.txt; exit 1; }; \
+	  readelf -d $$l | grep -q "SONAME.*$$(basename $$l).$(MAJOR)]" || { echo "$$l: no SONAME $$(basename $$l).$(MAJOR)"; exit 1; }; \
+	done; echo "nm -D: the $$(wc -l < $(BUILD)/symbols-header.txt) functions of the header are what both libraries export; SONAMEs .so.$(MAJOR)"
 
 $(BUILD):
 	mkdir -p $(BUILD)
 
+$(BUILD)/synthetic_nonuniform.dat: tests/common/synthetic.rs examples/synthetic_grid.rs | $(BUILD)
+	$(CARGO) run --quiet --release --example synthetic_grid -- curved nonuniform > $@
 $(BUILD)/synthetic_%.dat: tests/common/synthetic.rs examples/synthetic_grid.rs | $(BUILD)
 	$(CARGO) run --quiet --release --example synthetic_grid -- $* > $@
 
 # The pass/fail bookkeeping every Fortran test program links.
 CHECK := tests/fortran/check.f
+MODULE := fortran/trampedach.F90
 
 $(BUILD)/embedded_f77: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
 	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
@@ -85,22 +128,36 @@ $(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
 
 # The same program against the static library, as codes without rpath link it.
 $(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LIBDIR)/libtrampedach.a -lgcc_s -lutil -lrt -lpthread -lm -ldl
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LIBDIR)/libtrampedach.a $(NATIVE_LIBS)
 
 $(BUILD)/relation_f77: tests/fortran/relation_f77.f $(CHECK) lib | $(BUILD)
 	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
-$(BUILD)/synthetic_f90: fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/synthetic_f90.f90 $(CHECK) $(LDLIBS)
+$(BUILD)/atmosphere_f77: tests/fortran/atmosphere_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
-$(BUILD)/bad_args_f90: fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/bad_args_f90.f90 $(CHECK) $(LDLIBS)
+# A legacy code compiled with -fdefault-integer-8, linked to the ILP64 twin.
+$(BUILD)/ilp64_f77: tests/fortran/ilp64_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -fdefault-integer-8 -o $@ $< $(CHECK) $(LDLIBS64)
 
-$(BUILD)/threads_omp: fortran/trampedach.f90 tests/fortran/threads_omp.f90 $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -fopenmp -J $(BUILD) -o $@ fortran/trampedach.f90 tests/fortran/threads_omp.f90 $(CHECK) $(LDLIBS)
+$(BUILD)/ilp64_f90: $(MODULE) tests/fortran/ilp64_f90.f90 $(CHECK) lib | $(BUILD)
+	mkdir -p $(BUILD)/ilp64
+	$(FC) $(FFLAGS) -fdefault-integer-8 -DTRAMPEDACH_ILP64 -J $(BUILD)/ilp64 -o $@ $(MODULE) tests/fortran/ilp64_f90.f90 $(CHECK) $(LDLIBS64)
+
+$(BUILD)/%_f90: $(MODULE) tests/fortran/%_f90.f90 $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -J $(BUILD) -o $@ $(MODULE) tests/fortran/$*_f90.f90 $(CHECK) $(LDLIBS)
+
+$(BUILD)/threads_omp: $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -fopenmp -J $(BUILD) -o $@ $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) $(LDLIBS)
 
 $(BUILD)/%: tests/c/%.c include/trampedach.h lib | $(BUILD)
 	$(CC) $(CFLAGS) -Iinclude -o $@ $< $(LDLIBS) -lm
+
+# The header compiles as C89, C99 and C++.
+$(BUILD)/header_c89.o: include/trampedach.h | $(BUILD)
+	$(CC) -std=c89 -pedantic -Wall -Wextra -Werror -fsyntax-only -x c include/trampedach.h
+	c++ -Wall -Wextra -Werror -fsyntax-only -x c++ include/trampedach.h
+	touch $@
 
 # Each harness prints "N passed, M failed" and must print nothing else on
 # stderr: the library is silent unless TRAMPEDACH_VERBOSE=1.
@@ -111,10 +168,12 @@ define run_quiet
 	  exit $$rc
 endef
 
-HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static relation_f77 synthetic_f90 test_abi \
-             bad_args bad_args_f90 threads_omp synthetic_linear.dat synthetic_curved.dat)
+HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static relation_f77 atmosphere_f77 ilp64_f77 ilp64_f90 \
+             synthetic_f90 atmosphere_f90 bad_args_f90 threads_omp test_abi atmosphere_c bad_args header_c89.o \
+             synthetic_linear.dat synthetic_curved.dat)
 QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE -u TRAMPEDACH_TTAU
 LINEAR  := $(BUILD)/synthetic_linear.dat
+CURVED  := $(BUILD)/synthetic_curved.dat
 
 harness: $(HARNESS)
 	$(call run_quiet,Fortran 77 on the embedded default,$(QUIET) $(BUILD)/embedded_f77)
@@ -123,15 +182,72 @@ harness: $(HARNESS)
 	$(call run_quiet,Fortran 77: TTAU_SET_RELATION and the derivative routines,$(QUIET) $(BUILD)/relation_f77 set)
 	$(call run_quiet,Fortran 77: TRAMPEDACH_TTAU=krishna_swamy,$(QUIET) TRAMPEDACH_TTAU=krishna_swamy $(BUILD)/relation_f77 env)
 	$(call run_quiet,Fortran 77: TRAMPEDACH_TTAU=milne (unknown),$(QUIET) TRAMPEDACH_TTAU=milne $(BUILD)/relation_f77 badenv)
+	$(call run_quiet,Fortran 77: TTAU_ATMOSPHERE with an EXTERNAL opacity routine,$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(BUILD)/atmosphere_f77)
+	$(call run_quiet,Fortran 77 with -fdefault-integer-8 against libtrampedach_ilp64,$(QUIET) $(BUILD)/ilp64_f77)
+	$(call run_quiet,Fortran 90 module with -fdefault-integer-8 -DTRAMPEDACH_ILP64,$(QUIET) $(BUILD)/ilp64_f90)
 	$(call run_quiet,Fortran 90 module on the synthetic grid via TTAU_INIT,$(QUIET) $(BUILD)/synthetic_f90 $(LINEAR))
+	$(call run_quiet,Fortran 90: ttau_atmosphere with a bind(C) opacity routine,$(QUIET) $(BUILD)/atmosphere_f90 $(CURVED))
 	$(call run_quiet,C on the synthetic grid via TRAMPEDACH_DATA,$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/test_abi)
+	$(call run_quiet,C: the atmosphere through the ABI,$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(BUILD)/atmosphere_c)
 	$(call run_quiet,C bad arguments (tests/bad_args.txt),$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt)
 	$(call run_quiet,Fortran bad arguments (tests/bad_args.txt),$(QUIET) $(BUILD)/bad_args_f90 tests/bad_args.txt $(LINEAR))
-	$(call run_quiet,OpenMP: first call from 8 threads; 1e6 calls parallel vs serial; per-thread messages,$(QUIET) TRAMPEDACH_DATA=$(BUILD)/synthetic_curved.dat $(BUILD)/threads_omp)
+	$(call run_quiet,OpenMP: first call from 8 threads; 1e6 calls parallel vs serial; two opacity routines at once,$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(BUILD)/threads_omp)
 	@echo "== TRAMPEDACH_VERBOSE=1 sends messages to stderr, and only then"
 	@$(QUIET) TRAMPEDACH_VERBOSE=1 TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt 2> $(BUILD)/verbose.txt > /dev/null
 	@grep -q "^trampedach: IERR = -1: invalid argument: teff = NaN" $(BUILD)/verbose.txt \
 	  && echo "1 passed, 0 failed" || { echo "no message on stderr with TRAMPEDACH_VERBOSE=1"; echo "0 passed, 1 failed"; exit 1; }
+	@echo "== the C demo prints the Fortran demo's table"
+	@$(MAKE) --no-print-directory demo-c > $(BUILD)/demo_c.txt && $(MAKE) --no-print-directory demo-fortran > $(BUILD)/demo_f.txt \
+	  && grep -v '^make' $(BUILD)/demo_c.txt | grep -v "^For the Fortran" > $(BUILD)/demo_c.cmp && grep -v '^make' $(BUILD)/demo_f.txt > $(BUILD)/demo_f.cmp \
+	  && cmp -s $(BUILD)/demo_c.cmp $(BUILD)/demo_f.cmp && echo "1 passed, 0 failed" \
+	  || { diff $(BUILD)/demo_c.cmp $(BUILD)/demo_f.cmp; echo "0 passed, 1 failed"; exit 1; }
+
+# make install into a scratch prefix, then a C program built against the
+# installed copy through pkg-config (shared and static) and through CMake;
+# make uninstall must leave the prefix as it was.
+INSTALL_TEST := $(CURDIR)/target/install-test
+install-test: lib
+	@echo "== make install, pkg-config, CMake, make uninstall ($(INSTALL_TEST)/prefix)"
+	@rm -rf $(INSTALL_TEST) && mkdir -p $(INSTALL_TEST)/prefix && (cd $(INSTALL_TEST)/prefix && find . | sort) > $(INSTALL_TEST)/before.txt
+	@$(MAKE) --no-print-directory install PREFIX=$(INSTALL_TEST)/prefix > $(INSTALL_TEST)/install.log
+	@PKG_CONFIG_PATH=$(INSTALL_TEST)/prefix/lib/pkgconfig; export PKG_CONFIG_PATH; \
+	  $(CC) $(CFLAGS) -o $(INSTALL_TEST)/installed tests/c/installed.c $$(pkg-config --cflags --libs trampedach) \
+	    -Wl,-rpath,$$(pkg-config --variable=libdir trampedach) && $(QUIET) $(INSTALL_TEST)/installed shared \
+	  && $(CC) $(CFLAGS) -o $(INSTALL_TEST)/installed_static tests/c/installed.c $$(pkg-config --cflags trampedach) \
+	    $$(pkg-config --variable=libdir trampedach)/libtrampedach.a $$(pkg-config --static --libs-only-l trampedach | sed 's/-ltrampedach//') \
+	  && $(QUIET) $(INSTALL_TEST)/installed_static static
+	@if command -v cmake >/dev/null 2>&1; then \
+	  cmake -S tests/cmake -B $(INSTALL_TEST)/cmake -DCMAKE_PREFIX_PATH=$(INSTALL_TEST)/prefix > $(INSTALL_TEST)/cmake.log 2>&1 \
+	  && cmake --build $(INSTALL_TEST)/cmake >> $(INSTALL_TEST)/cmake.log 2>&1 \
+	  && $(QUIET) $(INSTALL_TEST)/cmake/installed cmake || { cat $(INSTALL_TEST)/cmake.log; exit 1; }; \
+	else echo "(cmake not installed: the find_package(trampedach) test is skipped)"; fi
+	@$(MAKE) --no-print-directory uninstall PREFIX=$(INSTALL_TEST)/prefix > /dev/null
+	@(cd $(INSTALL_TEST)/prefix && find . | sort) > $(INSTALL_TEST)/after.txt
+	@cmp -s $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt && echo "make uninstall left the prefix as it was: 1 passed, 0 failed" \
+	  || { echo "make uninstall left:"; diff $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt; exit 1; }
+
+# The MESA example against stand-ins of the MESA modules it uses.
+MESA := examples/mesa
+mesa-example: lib | $(BUILD)
+	@echo "== examples/mesa: run_star_extras.f90 against stand-in MESA modules"
+	@mkdir -p $(BUILD)/mesa
+	@$(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa -o $(BUILD)/mesa/standin \
+	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/run_star_extras.f90 $(MESA)/standin/check_hooks.f90 $(CHECK) $(LDLIBS)
+	$(call run_quiet,MESA hooks on a stand-in star,$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(BUILD)/mesa/standin)
+
+# The ASTEC T(tau) routine, and its tests against stand-in common blocks.
+ASTEC := examples/astec
+astec-ttau: lib
+	@mkdir -p target/astec
+	$(FC) -O2 -std=legacy -c -o target/astec/ttau.o $(ASTEC)/ttau.f
+	@echo "target/astec/ttau.o: link it in place of ttau.nnz.d.o with"
+	@echo "    -L$(LIBDIR) -ltrampedach -Wl,-rpath,$(LIBDIR)"
+
+astec-example: astec-ttau | $(BUILD)
+	@$(FC) $(FFLAGS) -std=legacy -o $(BUILD)/astec_check $(ASTEC)/test/check_ttau.f target/astec/ttau.o $(CHECK) $(LDLIBS)
+	$(call run_quiet,ASTEC ttau with val_c (ASTEC's own q),$(QUIET) TRAMPEDACH_TTAU=val_c $(BUILD)/astec_check val_c)
+	$(call run_quiet,ASTEC ttau with eddington,$(QUIET) TRAMPEDACH_TTAU=eddington $(BUILD)/astec_check eddington)
+	$(call run_quiet,ASTEC ttau with the grid (synthetic),$(QUIET) TRAMPEDACH_TTAU=grid TRAMPEDACH_DATA=$(CURVED) $(BUILD)/astec_check grid)
 
 # valgrind: no invalid reads or writes, no leaks but the grid and the
 # thread-local state that live as long as the process.
@@ -142,6 +258,7 @@ test-valgrind: $(HARNESS)
 	$(QUIET) $(VALGRIND) $(BUILD)/embedded_f77
 	$(QUIET) $(VALGRIND) $(BUILD)/synthetic_f90 $(LINEAR)
 	$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(VALGRIND) $(BUILD)/test_abi
+	$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(VALGRIND) $(BUILD)/atmosphere_c
 	$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(VALGRIND) $(BUILD)/bad_args tests/bad_args.txt
 	$(QUIET) $(VALGRIND) $(BUILD)/bad_args_f90 tests/bad_args.txt $(LINEAR)
 
@@ -149,12 +266,16 @@ test-valgrind: $(HARNESS)
 # venv of its own (benchmark-only, skipped with a message when pip cannot
 # reach PyPI).
 BENCH_VENV := target/bench-venv
-bench: lib $(BUILD)/synthetic_curved.dat
+bench: lib $(BUILD)/synthetic_curved.dat $(BUILD)/synthetic_nonuniform.dat
 	$(CC) -O2 -shared -fPIC -o $(BUILD)/libnoop.so bench/noop.c
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/cold_start bench/cold_start.c $(LDLIBS)
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/bench_abi bench/bench_abi.c $(LDLIBS) \
-	  -L$(BUILD) -lnoop -Wl,-rpath,$(CURDIR)/$(BUILD) -lm
-	@$(QUIET) $(BUILD)/bench_abi $(BUILD)/synthetic_curved.dat $(BUILD)/cold_start
+	  -L$(BUILD) -lnoop -Wl,-rpath,$(CURDIR)/$(BUILD) -lm -lpthread
+	@$(QUIET) $(BUILD)/bench_abi all $(BUILD)/synthetic_curved.dat $(BUILD)/cold_start
+	@echo
+	@echo "The same q(tau) rows on a NON-UNIFORM depth grid (one load per process, so a second process):"
+	@echo
+	@$(QUIET) $(BUILD)/bench_abi depths $(BUILD)/synthetic_nonuniform.dat
 	@echo
 	@if [ ! -x $(BENCH_VENV)/bin/python ] || ! $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
 	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
@@ -169,29 +290,39 @@ fuzz:
 	cd fuzz && RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run -O parse corpus/parse -- -max_total_time=$(FUZZ_SECONDS)
 	cd fuzz && RUSTC_BOOTSTRAP=1 $(CARGO) fuzz run -O evaluate -- -max_total_time=$(FUZZ_SECONDS)
 
-demo: lib | $(BUILD)
-	$(FC) $(FFLAGS) -J $(BUILD) -o $(BUILD)/alpha_demo fortran/trampedach.f90 demo/alpha_demo.f90 $(LDLIBS)
-	@env -u TRAMPEDACH_DATA $(BUILD)/alpha_demo
+# The demo: the Fortran 90 program when gfortran is there, else the same
+# table from C.
+demo: lib
+	@if command -v $(FC) >/dev/null 2>&1; then $(MAKE) --no-print-directory demo-fortran; \
+	else $(MAKE) --no-print-directory demo-c; \
+	  echo "For the Fortran demo: apt-get install gfortran (or dnf install gcc-gfortran), then make demo"; fi
+
+demo-fortran: | $(BUILD)
+	@$(FC) $(FFLAGS) -J $(BUILD) -o $(BUILD)/alpha_demo $(MODULE) demo/alpha_demo.f90 $(LDLIBS)
+	@$(QUIET) $(BUILD)/alpha_demo
+
+demo-c: | $(BUILD)
+	@$(CC) $(CFLAGS) -Iinclude -o $(BUILD)/alpha_demo_c demo/alpha_demo.c $(LDLIBS)
+	@$(QUIET) $(BUILD)/alpha_demo_c
 
 data: data/TtauFeH0.dat
 
 data/TtauFeH0.dat:
 	@command -v curl >/dev/null || { echo "make data needs curl"; exit 1; }
-	@curl -fsSL --max-time 60 -o $@.part $(CDS_DIR)/TtauFeH0.dat \
-	  || { curl -fsSL --max-time 60 -o $@.part.gz $(CDS_DIR)/TtauFeH0.dat.gz && gunzip -c $@.part.gz > $@.part; } \
+	@curl -fsSL --max-time 60 -o $@.part $(CDS_URL)/TtauFeH0.dat \
+	  || { curl -fsSL --max-time 60 -o $@.part.gz $(CDS_URL)/TtauFeH0.dat.gz && gunzip -c $@.part.gz > $@.part; } \
 	  || { rm -f $@.part $@.part.gz; \
-	       echo "make data: could not download TtauFeH0.dat from $(CDS_DIR) (offline?)."; \
+	       echo "make data: could not download TtauFeH0.dat from $(CDS_URL) (offline?)."; \
 	       echo "Fetch it by hand from the CDS catalogue J/MNRAS/442/805 into data/TtauFeH0.dat."; exit 1; }
 	@rm -f $@.part.gz; mv $@.part $@; echo "data/TtauFeH0.dat: use it with TRAMPEDACH_DATA=$(CURDIR)/$@"
 
-install: lib
-	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include $(DESTDIR)$(PREFIX)/share/trampedach/fortran $(DESTDIR)$(PREFIX)/share/trampedach/data
-	install -m 0755 target/release/libtrampedach.so $(DESTDIR)$(PREFIX)/lib/
-	install -m 0644 target/release/libtrampedach.a $(DESTDIR)$(PREFIX)/lib/
-	install -m 0644 include/trampedach.h $(DESTDIR)$(PREFIX)/include/
-	install -m 0644 fortran/trampedach.f90 $(DESTDIR)$(PREFIX)/share/trampedach/fortran/
-	install -m 0644 data/trampedach2014_table1.dat $(DESTDIR)$(PREFIX)/share/trampedach/data/
-	@if [ -f data/TtauFeH0.dat ]; then install -m 0644 data/TtauFeH0.dat $(DESTDIR)$(PREFIX)/share/trampedach/data/; fi
+# Installs what `make` built; builds nothing (sudo's PATH has no cargo).
+install:
+	@PREFIX="$(PREFIX)" DESTDIR="$(DESTDIR)" VERSION="$(VERSION)" STATIC_LIBS="$$(cat target/native-static-libs.txt 2>/dev/null)" \
+	  sh scripts/install.sh install
+
+uninstall:
+	@PREFIX="$(PREFIX)" DESTDIR="$(DESTDIR)" VERSION="$(VERSION)" sh scripts/install.sh uninstall
 
 clean:
 	$(CARGO) clean

@@ -1,15 +1,22 @@
 /* make bench: every routine through the shared library, arguments by
- * reference, exactly as a Fortran code calls it. Runs on the grid given as
- * argv[1] (the SYNTHETIC curved grid: same size and layout as TtauFeH0.dat,
- * so the same cost; its values are not the paper's).
+ * reference, exactly as a Fortran code calls it, on a SYNTHETIC grid of the
+ * size and layout of TtauFeH0.dat (same cost; its values are not the paper's).
  *
- * Workloads, 1e6 calls each, median of 7 repetitions (min, max):
+ *   bench_abi all GRID COLD_START_EXE   every table
+ *   bench_abi depths GRID               the q(tau) rows only (another depth grid)
+ *
+ * Workloads, 1e6 calls each, 7 repetitions: min, median, max ns per call.
  *   (a) points uniform inside the convex hull of the grid
  *   (b) an evolution-track-like path across the grid in small steps
- *   (c) tau log-uniform in 1e-5..1e4 (HOPF_Q, T_OF_TAU; TAU_OF_T at the T of those tau)
- *   floor: an exported function of another shared library that does nothing. */
+ *   (c) tau log-uniform in 1e-5..1e4 (TAU_OF_T: at the T of those tau)
+ *   (d) outside the hull, inside its bounding box; (e) far away
+ *   chain: each call's input depends on the previous result, as in a Newton
+ *   iteration, so calls cannot overlap in the processor
+ *   floor: an exported function of another shared library that does nothing.
+ * The grid is loaded once per process, hence one process per depth grid. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <pthread.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,59 +52,122 @@ static int cmp(const void *a, const void *b) {
     return x < y ? -1 : x > y;
 }
 
-static double teff_a[N], logg_a[N], teff_b[N], logg_b[N], tau_c[N], t_c[N], t_b[N];
-static double sink;
+static double teff_a[N], logg_a[N], teff_b[N], logg_b[N], teff_d[N], logg_d[N], teff_e[N], logg_e[N];
+static double tau_c[N], t_c[N], t_b[N];
+static volatile double sink;
+
+/* ---- the workloads: one loop each, sink keeps every result alive ---- */
 
 typedef void (*workload)(const double *teff, const double *logg, const double *x);
 
 static void run_noop(const double *teff, const double *logg, const double *x) {
     (void)x;
-    double a;
+    double a, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
         noop_(&teff[i], &logg[i], &a, &ierr);
-        sink += a;
+        s += a;
     }
+    sink = s;
 }
 static void run_alpha(const double *teff, const double *logg, const double *x) {
     (void)x;
-    double a;
+    double a, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
         alpha_interp_(&teff[i], &logg[i], &a, &ierr);
-        sink += a;
+        s += a;
     }
+    sink = s;
+}
+static void chain_alpha(const double *teff, const double *logg, const double *x) {
+    (void)x;
+    double a = 0;
+    int ierr;
+    for (int i = 0; i < N; i++) {
+        double t = teff[i] + 1e-300 * a; /* depends on the last result, changes nothing */
+        alpha_interp_(&t, &logg[i], &a, &ierr);
+    }
+    sink = a;
+}
+static void run_alpha_vec(const double *teff, const double *logg, const double *x) {
+    (void)x;
+    enum { BATCH = 1000 };
+    static double a[BATCH];
+    static int ierr[BATCH];
+    int n = BATCH;
+    double s = 0;
+    for (int i = 0; i < N; i += BATCH) {
+        alpha_interp_vec_(&n, &teff[i], &logg[i], a, ierr);
+        s += a[0];
+    }
+    sink = s;
 }
 static void run_hopf(const double *teff, const double *logg, const double *x) {
-    double q, d;
+    double q, d, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
         hopf_q_(&teff[i], &logg[i], &x[i], &q, &d, &ierr);
-        sink += q;
+        s += q;
     }
+    sink = s;
+}
+static void chain_hopf(const double *teff, const double *logg, const double *x) {
+    double q = 0, d;
+    int ierr;
+    for (int i = 0; i < N; i++) {
+        double tau = x[i] + 1e-300 * q;
+        hopf_q_(&teff[i], &logg[i], &tau, &q, &d, &ierr);
+    }
+    sink = q;
 }
 static void run_t(const double *teff, const double *logg, const double *x) {
-    double t, d;
+    double t, d, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
         t_of_tau_(&teff[i], &logg[i], &x[i], &t, &d, &ierr);
-        sink += t;
+        s += t;
     }
+    sink = s;
+}
+static void chain_t(const double *teff, const double *logg, const double *x) {
+    double t = 0, d;
+    int ierr;
+    for (int i = 0; i < N; i++) {
+        double tau = x[i] + 1e-300 * t;
+        t_of_tau_(&teff[i], &logg[i], &tau, &t, &d, &ierr);
+    }
+    sink = t;
 }
 static void run_tau(const double *teff, const double *logg, const double *x) {
-    double tau;
+    double tau, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
         tau_of_t_(&teff[i], &logg[i], &x[i], &tau, &ierr);
-        sink += tau;
+        s += tau;
     }
+    sink = s;
+}
+static void chain_tau(const double *teff, const double *logg, const double *x) {
+    double tau = 0;
+    int ierr;
+    for (int i = 0; i < N; i++) {
+        double t = x[i] + 1e-300 * tau;
+        tau_of_t_(&teff[i], &logg[i], &t, &tau, &ierr);
+    }
+    sink = tau;
 }
 
-static double floor_ns;
+/* ---- timing ---- */
 
-static void report(const char *routine, const char *what, workload w, const double *teff, const double *logg,
-                   const double *x) {
-    double ns[REPS];
+static double floor_min;
+
+static void row(const char *routine, const char *what, const double *ns) {
+    printf("| %-17s | %-44s | %6.1f | %6.1f | %6.1f | %6.1f |\n", routine, what, ns[0], ns[REPS / 2], ns[REPS - 1],
+           ns[0] / floor_min);
+}
+
+static void time_workload(workload w, const double *teff, const double *logg, const double *x, double *ns) {
     w(teff, logg, x); /* warm up */
     for (int r = 0; r < REPS; r++) {
         double t0 = now();
@@ -105,12 +175,43 @@ static void report(const char *routine, const char *what, workload w, const doub
         ns[r] = (now() - t0) / N;
     }
     qsort(ns, REPS, sizeof ns[0], cmp);
-    if (floor_ns == 0) floor_ns = ns[REPS / 2];
-    printf("| %-12s | %-38s | %8.1f | %6.1f | %6.1f | %6.1f |\n", routine, what, ns[REPS / 2], ns[0], ns[REPS - 1],
-           ns[REPS / 2] / floor_ns);
 }
 
-static void report_vec(void) {
+static void report(const char *routine, const char *what, workload w, const double *teff, const double *logg,
+                   const double *x) {
+    double ns[REPS];
+    time_workload(w, teff, logg, x, ns);
+    if (floor_min == 0) floor_min = ns[0];
+    row(routine, what, ns);
+}
+
+/* Two threads at once, each its own 1e6 calls: ns per call per thread. */
+struct job {
+    workload w;
+    const double *teff, *logg, *x;
+};
+static void *thread_main(void *p) {
+    struct job *j = p;
+    j->w(j->teff, j->logg, j->x);
+    return NULL;
+}
+static void report_threads(const char *routine, const char *what, workload w, const double *teff,
+                           const double *logg, const double *x) {
+    double ns[REPS];
+    struct job jobs[2] = {{w, teff, logg, x}, {w, teff, logg, x}};
+    w(teff, logg, x);
+    for (int r = 0; r < REPS; r++) {
+        pthread_t th[2];
+        double t0 = now();
+        for (int k = 0; k < 2; k++) pthread_create(&th[k], NULL, thread_main, &jobs[k]);
+        for (int k = 0; k < 2; k++) pthread_join(th[k], NULL);
+        ns[r] = (now() - t0) / N;
+    }
+    qsort(ns, REPS, sizeof ns[0], cmp);
+    row(routine, what, ns);
+}
+
+static void report_hopf_vec(void) {
     enum { DEPTHS = 100, CALLS = 10000 };
     static double tau[DEPTHS], q[DEPTHS], d[DEPTHS];
     for (int k = 0; k < DEPTHS; k++) tau[k] = pow(10.0, -5.0 + 9.0 * k / (DEPTHS - 1));
@@ -120,17 +221,106 @@ static void report_vec(void) {
         double t0 = now();
         for (int i = 0; i < CALLS; i++) {
             hopf_q_vec_(&teff_a[i], &logg_a[i], &n, tau, q, d, &ierr);
-            sink += q[0];
+            sink = q[0];
         }
         ns[r] = (now() - t0) / ((double)CALLS * DEPTHS);
     }
     qsort(ns, REPS, sizeof ns[0], cmp);
-    printf("| %-12s | %-38s | %8.1f | %6.1f | %6.1f | %6.1f |\n", "HOPF_Q_VEC", "(a), 100 depths per call: per depth",
-           ns[REPS / 2], ns[0], ns[REPS - 1], ns[REPS / 2] / floor_ns);
+    row("HOPF_Q_VEC", "(a), 100 depths per call: per depth", ns);
 }
 
-/* Median wall time of a fresh process running cold_start ARG, and the median
- * of what it reports from main() to the first result. */
+/* ---- the atmosphere, with the toy opacity of tests/README.md ---- */
+
+struct toy {
+    double factor; /* kappa multiplied by this (finite-difference partials) */
+    long calls;
+};
+
+static void toy_kap(const double *lnp, const double *lnt, void *kdata, double *kappa, double *dlnkap_dlnp,
+                    double *dlnkap_dlnt, int *ierr) {
+    struct toy *k = kdata;
+    const double k_b = 1.380649e-16, m_u = 1.66053906660e-24, mu = 1.3, x = 0.7, z = 0.02;
+    double p = exp(*lnp), t = exp(*lnt);
+    double rho = p * mu * m_u / (k_b * t);
+    double t3 = t * t * t;
+    double h_minus = 2.5e-31 * (z / 0.02) * sqrt(rho) * t3 * t3 * t3;
+    double ion = 1.0 / (1.0 + exp((1e4 - t) / 800.0));
+    double es = 0.2 * (1.0 + x) * ion;
+    double kap = h_minus + es + 1e-4;
+    *kappa = k->factor * kap;
+    *dlnkap_dlnp = 0.5 * h_minus / kap;
+    *dlnkap_dlnt = (8.5 * h_minus + es * (1.0 - ion) * t / 800.0) / kap;
+    *ierr = 0;
+    k->calls++;
+}
+
+/* ln P at tau_base without partials: TTAU_ATMOSPHERE_PROFILE at one depth. */
+static double lnp_only(double teff, double logg, double tau_base, struct toy *k) {
+    int n = 1, ierr;
+    double lnp, lnt;
+    ttau_atmosphere_profile_(&teff, &logg, &n, &tau_base, toy_kap, k, &lnp, &lnt, &ierr);
+    return lnp;
+}
+
+static void report_atmosphere(const char *star, double teff, double logg) {
+    enum { CALLS = 2000 };
+    const double tau_base = 2.0 / 3.0;
+    double lnp, lnt, d[5];
+    int ierr;
+    struct toy k = {1.0, 0};
+    ttau_atmosphere_(&teff, &logg, &tau_base, toy_kap, &k, &lnp, &lnt, &d[0], &d[1], &d[2], &d[3], &d[4], &ierr);
+    if (ierr < 0) {
+        printf("TTAU_ATMOSPHERE failed at %s: IERR %d\n", star, ierr);
+        exit(1);
+    }
+    long evals = k.calls;
+    /* The callback alone, at the same number of calls and similar arguments. */
+    double cb[REPS], full[REPS], fd[REPS];
+    for (int r = 0; r < REPS; r++) {
+        double kk, a, b, t0 = now();
+        for (int i = 0; i < CALLS; i++)
+            for (long e = 0; e < evals; e++) {
+                double lp = 9.0 + 1e-3 * e, lt = 8.6 + 1e-4 * e;
+                toy_kap(&lp, &lt, &k, &kk, &a, &b, &ierr);
+                sink = kk;
+            }
+        cb[r] = (now() - t0) / CALLS;
+        t0 = now();
+        for (int i = 0; i < CALLS; i++) {
+            ttau_atmosphere_(&teff, &logg, &tau_base, toy_kap, &k, &lnp, &lnt, &d[0], &d[1], &d[2], &d[3], &d[4],
+                             &ierr);
+            sink = lnp;
+        }
+        full[r] = (now() - t0) / CALLS;
+        /* Finite-difference partials in ln Teff, ln g and ln kappa: one
+         * integration plus two per parameter, without sensitivity equations. */
+        t0 = now();
+        for (int i = 0; i < CALLS / 10; i++) {
+            const double h = 1e-4;
+            double s = lnp_only(teff, logg, tau_base, &k);
+            s += lnp_only(teff * exp(h), logg, tau_base, &k) - lnp_only(teff * exp(-h), logg, tau_base, &k);
+            s += lnp_only(teff, logg + h / log(10.0), tau_base, &k) - lnp_only(teff, logg - h / log(10.0), tau_base, &k);
+            k.factor = exp(h);
+            s += lnp_only(teff, logg, tau_base, &k);
+            k.factor = exp(-h);
+            s -= lnp_only(teff, logg, tau_base, &k);
+            k.factor = 1.0;
+            sink = s;
+        }
+        fd[r] = (now() - t0) / (CALLS / 10);
+    }
+    qsort(cb, REPS, sizeof cb[0], cmp);
+    qsort(full, REPS, sizeof full[0], cmp);
+    qsort(fd, REPS, sizeof fd[0], cmp);
+    k.calls = 0;
+    lnp_only(teff, logg, tau_base, &k);
+    long evals_fd = 7 * k.calls;
+    printf("| %-28s | %5ld | %8.2f | %8.2f | %8.2f | %5ld | %8.2f | %8.2f |\n", star, evals, full[0] / 1e3,
+           cb[0] / 1e3, (full[0] - cb[0]) / 1e3, evals_fd, fd[0] / 1e3, (double)exp(lnp));
+}
+
+/* ---- cold start: a fresh process per run ---- */
+
 static void cold(const char *exe, const char *arg, double *process_ns, double *inproc_ns) {
     enum { RUNS = 21 };
     double wall[RUNS], inproc[RUNS];
@@ -161,30 +351,35 @@ static void cold(const char *exe, const char *arg, double *process_ns, double *i
     }
     qsort(wall, RUNS, sizeof wall[0], cmp);
     qsort(inproc, RUNS, sizeof inproc[0], cmp);
-    *process_ns = wall[RUNS / 2];
-    *inproc_ns = inproc[RUNS / 2];
+    *process_ns = wall[0];
+    *inproc_ns = inproc[0];
 }
 
-int main(int argc, char **argv) {
-    if (argc < 3) {
-        printf("usage: bench_abi GRID COLD_START_EXE\n");
-        return 2;
-    }
+/* ---- the points ---- */
+
+static void make_points(void) {
     int ierr;
-    ttau_init_c(argv[1], strlen(argv[1]), &ierr);
-    if (ierr != 0) {
-        printf("cannot load %s\n", argv[1]);
-        return 1;
-    }
-    /* (a) uniform inside the hull: rejection from the bounding box, by IERR. */
-    for (int i = 0; i < N;) {
-        double teff = pow(10.0, log10(4185.0) + (log10(6901.0) - log10(4185.0)) * uniform());
+    const double u0 = log10(4185.0), u1 = log10(6901.0);
+    /* (a) inside and (d) outside the hull, from the bounding box, by IERR. */
+    for (int i = 0, j = 0; i < N || j < N;) {
+        double teff = pow(10.0, u0 + (u1 - u0) * uniform());
         double logg = 2.2 + (4.74 - 2.2) * uniform(), a;
         alpha_interp_(&teff, &logg, &a, &ierr);
-        if (ierr == 0) {
+        if (ierr == 0 && i < N) {
             teff_a[i] = teff;
-            logg_a[i] = logg;
-            i++;
+            logg_a[i++] = logg;
+        } else if (ierr == 1 && j < N) {
+            teff_d[j] = teff;
+            logg_d[j++] = logg;
+        }
+    }
+    /* (e) far away: Teff 2000-50000 K, log g -1..8, outside the box. */
+    for (int i = 0; i < N;) {
+        double teff = pow(10.0, log10(2000.0) + (log10(50000.0) - log10(2000.0)) * uniform());
+        double logg = -1.0 + 9.0 * uniform();
+        if (teff < 4185.0 || teff > 6901.0 || logg < 2.2 || logg > 4.74) {
+            teff_e[i] = teff;
+            logg_e[i++] = logg;
         }
     }
     /* (b) a track: a solar-like star from the main sequence up the giant
@@ -206,28 +401,84 @@ int main(int argc, char **argv) {
         t_of_tau_(&teff_a[i], &logg_a[i], &tau_c[i], &t_c[i], &d, &ierr);
         t_of_tau_(&teff_b[i], &logg_b[i], &tau_c[i], &t_b[i], &d, &ierr);
     }
+}
 
-    printf("| routine      | workload                               | median ns |  min   |  max   | x floor |\n");
-    printf("| ------------ | -------------------------------------- | --------: | -----: | -----: | ------: |\n");
-    report("(noop)", "exported no-op in a .so: the floor", run_noop, teff_a, logg_a, NULL);
-    report("ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL);
-    report("ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL);
-    report("HOPF_Q", "(a) + (c)", run_hopf, teff_a, logg_a, tau_c);
+static void header(void) {
+    printf("| routine           | workload                                     |  min   | median |  max   | min/floor |\n");
+    printf("| ----------------- | -------------------------------------------- | -----: | -----: | -----: | ------: |\n");
+}
+
+static void q_rows(const char *grid) {
+    char what[96];
+    snprintf(what, sizeof what, "(a) + (c), %s", grid);
+    report("HOPF_Q", what, run_hopf, teff_a, logg_a, tau_c);
     report("HOPF_Q", "(b) + (c)", run_hopf, teff_b, logg_b, tau_c);
+    report("HOPF_Q", "(a) + (c), chain", chain_hopf, teff_a, logg_a, tau_c);
     report("T_OF_TAU", "(a) + (c)", run_t, teff_a, logg_a, tau_c);
     report("T_OF_TAU", "(b) + (c)", run_t, teff_b, logg_b, tau_c);
+    report("T_OF_TAU", "(a) + (c), chain", chain_t, teff_a, logg_a, tau_c);
     report("TAU_OF_T", "(a) + T of (c)", run_tau, teff_a, logg_a, t_c);
     report("TAU_OF_T", "(b) + T of (c)", run_tau, teff_b, logg_b, t_b);
-    report_vec();
+    report("TAU_OF_T", "(a) + T of (c), chain", chain_tau, teff_a, logg_a, t_c);
+}
+
+int main(int argc, char **argv) {
+    int all = argc == 4 && strcmp(argv[1], "all") == 0, depths = argc == 3 && strcmp(argv[1], "depths") == 0;
+    if (!all && !depths) {
+        printf("usage: bench_abi all GRID COLD_START_EXE | bench_abi depths GRID\n");
+        return 2;
+    }
+    int ierr;
+    ttau_init_c(argv[2], strlen(argv[2]), &ierr);
+    if (ierr != 0) {
+        printf("cannot load %s\n", argv[2]);
+        return 1;
+    }
+    make_points();
+    const char *name = strrchr(argv[2], '/') ? strrchr(argv[2], '/') + 1 : argv[2];
+    header();
+    report("(noop)", "exported no-op in a .so: the floor", run_noop, teff_a, logg_a, NULL);
+    if (depths) {
+        q_rows(name);
+        return 0;
+    }
+    report("ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL);
+    report("ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL);
+    report("ALPHA_INTERP", "(a), chain", chain_alpha, teff_a, logg_a, NULL);
+    report("ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, teff_d, logg_d, NULL);
+    report("ALPHA_INTERP", "(e) far outside", run_alpha, teff_e, logg_e, NULL);
+    report_threads("ALPHA_INTERP", "(a), two threads at once, per thread", run_alpha, teff_a, logg_a, NULL);
+    report("ALPHA_INTERP_VEC", "(a), batches of 1000: per point", run_alpha_vec, teff_a, logg_a, NULL);
+    q_rows(name);
+    report_threads("HOPF_Q", "(a) + (c), two threads at once, per thread", run_hopf, teff_a, logg_a, tau_c);
+    report_hopf_vec();
+
+    /* The alpha cost for the SciPy comparison, read by bench/scipy_alpha.py. */
+    {
+        double ns[REPS];
+        time_workload(run_alpha, teff_a, logg_a, NULL, ns);
+        FILE *f = fopen("target/harness/bench_alpha_min_ns.txt", "w");
+        if (f) {
+            fprintf(f, "%.3f\n", ns[0]);
+            fclose(f);
+        }
+    }
+
+    printf("\nTTAU_ATMOSPHERE with partials, default tolerance, tau_base = 2/3, toy opacity (min of %d runs):\n\n",
+           REPS);
+    printf("| star                         | evals | us/call  | callback | library  | FD evals | FD us/call | P (dyn/cm2) |\n");
+    printf("| ---------------------------- | ----: | -------: | -------: | -------: | -------: | ---------: | ----------: |\n");
+    report_atmosphere("Sun (5774 K, 4.438)", 5774.0, 4.438);
+    report_atmosphere("giant (4800 K, 2.5)", 4800.0, 2.5);
+    report_atmosphere("F dwarf (6500 K, 4.3)", 6500.0, 4.3);
 
     double base_p, base_i, emb_p, emb_i, file_p, file_i;
-    cold(argv[2], "none", &base_p, &base_i);
-    cold(argv[2], "embedded", &emb_p, &emb_i);
-    cold(argv[2], argv[1], &file_p, &file_i);
-    printf("\n| cold start (median of 21 fresh processes) | main() to first ALPHA_INTERP | whole process minus an empty one |\n");
-    printf("| ----------------------------------------- | ---------------------------: | -------------------------------: |\n");
-    printf("| embedded Table 1                          | %25.3f ms | %29.3f ms |\n", emb_i / 1e6, (emb_p - base_p) / 1e6);
-    printf("| from the grid file (TTAU_INIT)            | %25.3f ms | %29.3f ms |\n", file_i / 1e6, (file_p - base_p) / 1e6);
-    if (sink == 12345.678) printf(" ");
+    cold(argv[3], "none", &base_p, &base_i);
+    cold(argv[3], "embedded", &emb_p, &emb_i);
+    cold(argv[3], argv[2], &file_p, &file_i);
+    printf("\n| cold start (min of 21 fresh processes) | main() to first ALPHA_INTERP | whole process minus an empty one |\n");
+    printf("| -------------------------------------- | ---------------------------: | -------------------------------: |\n");
+    printf("| embedded Table 1                       | %25.3f ms | %29.3f ms |\n", emb_i / 1e6, (emb_p - base_p) / 1e6);
+    printf("| from the grid file (TTAU_INIT)         | %25.3f ms | %29.3f ms |\n", file_i / 1e6, (file_p - base_p) / 1e6);
     return 0;
 }

@@ -33,6 +33,12 @@ def one(points):
 
 vec = sorted(one(xy) for _ in range(7))
 single = sorted(one(xy[i : i + 1]) for i in range(2000))
-print(f"| SciPy {sys.modules['scipy'].__version__:<6} | LinearNDInterpolator, (a), 1e6 points at once | {vec[3]:8.1f} | {vec[0]:6.1f} | {vec[-1]:6.1f} |")
-print(f"| SciPy        | LinearNDInterpolator, one point per call     | {single[len(single) // 2]:8.1f} | {single[0]:6.1f} | {single[-1]:6.1f} |")
+print(f"| SciPy {sys.modules['scipy'].__version__:<6} | workload | min ns | median | max |")
+print("| --- | --- | ---: | ---: | ---: |")
+print(f"| | LinearNDInterpolator, (a), 1e6 points at once | {vec[0]:6.1f} | {vec[3]:6.1f} | {vec[-1]:6.1f} |")
+print(f"| | LinearNDInterpolator, one point per call     | {single[0]:6.1f} | {single[len(single) // 2]:6.1f} | {single[-1]:6.1f} |")
 print(f"(SciPy triangulation and interpolator built in {build * 1e3:.2f} ms)")
+ours = root / "target/harness/bench_alpha_min_ns.txt"
+if ours.exists():
+    a = float(ours.read_text())
+    print(f"ALPHA_INTERP (a) min {a:.1f} ns: SciPy is {vec[0] / a:.1f}x slower vectorised, {single[0] / a:.0f}x one point per call")

@@ -3,6 +3,10 @@
 //!
 //!     cargo run --example synthetic_grid -- linear > target/synthetic_linear.dat
 //!     cargo run --example synthetic_grid -- curved > target/synthetic_curved.dat
+//!     cargo run --example synthetic_grid -- curved nonuniform > target/synthetic_nonuniform.dat
+//!
+//! The second argument chooses the log10 tau grid: `uniform` (0.1 dex, the
+//! default) or `nonuniform` (irregular steps, as the real file very likely has).
 //!
 //! See tests/common/synthetic.rs for the forms.
 
@@ -10,14 +14,23 @@
 mod synthetic;
 
 fn main() {
-    let arg = std::env::args().nth(1).unwrap_or_default();
-    let form = match arg.as_str() {
-        "linear" => synthetic::Form::Linear,
-        "curved" => synthetic::Form::Curved,
-        _ => {
-            eprintln!("usage: synthetic_grid linear|curved > FILE");
-            std::process::exit(2);
-        }
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let usage = || -> ! {
+        eprintln!("usage: synthetic_grid linear|curved [uniform|nonuniform] > FILE");
+        std::process::exit(2);
     };
-    print!("{}", synthetic::grid_text(form, synthetic::Alpha::Table1));
+    let form = match args.first().map(String::as_str) {
+        Some("linear") => synthetic::Form::Linear,
+        Some("curved") => synthetic::Form::Curved,
+        _ => usage(),
+    };
+    let depths = match args.get(1).map(String::as_str) {
+        None | Some("uniform") => synthetic::Depths::Uniform,
+        Some("nonuniform") => synthetic::Depths::NonUniform,
+        _ => usage(),
+    };
+    if args.len() > 2 {
+        usage();
+    }
+    print!("{}", synthetic::grid_text_on(form, synthetic::Alpha::Table1, depths));
 }

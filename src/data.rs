@@ -1,7 +1,7 @@
 //! Readers for the two data sources: Table 1 of the paper (embedded) and the
 //! CDS file `TtauFeH0.dat` (catalogue J/MNRAS/442/805).
 //!
-//! Layout of the CDS file (REFERENCE.md, section 2): a title line; a Teff row,
+//! Layout of the CDS file (docs/method.md): a title line; a Teff row,
 //! a log g row, an [Fe/H] row, an alpha row and a sigma-alpha row, each a few
 //! label words followed by N numbers; then one row per optical depth: log10
 //! tau followed by N values of q. Columns are identified by their own (Teff,
@@ -11,7 +11,7 @@
 use std::io::{BufRead, Read};
 use std::sync::Arc;
 
-use crate::error::{Error, Number};
+use crate::error::{Clip, Error, Number};
 
 /// Table 1 of Trampedach et al. (2014, MNRAS 445, 4366), compiled in.
 pub(crate) const TABLE1: &str = include_str!("../data/trampedach2014_table1.dat");
@@ -97,7 +97,7 @@ fn header_numbers(file: &Arc<str>, line_no: usize, line: &str, what: &str) -> Re
                 return Err(Error::parse(
                     file,
                     line_no,
-                    format!("{what} row: token '{t}' after value {k} is not a number"),
+                    format!("{what} row: token '{}' after value {k} is not a number", Clip(t)),
                 ));
             }
         }
@@ -153,6 +153,23 @@ pub(crate) fn reader_lines<R: BufRead>(mut reader: R, file: Arc<str>) -> impl It
     })
 }
 
+/// One header row of the CDS file: what it holds, and which values it takes.
+struct HeaderRow {
+    what: &'static str,
+    ok: fn(f64) -> bool,
+    expected: &'static str,
+}
+
+/// The header rows, in order. Teff and log g are also the triangulation's
+/// coordinates: a stellar range keeps them of comparable size.
+const HEADER: [HeaderRow; 5] = [
+    HeaderRow { what: "Teff", ok: |v| (100.0..=1e6).contains(&v), expected: "a stellar Teff, 100 K to 1e6 K" },
+    HeaderRow { what: "log g", ok: |v| (-5.0..=15.0).contains(&v), expected: "a stellar log g, -5 to 15" },
+    HeaderRow { what: "[Fe/H]", ok: |_| true, expected: "a finite number" },
+    HeaderRow { what: "alpha", ok: |v| v > 0.0, expected: "a finite number > 0" },
+    HeaderRow { what: "sigma_alpha", ok: |v| v >= 0.0, expected: "a finite number >= 0" },
+];
+
 /// Parse the CDS file. Returns the nodes (with alpha and sigma from the file)
 /// and their q columns.
 pub(crate) fn parse_cds(
@@ -165,20 +182,20 @@ pub(crate) fn parse_cds(
     };
     let mut content = lines.filter(|l| !matches!(l, Ok((_, text)) if is_comment(text)));
 
-    const ROWS: [&str; 5] = ["Teff", "log g", "[Fe/H]", "alpha", "sigma_alpha"];
-    let mut header: Vec<Vec<f64>> = Vec::with_capacity(5);
+    let mut header: Vec<Vec<f64>> = Vec::with_capacity(HEADER.len());
     let mut header_lines = [0usize; 5];
     let mut last_line = 1;
-    for (r, what) in ROWS.iter().enumerate() {
+    for (r, row) in HEADER.iter().enumerate() {
         let Some((n, line)) = content.next().transpose()? else {
             return Err(Error::parse(
                 file,
                 last_line + 1,
-                format!("file ends before the {what} row (header rows: Teff, log g, [Fe/H], alpha, sigma_alpha)"),
+                format!("file ends before the {} row (header rows: Teff, log g, [Fe/H], alpha, sigma_alpha)", row.what),
             ));
         };
         last_line = n;
-        let values = header_numbers(file, n, &line, what)?;
+        let values = header_numbers(file, n, &line, row.what)?;
+        let expected = header.first().map_or(values.len(), |first: &Vec<f64>| first.len());
         if r == 0 && values.len() < 3 {
             return Err(Error::parse(
                 file,
@@ -186,39 +203,19 @@ pub(crate) fn parse_cds(
                 format!("Teff row has {} values: at least three simulations are needed to triangulate", values.len()),
             ));
         }
-        if r > 0 && values.len() != header[0].len() {
+        if values.len() != expected {
             return Err(Error::parse(
                 file,
                 n,
-                format!(
-                    "{what} row has {} values, expected {} (one per Teff on line {})",
-                    values.len(),
-                    header[0].len(),
-                    header_lines[0]
-                ),
+                format!("{} row has {} values, expected {expected} (one per Teff on line {})", row.what, values.len(), header_lines[0]),
             ));
         }
-        for (k, v) in values.iter().enumerate() {
-            // Teff and log g are also the triangulation's coordinates: a
-            // stellar range keeps them of comparable size.
-            let bad = !v.is_finite()
-                || match r {
-                    0 => !(100.0..=1e6).contains(v),
-                    1 => !(-5.0..=15.0).contains(v),
-                    3 => *v <= 0.0,
-                    4 => *v < 0.0,
-                    _ => false,
-                };
-            if bad {
-                let expected = match r {
-                    0 => "a stellar Teff, 100 K to 1e6 K",
-                    1 => "a stellar log g, -5 to 15",
-                    3 => "a finite number > 0",
-                    4 => "a finite number >= 0",
-                    _ => "a finite number",
-                };
-                return Err(Error::parse(file, n, format!("{what} of column {}: {}, expected {expected}", k + 1, Number(*v))));
-            }
+        if let Some((k, v)) = values.iter().enumerate().find(|(_, v)| !(v.is_finite() && (row.ok)(**v))) {
+            return Err(Error::parse(
+                file,
+                n,
+                format!("{} of column {}: {}, expected {}", row.what, k + 1, Number(*v), row.expected),
+            ));
         }
         header_lines[r] = n;
         header.push(values);
@@ -270,7 +267,7 @@ pub(crate) fn parse_cds(
         let mut count = 0;
         for (k, t) in line.split_whitespace().enumerate() {
             let Some(v) = number(t) else {
-                return Err(Error::parse(file, n, format!("token '{t}' (field {}) is not a number", k + 1)));
+                return Err(Error::parse(file, n, format!("token '{}' (field {}) is not a number", Clip(t), k + 1)));
             };
             if !v.is_finite() {
                 let what = if k == 0 { "log10 tau".to_string() } else { format!("q of column {k}") };

@@ -25,6 +25,36 @@ pub const IERR_NO_SOLUTION: i32 = -3;
 pub const IERR_ALREADY_LOADED: i32 = -4;
 /// Internal error: a bug in trampedach was caught at the library boundary.
 pub const IERR_INTERNAL: i32 = -5;
+/// The caller's opacity routine failed: it set a non-zero ierr, or returned a
+/// kappa that is not finite and positive (or non-finite derivatives).
+pub const IERR_OPACITY: i32 = -6;
+
+/// Every IERR code, in the order of the documentation.
+pub const IERR_CODES: [i32; 8] = [IERR_OK, IERR_OUTSIDE, IERR_INVALID, IERR_NO_DATA, IERR_NO_SOLUTION, IERR_ALREADY_LOADED, IERR_INTERNAL, IERR_OPACITY];
+
+/// Each code's meaning, NUL-terminated so that the C boundary can hand out
+/// the same static text.
+const MEANINGS: [(i32, &str); 8] = [
+    (IERR_OK, "success\0"),
+    (IERR_OUTSIDE, "outside the grid: values of the nearest point of its convex hull\0"),
+    (IERR_INVALID, "invalid argument\0"),
+    (IERR_NO_DATA, "data not available: no q(tau) table, or the data file could not be read\0"),
+    (IERR_NO_SOLUTION, "no solution: T below T(tau -> 0), or the atmosphere integration could not reach tau_base\0"),
+    (IERR_ALREADY_LOADED, "too late: the data source or the T(tau) relation is already fixed\0"),
+    (IERR_INTERNAL, "internal error in trampedach (please report it)\0"),
+    (IERR_OPACITY, "the opacity routine failed or returned a bad kappa\0"),
+];
+
+/// [`ierr_meaning`] with its terminating NUL.
+pub(crate) fn ierr_meaning_nul(code: i32) -> &'static str {
+    MEANINGS.iter().find(|m| m.0 == code).map_or("not an IERR code of trampedach\0", |m| m.1)
+}
+
+/// What an IERR code means, in a few words (stateless, like `strerror`).
+pub fn ierr_meaning(code: i32) -> &'static str {
+    let s = ierr_meaning_nul(code);
+    &s[..s.len() - 1]
+}
 
 /// Everything that can go wrong, with enough context for a human message.
 ///
@@ -112,6 +142,28 @@ pub enum Error {
         /// Panic payload, if it was a string.
         message: Arc<str>,
     },
+    /// The caller's opacity routine failed, or returned an unusable value.
+    Opacity {
+        /// The ierr it set (0 if it returned a bad value without an error).
+        ierr: i64,
+        /// ln P (P in dyn cm^-2) it was called at.
+        lnp: f64,
+        /// ln T (T in K) it was called at.
+        lnt: f64,
+        /// The kappa it returned (cm^2 g^-1), NaN if it set ierr.
+        kappa: f64,
+        /// Its d ln kappa / d ln P and d ln kappa / d ln T.
+        dlnkap: (f64, f64),
+    },
+    /// The atmosphere integration could not reach the requested depth.
+    Integration {
+        /// The optical depth reached.
+        tau_reached: f64,
+        /// The optical depth asked for.
+        tau_target: f64,
+        /// Why it stopped.
+        reason: &'static str,
+    },
 }
 
 impl Error {
@@ -125,6 +177,8 @@ impl Error {
             Error::NoSolution { .. } => IERR_NO_SOLUTION,
             Error::AlreadyLoaded { .. } | Error::RelationFixed { .. } => IERR_ALREADY_LOADED,
             Error::Internal { .. } => IERR_INTERNAL,
+            Error::Opacity { .. } => IERR_OPACITY,
+            Error::Integration { .. } => IERR_NO_SOLUTION,
         }
     }
 
@@ -137,13 +191,32 @@ impl Error {
     }
 }
 
-/// How to get the data file, repeated wherever it is missing.
-pub const GET_DATA_HINT: &str = "q(tau) needs TtauFeH0.dat from the CDS catalogue J/MNRAS/442/805 \
-(`make data`, or download it), then set TRAMPEDACH_DATA=/path/to/TtauFeH0.dat or call TTAU_INIT";
+/// Where the data file comes from, for messages.
+pub const DATA_URL: &str = "https://cdsarc.cds.unistra.fr/ftp/J/MNRAS/442/805/";
 
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl Error {
+    /// What went wrong, without the advice on how to fix it.
+    pub fn description(&self) -> Description<'_> {
+        Description(self)
+    }
+
+    /// How to fix it, in the words of the Rust API (the C/Fortran boundary
+    /// gives its own).
+    fn hint(&self) -> Option<&'static str> {
         match self {
+            Error::NoHopfTable { .. } => Some("load TtauFeH0.dat with Grid::from_path"),
+            Error::Internal { .. } => Some("please report it"),
+            _ => None,
+        }
+    }
+}
+
+/// [`Error::description`]: the message without its hint.
+pub struct Description<'a>(&'a Error);
+
+impl fmt::Display for Description<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0 {
             Error::InvalidArgument { name, value, expected } => {
                 write!(f, "invalid argument: {name} = {}, expected {expected}", Number(*value))
             }
@@ -156,7 +229,7 @@ impl fmt::Display for Error {
                 Number(*log_g)
             ),
             Error::UnknownRelation { name } => {
-                write!(f, "invalid argument: unknown T(tau) relation '{name}'; valid names:")?;
+                write!(f, "invalid argument: unknown T(tau) relation '{}'; valid names:", Clip(name))?;
                 for (k, r) in crate::Relation::ALL.iter().enumerate() {
                     write!(f, "{} {}", if k == 0 { "" } else { "," }, r.name())?;
                 }
@@ -168,7 +241,7 @@ impl fmt::Display for Error {
                  which {source} does not have"
             ),
             Error::NoHopfTable { source } => {
-                write!(f, "no Hopf-function table loaded (source: {source}); {GET_DATA_HINT}")
+                write!(f, "no q(tau) table: {source} has alpha only; q(tau) needs TtauFeH0.dat ({DATA_URL})")
             }
             Error::NoSolution { t, t_min } => write!(
                 f,
@@ -178,19 +251,66 @@ impl fmt::Display for Error {
             ),
             Error::Io { file, message } => write!(f, "cannot read data file {file}: {message}"),
             Error::Parse { file, line, message } => write!(f, "{file}, line {line}: {message}"),
-            Error::AlreadyLoaded { requested, loaded } => write!(
-                f,
-                "TTAU_INIT({requested}) too late: the grid is already loaded from {loaded}; \
-                 call TTAU_INIT before any other routine"
-            ),
+            Error::AlreadyLoaded { requested, loaded } => {
+                write!(f, "too late to load {requested}: the grid is already loaded from {loaded}")
+            }
             Error::RelationFixed { requested, active } => write!(
                 f,
-                "TTAU_SET_RELATION('{requested}') too late: the T(tau) relation '{active}' is already in use \
-                 (fixed by the first call that uses q, or by TRAMPEDACH_TTAU); call TTAU_SET_RELATION first"
+                "too late to choose the T(tau) relation '{requested}': '{active}' is already in use"
             ),
-            Error::Internal { message } => {
-                write!(f, "internal error in trampedach (please report): {message}")
+            Error::Internal { message } => write!(f, "internal error in trampedach: {}", Clip(message)),
+            Error::Opacity { ierr, lnp, lnt, kappa, dlnkap } => {
+                if *ierr != 0 {
+                    write!(f, "the opacity routine set ierr = {ierr}")?;
+                } else if !(kappa.is_finite() && *kappa > 0.0) {
+                    write!(f, "the opacity routine returned kappa = {}, expected a finite number > 0", Number(*kappa))?;
+                } else {
+                    write!(
+                        f,
+                        "the opacity routine returned dlnkap_dlnp = {}, dlnkap_dlnt = {}, expected finite numbers",
+                        Number(dlnkap.0),
+                        Number(dlnkap.1)
+                    )?;
+                }
+                write!(f, " at ln P = {}, ln T = {}", Number(*lnp), Number(*lnt))
             }
+            Error::Integration { tau_reached, tau_target, reason } => write!(
+                f,
+                "no solution: the atmosphere integration stopped at tau = {} before tau_base = {}: {reason}",
+                Number(*tau_reached),
+                Number(*tau_target)
+            ),
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.description())?;
+        match self.hint() {
+            Some(h) => write!(f, "; {h}"),
+            None => Ok(()),
+        }
+    }
+}
+
+impl From<crate::grid::Outside> for Error {
+    fn from(o: crate::grid::Outside) -> Error {
+        Error::Outside { teff: o.teff, log_g: o.log_g, nearest_teff: o.nearest_teff, nearest_log_g: o.nearest_log_g }
+    }
+}
+
+/// A name from the caller, cut to a length a message can hold.
+pub(crate) struct Clip<'a>(pub &'a str);
+
+/// Longest caller-given name a message repeats.
+pub(crate) const CLIP: usize = 40;
+
+impl fmt::Display for Clip<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.0.char_indices().nth(CLIP) {
+            Some((end, _)) => write!(f, "{}...", &self.0[..end]),
+            None => f.write_str(self.0),
         }
     }
 }
@@ -214,6 +334,12 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
     } else {
         Err(Error::InvalidArgument { name, value, expected: "a finite number" })
     }
+}
+
+/// Check a point of the HR plane: Teff finite and > 0 (K), log g finite.
+#[inline(always)]
+pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
+    Ok((positive("teff", teff)?, finite("log_g", log_g)?))
 }
 
 /// Check that `value` is finite and strictly positive.

@@ -3,10 +3,12 @@
 //! value after the explicit arguments.
 //!
 //! This module is the only home of `unsafe`, `#[no_mangle]`, raw pointers and
-//! `catch_unwind`. Every export runs its body through [`boundary`] (numeric
-//! routines) or [`ffi_panic_boundary!`] (the others): no panic crosses into
-//! the caller, every negative IERR sets the real outputs to NaN, and the
-//! thread's last non-zero IERR keeps its message for `TTAU_ERRMSG`.
+//! `catch_unwind`. Every routine is written once, with `export!`, which
+//! also makes its aliases: the `-fsecond-underscore` (g77, f2c) name and the
+//! prefixed C name (`trampedach_hopf_q` for `hopf_q_`). Every body runs
+//! through `ffi_panic_boundary!`: no panic crosses into the caller, every
+//! negative IERR sets the real outputs to NaN, and the thread's last non-zero
+//! IERR keeps its message for `TTAU_ERRMSG`.
 //!
 //! The grid is loaded and triangulated once, on the first call of any
 //! routine: from the path given to `TTAU_INIT`, else from the file named by
@@ -15,16 +17,77 @@
 //! relation is fixed likewise, by `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
 
 use std::cell::{Cell, RefCell};
-use libc::{c_char, c_int, size_t};
+use std::ffi::{c_char, c_int, c_void};
+use std::fmt::{self, Write as _};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicI32, Ordering};
 
 use once_cell::sync::OnceCell;
 
-use crate::error::{Error, IERR_OK, IERR_OUTSIDE};
+use crate::atmosphere::Opacity;
+use crate::error::{self, Error, IERR_OK, IERR_OUTSIDE};
 use crate::grid::{Grid, Location};
 use crate::relation::Relation;
+
+/// A Fortran default INTEGER as the library reads and writes it: a C `int`
+/// (4 bytes), or 8 bytes in `libtrampedach_ilp64`, for codes compiled with
+/// `-fdefault-integer-8` (the header calls it `trampedach_int`).
+#[cfg(not(feature = "ilp64"))]
+pub type FInt = c_int;
+/// A Fortran default INTEGER: 8 bytes in this ILP64 build.
+#[cfg(feature = "ilp64")]
+pub type FInt = i64;
+
+/// The caller's opacity routine for `TTAU_ATMOSPHERE`: kappa (cm^2/g) at
+/// (ln P, ln T), with d ln kappa / d ln P at constant T and d ln kappa / d ln T
+/// at constant P; a non-zero ierr stops the integration (IERR = -6).
+/// `kdata` is the caller's KDATA, passed back untouched.
+pub type KapFn = Option<
+    unsafe extern "C" fn(
+        lnp: *const f64,
+        lnt: *const f64,
+        kdata: *mut c_void,
+        kappa: *mut f64,
+        dlnkap_dlnp: *mut f64,
+        dlnkap_dlnt: *mut f64,
+        ierr: *mut FInt,
+    ),
+>;
+
+/// Major version of the library (the header's `TRAMPEDACH_VERSION_MAJOR`).
+pub const VERSION_MAJOR: c_int = 0;
+/// Minor version (`TRAMPEDACH_VERSION_MINOR`).
+pub const VERSION_MINOR: c_int = 1;
+/// Patch version (`TRAMPEDACH_VERSION_PATCH`).
+pub const VERSION_PATCH: c_int = 0;
+
+/// `VERSION_*` must be Cargo.toml's version: checked when compiling.
+const _: () = {
+    const fn number(s: &str) -> c_int {
+        let b = s.as_bytes();
+        let (mut i, mut v) = (0, 0);
+        while i < b.len() {
+            v = v * 10 + (b[i] - b'0') as c_int;
+            i += 1;
+        }
+        v
+    }
+    assert!(number(env!("CARGO_PKG_VERSION_MAJOR")) == VERSION_MAJOR);
+    assert!(number(env!("CARGO_PKG_VERSION_MINOR")) == VERSION_MINOR);
+    assert!(number(env!("CARGO_PKG_VERSION_PATCH")) == VERSION_PATCH);
+};
+
+/// Longest message TTAU_ERRMSG can return, in bytes, not counting the file
+/// names a message repeats (a path given to TTAU_INIT or TRAMPEDACH_DATA):
+/// CHARACTER*(TTAU_ERRMSG_MAX) holds every other message whole.
+pub const ERRMSG_MAX: c_int = 240;
+
+/// The version as text, NUL-terminated.
+const VERSION_CSTR: &str = concat!(env!("CARGO_PKG_VERSION"), "\0");
+
+// ---------------------------------------------------------------------------
+// Process state: the one load, the one relation, per-thread messages.
 
 /// The one load of the process: what was asked for, and its outcome.
 struct Loaded {
@@ -65,10 +128,12 @@ fn install_quiet_panic_hook() {
 
 /// `catch_unwind` with IN_BOUNDARY set.
 fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    let outer = IN_BOUNDARY.with(|b| b.replace(true));
-    let r = catch_unwind(AssertUnwindSafe(f));
-    IN_BOUNDARY.with(|b| b.set(outer));
-    r
+    IN_BOUNDARY.with(|b| {
+        let outer = b.replace(true);
+        let r = catch_unwind(AssertUnwindSafe(f));
+        b.set(outer);
+        r
+    })
 }
 
 fn load(path: Option<String>) -> Loaded {
@@ -99,6 +164,11 @@ fn relation() -> Result<Relation, Error> {
         .clone()
 }
 
+/// The process's relation on the process's grid.
+fn ttau() -> Result<crate::Ttau<'static>, Error> {
+    Ok(grid()?.ttau(relation()?))
+}
+
 fn set_relation(name: &[u8]) -> Result<(), Error> {
     let wanted = Relation::from_name(&String::from_utf8_lossy(name))?;
     let mut set_here = false;
@@ -113,97 +183,209 @@ fn set_relation(name: &[u8]) -> Result<(), Error> {
     }
 }
 
+fn init(path: &[u8]) -> Result<(), Error> {
+    if path.is_empty() {
+        return Err(Error::InvalidArgument { name: "path", value: f64::NAN, expected: "a non-blank file name" });
+    }
+    let requested = String::from_utf8_lossy(path).into_owned();
+    let mut loaded_here = false;
+    let loaded = LOADED.get_or_init(|| {
+        loaded_here = true;
+        load(Some(requested.clone()))
+    });
+    if !loaded_here && loaded.path.as_deref() != Some(requested.as_str()) {
+        let source = match (&loaded.grid, &loaded.path) {
+            (Ok(g), _) => g.source().to_string(),
+            (Err(_), Some(p)) => format!("file {p} (which failed to load)"),
+            (Err(_), None) => "the embedded table".to_string(),
+        };
+        return Err(Error::AlreadyLoaded { requested: requested.into(), loaded: source.into() });
+    }
+    loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
+}
+
 fn verbose() -> bool {
     static VERBOSE: OnceCell<bool> = OnceCell::new();
     *VERBOSE.get_or_init(|| std::env::var("TRAMPEDACH_VERBOSE").is_ok_and(|v| v.trim() == "1"))
 }
 
+// ---------------------------------------------------------------------------
+// Messages in the words of the C/Fortran interface.
+
+/// An error as TTAU_ERRMSG gives it: the core's description and, where there
+/// is one, how to fix it with this interface.
+struct AbiMessage<'a>(&'a Error);
+
+impl fmt::Display for AbiMessage<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0.description())?;
+        let hint = match self.0 {
+            Error::NoHopfTable { .. } => "run `make data` in the source tree or download it, then set TRAMPEDACH_DATA or CALL TTAU_INIT",
+            Error::AlreadyLoaded { .. } => "CALL TTAU_INIT before any other routine",
+            Error::RelationFixed { .. } => "CALL TTAU_SET_RELATION before the first routine that uses q (TRAMPEDACH_TTAU also fixes it)",
+            Error::Internal { .. } => "please report it",
+            _ => return Ok(()),
+        };
+        write!(f, "; {hint}")
+    }
+}
+
+/// Counts the bytes of a message without storing it.
+struct Counter(usize);
+
+impl fmt::Write for Counter {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        self.0 += s.len();
+        Ok(())
+    }
+}
+
 /// Remember a non-zero IERR's error for this thread, print it if asked, return its code.
-fn record(e: Error) -> c_int {
+fn record(e: Error) -> FInt {
     let code = e.code();
     if verbose() {
-        eprintln!("trampedach: IERR = {code}: {e}");
+        eprintln!("trampedach: IERR = {code}: {}", AbiMessage(&e));
     }
     LAST_ERROR.with(|l| *l.borrow_mut() = Some(e));
-    code
+    code as FInt
 }
 
-fn panic_error(payload: Box<dyn std::any::Any + Send>) -> Error {
-    let message: Arc<str> = match payload.downcast_ref::<&str>() {
-        Some(s) => (*s).into(),
-        None => match payload.downcast_ref::<String>() {
-            Some(s) => s.as_str().into(),
-            None => "panic".into(),
-        },
-    };
-    Error::Internal { message }
-}
-
-/// Panic boundary for the exports without real outputs: evaluates to the
-/// IERR of a block returning `Result<(), Error>`.
-macro_rules! ffi_panic_boundary {
-    ($body:block) => {
-        match guarded(|| -> Result<(), Error> { $body }) {
-            Ok(Ok(())) => IERR_OK,
-            Ok(Err(e)) => record(e),
-            Err(payload) => record(panic_error(payload)),
+/// The IERR of a successful evaluation (1 outside the grid, with its message).
+#[inline(always)]
+fn status(location: Location) -> FInt {
+    match location {
+        Location::Inside => IERR_OK as FInt,
+        Location::Outside(o) => {
+            let code = record(o.into());
+            debug_assert_eq!(code, IERR_OUTSIDE as FInt);
+            code
         }
-    };
-}
-
-/// The IERR of a routine's outcome, recording the error for TTAU_ERRMSG.
-fn status(outcome: std::thread::Result<Result<Location, Error>>) -> c_int {
-    match outcome {
-        Ok(Ok(Location::Inside)) => IERR_OK,
-        Ok(Ok(Location::Outside(o))) => {
-            let e = Error::Outside { teff: o.teff, log_g: o.log_g, nearest_teff: o.nearest_teff, nearest_log_g: o.nearest_log_g };
-            debug_assert_eq!(e.code(), IERR_OUTSIDE);
-            record(e)
-        }
-        Ok(Err(e)) => record(e),
-        Err(payload) => record(panic_error(payload)),
     }
 }
 
-/// Run a numeric routine: write its N real outputs and IERR, or NaN and a
-/// negative IERR on error or panic.
+/// This thread's last error, if any (a cheap clone: strings are shared).
+fn last_error() -> Option<Error> {
+    LAST_ERROR.with(|l| l.borrow().clone())
+}
+
+// ---------------------------------------------------------------------------
+// The one panic boundary.
+
+/// What an export returns when its body panicked.
+trait PanicDefault {
+    fn panic_default(payload: Box<dyn std::any::Any + Send>) -> Self;
+}
+
+impl<T> PanicDefault for Result<T, Error> {
+    fn panic_default(payload: Box<dyn std::any::Any + Send>) -> Self {
+        let message: Arc<str> = match payload.downcast_ref::<&str>() {
+            Some(s) => (*s).into(),
+            None => match payload.downcast_ref::<String>() {
+                Some(s) => s.as_str().into(),
+                None => "panic".into(),
+            },
+        };
+        Err(Error::Internal { message })
+    }
+}
+
+impl PanicDefault for () {
+    fn panic_default(_: Box<dyn std::any::Any + Send>) {}
+}
+
+impl PanicDefault for usize {
+    fn panic_default(_: Box<dyn std::any::Any + Send>) -> usize {
+        0
+    }
+}
+
+impl PanicDefault for *const c_char {
+    fn panic_default(_: Box<dyn std::any::Any + Send>) -> *const c_char {
+        c"internal error in trampedach".as_ptr()
+    }
+}
+
+/// Evaluate an export's body with every panic caught and turned into the
+/// return type's [`PanicDefault`] (for a `Result`: `Error::Internal`, IERR -5).
+macro_rules! ffi_panic_boundary {
+    ($body:expr) => {
+        match guarded(|| $body) {
+            Ok(value) => value,
+            Err(payload) => PanicDefault::panic_default(payload),
+        }
+    };
+}
+
+/// A numeric routine with N scalar outputs: writes them and IERR, or NaN
+/// and a negative IERR on error or panic.
 ///
 /// # Safety
 /// `ierr` and every pointer in `outs` must be null or valid for a write.
-unsafe fn boundary<const N: usize>(
-    ierr: *mut c_int,
-    outs: [*mut f64; N],
-    body: impl FnOnce() -> Result<([f64; N], Location), Error>,
-) {
-    let mut values = [f64::NAN; N];
-    let code = status(guarded(|| {
+#[inline(always)]
+unsafe fn scalar<const N: usize>(ierr: *mut FInt, outs: [*mut f64; N], body: impl FnOnce() -> Result<([f64; N], Location), Error>) {
+    let outcome = ffi_panic_boundary!({
         if outs.iter().any(|p| p.is_null()) {
-            return Err(Error::InvalidArgument { name: "output", value: f64::NAN, expected: "a non-null pointer" });
+            Err(Error::InvalidArgument { name: "output", value: f64::NAN, expected: "a non-null pointer" })
+        } else {
+            body()
         }
-        let (v, location) = body()?;
-        values = v;
-        Ok(location)
-    }));
-    if code < 0 {
-        values = [f64::NAN; N];
-    }
+    });
+    let (values, code) = match outcome {
+        Ok((v, location)) => (v, status(location)),
+        Err(e) => ([f64::NAN; N], record(e)),
+    };
     for (p, v) in outs.into_iter().zip(values) {
-        if !p.is_null() {
-            // SAFETY: non-null output pointers are valid for writes (caller contract).
-            unsafe { *p = v };
-        }
+        // SAFETY: null or valid for a write (caller contract).
+        unsafe { put(p, v) };
     }
-    unsafe { set_ierr(ierr, code) }
+    // SAFETY: null or valid for a write (caller contract).
+    unsafe { put(ierr, code) };
 }
 
-/// Write IERR, if the caller passed one.
+/// A routine with array outputs: IERR from the body's outcome; on a
+/// negative IERR every element of every output array is NaN.
 ///
 /// # Safety
 /// `ierr` must be null or valid for a write.
-unsafe fn set_ierr(ierr: *mut c_int, code: c_int) {
-    if !ierr.is_null() {
+unsafe fn arrays<const M: usize>(ierr: *mut FInt, mut outs: [&mut [f64]; M], body: impl FnOnce(&mut [&mut [f64]; M]) -> Result<Location, Error>) {
+    let code = match ffi_panic_boundary!(body(&mut outs)) {
+        Ok(location) => status(location),
+        Err(e) => record(e),
+    };
+    if code < 0 {
+        for o in outs.iter_mut() {
+            o.fill(f64::NAN);
+        }
+    }
+    // SAFETY: null or valid for a write (caller contract).
+    unsafe { put(ierr, code) };
+}
+
+/// A routine without real outputs: IERR 0 or the error's code.
+///
+/// # Safety
+/// `ierr` must be null or valid for a write.
+unsafe fn status_only(ierr: *mut FInt, body: impl FnOnce() -> Result<(), Error>) {
+    let code = match ffi_panic_boundary!(body()) {
+        Ok(()) => IERR_OK as FInt,
+        Err(e) => record(e),
+    };
+    // SAFETY: null or valid for a write (caller contract).
+    unsafe { put(ierr, code) };
+}
+
+// ---------------------------------------------------------------------------
+// Arguments.
+
+/// Write through an output pointer, if the caller passed one.
+///
+/// # Safety
+/// `p` must be null or valid for a write.
+#[inline(always)]
+unsafe fn put<T>(p: *mut T, v: T) {
+    if !p.is_null() {
         // SAFETY: non-null and valid (caller contract).
-        unsafe { *ierr = code };
+        unsafe { *p = v };
     }
 }
 
@@ -211,12 +393,56 @@ unsafe fn set_ierr(ierr: *mut c_int, code: c_int) {
 ///
 /// # Safety
 /// `p` must be null or valid for a read.
+#[inline(always)]
 unsafe fn arg(p: *const f64, name: &'static str) -> Result<f64, Error> {
     if p.is_null() {
         return Err(Error::InvalidArgument { name, value: f64::NAN, expected: "a non-null pointer" });
     }
     // SAFETY: non-null (checked) and valid for reads (caller contract).
     Ok(unsafe { *p })
+}
+
+/// An array length N passed by reference: N >= 0, and every array non-null
+/// when N > 0.
+///
+/// # Safety
+/// `n` must be null or valid for a read.
+unsafe fn length(n: *const FInt, arrays: &[bool]) -> Result<usize, Error> {
+    // SAFETY: null or valid (caller contract).
+    let len = if n.is_null() { None } else { Some(unsafe { *n }) };
+    match len {
+        Some(0) => Ok(0),
+        Some(len) if len > 0 && arrays.iter().all(|&ok| ok) && usize::try_from(len).is_ok() => Ok(len as usize),
+        _ => Err(Error::InvalidArgument {
+            name: "n",
+            value: len.map_or(f64::NAN, |v| v as f64),
+            expected: "n >= 0, and non-null arrays of length n",
+        }),
+    }
+}
+
+/// `len` doubles at `p` to read, or none when `len` is 0.
+///
+/// # Safety
+/// `p` must be valid for `len` reads when `len > 0`, not written meanwhile.
+unsafe fn input<'a>(p: *const f64, len: usize) -> &'a [f64] {
+    if len == 0 {
+        return &[];
+    }
+    // SAFETY: valid for len reads (caller contract).
+    unsafe { std::slice::from_raw_parts(p, len) }
+}
+
+/// `len` values at `p` to write, or none when `len` is 0.
+///
+/// # Safety
+/// `p` must be valid for `len` writes when `len > 0`, and overlap no other array of the call.
+unsafe fn output<'a, T>(p: *mut T, len: usize) -> &'a mut [T] {
+    if len == 0 {
+        return &mut [];
+    }
+    // SAFETY: valid for len writes, not aliased (caller contract).
+    unsafe { std::slice::from_raw_parts_mut(p, len) }
 }
 
 /// A Fortran CHARACTER argument as bytes, trailing blanks (and NULs, for C
@@ -234,20 +460,16 @@ unsafe fn fortran_str<'a>(p: *const c_char, len: usize) -> &'a [u8] {
     &bytes[..end]
 }
 
-fn path_string(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-/// A Fortran CHARACTER*(len) being filled: text is cut at `len` bytes, never
-/// in the middle of a UTF-8 sequence, and the rest is blank-padded. Messages
-/// are formatted straight into it, without allocating.
-struct FortranStr<'a> {
+/// A buffer being filled with text: cut at its end, never in the middle of
+/// a UTF-8 sequence. Messages are formatted straight into it, without
+/// allocating.
+struct Buffer<'a> {
     out: &'a mut [u8],
     used: usize,
 }
 
-impl std::fmt::Write for FortranStr<'_> {
-    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+impl fmt::Write for Buffer<'_> {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
         let room = self.out.len() - self.used;
         let mut n = s.len().min(room);
         while n > 0 && n < s.len() && !s.is_char_boundary(n) {
@@ -255,510 +477,707 @@ impl std::fmt::Write for FortranStr<'_> {
         }
         self.out[self.used..self.used + n].copy_from_slice(&s.as_bytes()[..n]);
         self.used += n;
-        if n < s.len() { Err(std::fmt::Error) } else { Ok(()) }
+        if n < s.len() { Err(fmt::Error) } else { Ok(()) }
     }
 }
 
-/// Write `text` into a Fortran CHARACTER*(len), blank-padded or cut.
+/// Write `text` into `out`, cut to fit; returns the bytes written.
+fn fill(out: &mut [u8], text: &dyn fmt::Display) -> usize {
+    let mut w = Buffer { out, used: 0 };
+    // An Err only means the text was cut to fit.
+    let _ = write!(w, "{text}");
+    w.used
+}
+
+/// Write `text` into a Fortran CHARACTER*(len): blank-padded or cut.
 ///
 /// # Safety
-/// `p` must be valid for `len` bytes of writes.
-unsafe fn write_fortran_str(p: *mut c_char, len: usize, text: &dyn std::fmt::Display) {
+/// `p` must be null or valid for `len` bytes of writes.
+unsafe fn write_fortran_str(p: *mut c_char, len: usize, text: &dyn fmt::Display) {
     if p.is_null() || len == 0 {
         return;
     }
     // SAFETY: valid for len bytes (caller contract).
     let out = unsafe { std::slice::from_raw_parts_mut(p.cast::<u8>(), len) };
-    let mut w = FortranStr { out, used: 0 };
-    // An Err only means the text was cut to fit.
-    let _ = std::fmt::Write::write_fmt(&mut w, format_args!("{text}"));
-    let used = w.used;
+    let used = fill(out, text);
     out[used..].fill(b' ');
 }
 
-fn init(path: &[u8]) -> Result<(), Error> {
-    if path.is_empty() {
-        return Err(Error::InvalidArgument { name: "path", value: f64::NAN, expected: "a non-blank file name" });
-    }
-    let requested = path_string(path);
-    let mut loaded_here = false;
-    let loaded = LOADED.get_or_init(|| {
-        loaded_here = true;
-        load(Some(requested.clone()))
-    });
-    if !loaded_here && loaded.path.as_deref() != Some(requested.as_str()) {
-        let source = match (&loaded.grid, &loaded.path) {
-            (Ok(g), _) => g.source().to_string(),
-            (Err(_), Some(p)) => format!("file {p} (which failed to load)"),
-            (Err(_), None) => "the embedded table".to_string(),
-        };
-        return Err(Error::AlreadyLoaded { requested: requested.into(), loaded: source.into() });
-    }
-    loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
-}
-
-/// This thread's last error, if any (a cheap clone: strings are shared).
-fn last_error() -> Option<Error> {
-    LAST_ERROR.with(|l| l.borrow().clone())
-}
-
-/// Mixing-length parameter alpha at (TEFF in K, LOGG = log10 g in cgs).
-///
-/// Fortran: `CALL ALPHA_INTERP(TEFF, LOGG, ALPHA, IERR)`.
-/// IERR: 0 inside the grid, 1 outside (value of the nearest hull point),
-/// -1 invalid argument, -2 data file unreadable; ALPHA = NaN when IERR < 0.
-///
-/// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut c_int) {
-    unsafe {
-        boundary(ierr, [alpha], || {
-            let a = grid()?.alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
-            Ok(([a.value], a.location))
-        })
+/// The message of this thread's last error, blank if none.
+fn last_message(f: &mut dyn FnMut(&dyn fmt::Display)) {
+    match last_error() {
+        Some(e) => f(&AbiMessage(&e)),
+        None => f(&""),
     }
 }
 
-/// Standard deviation of alpha (fluctuations in time of the simulations) at
-/// (TEFF in K, LOGG in cgs).
-///
-/// Fortran: `CALL ALPHA_SIGMA(TEFF, LOGG, SIGMA, IERR)`. IERR as ALPHA_INTERP.
-///
-/// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut c_int) {
-    unsafe {
-        boundary(ierr, [sigma], || {
-            let s = grid()?.sigma_alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
-            Ok(([s.value], s.location))
-        })
-    }
-}
+// ---------------------------------------------------------------------------
+// The exports.
 
-/// Generalised Hopf function q and dq/dtau at (TEFF in K, LOGG in cgs) and
-/// Rosseland optical depth TAU > 0. Beyond the tabulated depths q is held at
-/// its end value and DQDTAU = 0.
-///
-/// Fortran: `CALL HOPF_Q(TEFF, LOGG, TAU, Q, DQDTAU, IERR)`.
-/// IERR: 0, 1 (outside the grid), -1 invalid argument, -2 no Hopf table
-/// (the embedded default has alpha only) or data file unreadable.
-///
-/// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn hopf_q_(
-    teff: *const f64,
-    logg: *const f64,
-    tau: *const f64,
-    q: *mut f64,
-    dqdtau: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe {
-        boundary(ierr, [q, dqdtau], || {
-            let h = grid()?.ttau(relation()?).hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-            Ok(([h.value.q, h.value.dq_dtau], h.location))
-        })
-    }
-}
-
-/// HOPF_Q at N depths TAU(1..N) for one (TEFF, LOGG), into Q(1..N) and
-/// DQDTAU(1..N): for building a whole atmosphere, the point is located once.
-///
-/// Fortran: `CALL HOPF_Q_VEC(TEFF, LOGG, N, TAU, Q, DQDTAU, IERR)`.
-/// IERR as HOPF_Q, for the whole call: -1 if N < 0 or any TAU(K) is not a
-/// finite number > 0 (TTAU_ERRMSG gives the first bad value); on IERR < 0
-/// every Q(K) and DQDTAU(K) is NaN.
-///
-/// # Safety
-/// `tau`, `q` and `dqdtau` must be valid for N doubles; other pointers as HOPF_Q.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn hopf_q_vec_(
-    teff: *const f64,
-    logg: *const f64,
-    n: *const c_int,
-    tau: *const f64,
-    q: *mut f64,
-    dqdtau: *mut f64,
-    ierr: *mut c_int,
-) {
-    // SAFETY: n is null or valid (caller contract).
-    let len = if n.is_null() { -1 } else { unsafe { *n } };
-    let arrays = len > 0 && !tau.is_null() && !q.is_null() && !dqdtau.is_null();
-    let (tau_s, q_s, dq_s): (&[f64], &mut [f64], &mut [f64]) = if arrays {
-        // SAFETY: non-null arrays of len doubles (caller contract).
-        unsafe {
-            let len = len as usize;
-            (std::slice::from_raw_parts(tau, len), std::slice::from_raw_parts_mut(q, len), std::slice::from_raw_parts_mut(dqdtau, len))
+/// Aliases of an export: the same function under another name.
+macro_rules! aliases {
+    ($name:ident ($($a:ident: $t:ty),*) -> $r:ty; []) => {};
+    ($name:ident ($($a:ident: $t:ty),*) -> $r:ty; [$first:ident $(, $rest:ident)*]) => {
+        #[doc = concat!(" Alias of `", stringify!($name), "`.")]
+        ///
+        /// # Safety
+        #[doc = concat!(" As `", stringify!($name), "`.")]
+        #[unsafe(no_mangle)]
+        #[allow(non_snake_case)]
+        pub unsafe extern "C" fn $first($($a: $t),*) -> $r {
+            // SAFETY: the caller keeps the contract of the aliased routine.
+            unsafe { $name($($a),*) }
         }
-    } else {
-        (&[], &mut [], &mut [])
+        aliases!($name ($($a: $t),*) -> $r; [$($rest),*]);
     };
-    let code = status(guarded(|| {
-        if !(arrays || len == 0) {
-            let value = if n.is_null() { f64::NAN } else { len as f64 };
-            return Err(Error::InvalidArgument { name: "n", value, expected: "n >= 0, and non-null arrays of length n" });
+}
+
+/// An exported routine and its aliases, written once.
+macro_rules! export {
+    ($(#[$m:meta])* aka [$($alias:ident),*] fn $name:ident($($a:ident: $t:ty),* $(,)?) $(-> $r:ty)? $body:block) => {
+        $(#[$m])*
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name($($a: $t),*) $(-> $r)? $body
+        aliases!($name ($($a: $t),*) -> export!(@ret $($r)?); [$($alias),*]);
+    };
+    (@ret) => { () };
+    (@ret $r:ty) => { $r };
+}
+
+export! {
+    /// Mixing-length parameter alpha at (TEFF in K, LOGG = log10 g in cgs).
+    ///
+    /// Fortran: `CALL ALPHA_INTERP(TEFF, LOGG, ALPHA, IERR)`.
+    /// IERR: 0 inside the grid, 1 outside (value of the nearest hull point),
+    /// -1 invalid argument, -2 data file unreadable; ALPHA = NaN when IERR < 0.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [alpha_interp__, trampedach_alpha_interp]
+    fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [alpha], || {
+                let a = grid()?.alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+                Ok(([a.value], a.location))
+            })
         }
-        // SAFETY: as in `arg`.
-        let (teff, logg) = unsafe { (arg(teff, "teff")?, arg(logg, "log_g")?) };
-        grid()?.ttau(relation()?).hopf_q_many(teff, logg, tau_s, q_s, dq_s)
-    }));
-    if code < 0 {
-        q_s.fill(f64::NAN);
-        dq_s.fill(f64::NAN);
     }
-    unsafe { set_ierr(ierr, code) }
 }
 
-/// Temperature T (K) and dT/dtau at Rosseland optical depth TAU from
-/// T^4 = (3/4) TEFF^4 [TAU + q(TAU)].
-///
-/// Fortran: `CALL T_OF_TAU(TEFF, LOGG, TAU, T, DTDTAU, IERR)`. IERR as HOPF_Q.
+export! {
+    /// Standard deviation of alpha (fluctuations in time of the simulations) at
+    /// (TEFF in K, LOGG in cgs).
+    ///
+    /// Fortran: `CALL ALPHA_SIGMA(TEFF, LOGG, SIGMA, IERR)`. IERR as ALPHA_INTERP.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [alpha_sigma__, trampedach_alpha_sigma]
+    fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [sigma], || {
+                let s = grid()?.sigma_alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+                Ok(([s.value], s.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// alpha and its partial derivatives d alpha / d ln Teff and d alpha / d log g
+    /// (constant inside a triangle; on an edge those of the lowest-numbered
+    /// triangle holding the point, at a node those of the lowest-numbered
+    /// triangle at the node; outside, those of the hull value along the nearest
+    /// hull edge, zero where that is a hull vertex).
+    ///
+    /// Fortran: `CALL ALPHA_INTERP_D(TEFF, LOGG, ALPHA, DADLNTEFF, DADLOGG, IERR)`.
+    /// IERR as ALPHA_INTERP.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [alpha_interp_d__, trampedach_alpha_interp_d]
+    fn alpha_interp_d_(teff: *const f64, logg: *const f64, alpha: *mut f64, dadlnteff: *mut f64, dadlogg: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [alpha, dadlnteff, dadlogg], || {
+                let a = grid()?.alpha_d(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+                Ok(([a.value.alpha, a.value.dalpha_dln_teff, a.value.dalpha_dlog_g], a.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// ALPHA_INTERP at N points (TEFF(K), LOGG(K)), with one IERR(K) per point:
+    /// a map over the HR plane has points inside and outside the grid.
+    ///
+    /// Fortran: `CALL ALPHA_INTERP_VEC(N, TEFF, LOGG, ALPHA, IERR)`, every
+    /// argument but N an array of N. A bad N (< 0) or a null array sets
+    /// IERR(1) = -1 when IERR is an array, and nothing else. TTAU_ERRMSG
+    /// gives the message of the first point whose IERR is not 0.
+    ///
+    /// # Safety
+    /// `teff`, `logg`, `alpha` and `ierr` must be valid for N elements, and
+    /// `alpha` and `ierr` overlap no other array.
+    aka [alpha_interp_vec__, trampedach_alpha_interp_vec]
+    fn alpha_interp_vec_(n: *const FInt, teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
+        let outcome = ffi_panic_boundary!({
+            // SAFETY: n is null or valid (caller contract).
+            let len = unsafe { length(n, &[!teff.is_null(), !logg.is_null(), !alpha.is_null(), !ierr.is_null()]) }?;
+            // SAFETY: valid for len elements, outputs not aliased (caller contract).
+            let (teff, logg, alpha, ierr) = unsafe { (input(teff, len), input(logg, len), output(alpha, len), output(ierr, len)) };
+            let grid = grid()?;
+            let mut first: Option<Error> = None;
+            for k in 0..len {
+                let (value, code) = match grid.alpha(teff[k], logg[k]) {
+                    Ok(a) => match a.location {
+                        Location::Inside => (a.value, IERR_OK as FInt),
+                        Location::Outside(o) => {
+                            if first.is_none() {
+                                first = Some(o.into());
+                            }
+                            (a.value, IERR_OUTSIDE as FInt)
+                        }
+                    },
+                    Err(e) => {
+                        let code = e.code() as FInt;
+                        if first.is_none() {
+                            first = Some(e);
+                        }
+                        (f64::NAN, code)
+                    }
+                };
+                alpha[k] = value;
+                ierr[k] = code;
+            }
+            if let Some(e) = first {
+                record(e);
+            }
+            Ok(())
+        });
+        if let Err(e) = outcome {
+            // A bad N or array, or a panic: the only IERR there is to set.
+            // SAFETY: ierr is null or valid for at least one element (caller contract).
+            unsafe { put(ierr, record(e)) };
+        }
+    }
+}
+
+export! {
+    /// Generalised Hopf function q and dq/dtau at (TEFF in K, LOGG in cgs) and
+    /// Rosseland optical depth TAU > 0. Beyond the tabulated depths q is held at
+    /// its end value and DQDTAU = 0.
+    ///
+    /// Fortran: `CALL HOPF_Q(TEFF, LOGG, TAU, Q, DQDTAU, IERR)`.
+    /// IERR: 0, 1 (outside the grid), -1 invalid argument, -2 no q(tau) table
+    /// (the embedded default has alpha only) or data file unreadable.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [hopf_q__, trampedach_hopf_q]
+    fn hopf_q_(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [q, dqdtau], || {
+                let h = ttau()?.hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                Ok(([h.value.q, h.value.dq_dtau], h.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// q, dq/dtau and d2q/dtau2 at (TEFF, LOGG) and TAU > 0: HOPF_Q with the
+    /// second derivative, for the Newton matrices of codes that differentiate
+    /// the radiative-gradient factor 1 + dq/dtau (ASTEC's `d2qhpf`). For the
+    /// grid it is that of the cubic in log10 tau, converted to tau; beyond
+    /// the table 0.
+    ///
+    /// Fortran: `CALL HOPF_Q2(TEFF, LOGG, TAU, Q, DQDTAU, D2QDTAU2, IERR)`. IERR as HOPF_Q.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [hopf_q2__, trampedach_hopf_q2]
+    fn hopf_q2_(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, d2qdtau2: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [q, dqdtau, d2qdtau2], || {
+                let h = ttau()?.hopf_q2(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                Ok(([h.value.q, h.value.dq_dtau, h.value.d2q_dtau2], h.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// HOPF_Q at N depths TAU(1..N) for one (TEFF, LOGG), into Q(1..N) and
+    /// DQDTAU(1..N): for building a whole atmosphere, the point is located once.
+    ///
+    /// Fortran: `CALL HOPF_Q_VEC(TEFF, LOGG, N, TAU, Q, DQDTAU, IERR)`.
+    /// IERR as HOPF_Q, for the whole call: -1 if N < 0 or any TAU(K) is not a
+    /// finite number > 0 (TTAU_ERRMSG gives the first bad value); on IERR < 0
+    /// every Q(K) and DQDTAU(K) is NaN.
+    ///
+    /// # Safety
+    /// `tau`, `q` and `dqdtau` must be valid for N doubles and may not overlap
+    /// (Q and DQDTAU are written, TAU read); other pointers as HOPF_Q.
+    aka [hopf_q_vec__, trampedach_hopf_q_vec]
+    fn hopf_q_vec_(teff: *const f64, logg: *const f64, n: *const FInt, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
+        // SAFETY: n is null or valid (caller contract).
+        let len = unsafe { length(n, &[!tau.is_null(), !q.is_null(), !dqdtau.is_null()]) };
+        let n_ok = *len.as_ref().unwrap_or(&0);
+        // SAFETY: valid for n_ok doubles, not overlapping (caller contract).
+        let (tau_s, q_s, dq_s) = unsafe { (input(tau, n_ok), output(q, n_ok), output(dqdtau, n_ok)) };
+        // SAFETY: ierr is null or valid, teff and logg null or valid (caller contract).
+        unsafe {
+            arrays(ierr, [q_s, dq_s], |[q_s, dq_s]| {
+                len?;
+                let (teff, logg) = (arg(teff, "teff")?, arg(logg, "log_g")?);
+                ttau()?.hopf_q_many(teff, logg, tau_s, q_s, dq_s)
+            })
+        }
+    }
+}
+
+export! {
+    /// Temperature T (K) and dT/dtau at Rosseland optical depth TAU from
+    /// T^4 = (3/4) TEFF^4 [TAU + q(TAU)].
+    ///
+    /// Fortran: `CALL T_OF_TAU(TEFF, LOGG, TAU, T, DTDTAU, IERR)`. IERR as HOPF_Q.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [t_of_tau__, trampedach_t_of_tau]
+    fn t_of_tau_(teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [t, dtdtau], || {
+                let r = ttau()?.t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                Ok(([r.value.t, r.value.dt_dtau], r.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// T and its partial derivatives with respect to TAU, TEFF (K) and LOGG,
+    /// from the active T(tau) relation, like the T(tau) laws of CESAM-style codes.
+    ///
+    /// Fortran: `CALL T_OF_TAU_D(TEFF, LOGG, TAU, T, DTDTAU, DTDTEFF, DTDLOGG, IERR)`.
+    /// IERR as T_OF_TAU.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [t_of_tau_d__, trampedach_t_of_tau_d]
+    fn t_of_tau_d_(
+        teff: *const f64,
+        logg: *const f64,
+        tau: *const f64,
+        t: *mut f64,
+        dtdtau: *mut f64,
+        dtdteff: *mut f64,
+        dtdlogg: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [t, dtdtau, dtdteff, dtdlogg], || {
+                let r = ttau()?.t_of_tau_d(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                let v = r.value;
+                Ok(([v.t, v.dt_dtau, v.dt_dteff, v.dt_dlog_g], r.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// Rosseland optical depth TAU at which the T(tau) relation gives T (K).
+    /// `tau_of_T_` is the same routine under its literal spelling, for C and
+    /// `bind(C, name='tau_of_T_')`.
+    ///
+    /// Fortran: `CALL TAU_OF_T(TEFF, LOGG, T, TAU, IERR)`. IERR as HOPF_Q, and
+    /// -3 when T is at or below T(tau -> 0), the lowest temperature of the relation.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [tau_of_t__, tau_of_T_, trampedach_tau_of_t]
+    fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [tau], || {
+                let r = ttau()?.tau_of_t(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
+                Ok(([r.value], r.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// The factor F = 1 + dq/dtau by which the diffusion-approximation
+    /// radiative gradient is multiplied so that the structure follows the
+    /// T(tau) relation at optical depth TAU: from d T^4 / d tau =
+    /// (3/4) Teff^4 (1 + dq/dtau). Deep down (q constant) F = 1.
+    ///
+    /// Fortran: `CALL TTAU_GRADR_FACTOR(TEFF, LOGG, TAU, F, IERR)`. IERR as HOPF_Q.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [ttau_gradr_factor__, trampedach_gradr_factor]
+    fn ttau_gradr_factor_(teff: *const f64, logg: *const f64, tau: *const f64, f: *mut f64, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [f], || {
+                let r = ttau()?.gradr_factor(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                Ok(([r.value], r.location))
+            })
+        }
+    }
+}
+
+/// The caller's KAP routine as a Rust closure: foreign code, called with every
+/// argument by reference, never given anything to keep.
 ///
 /// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn t_of_tau_(
-    teff: *const f64,
-    logg: *const f64,
-    tau: *const f64,
-    t: *mut f64,
-    dtdtau: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe {
-        boundary(ierr, [t, dtdtau], || {
-            let r = grid()?.ttau(relation()?).t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-            Ok(([r.value.t, r.value.dt_dtau], r.location))
+/// `kap` must be callable with that signature, and `kdata` whatever it expects.
+unsafe fn opacity(kap: unsafe extern "C" fn(*const f64, *const f64, *mut c_void, *mut f64, *mut f64, *mut f64, *mut FInt), kdata: *mut c_void) -> impl FnMut(f64, f64) -> Result<Opacity, i64> {
+    move |lnp: f64, lnt: f64| {
+        let (mut kappa, mut dp, mut dt, mut ierr) = (f64::NAN, f64::NAN, f64::NAN, 0 as FInt);
+        // SAFETY: the caller vouches for kap and kdata; every pointer is to a live local.
+        unsafe { kap(&lnp, &lnt, kdata, &mut kappa, &mut dp, &mut dt, &mut ierr) };
+        // FInt is i64 in the ILP64 build, where the conversion does nothing.
+        #[allow(clippy::useless_conversion)]
+        let ierr = i64::from(ierr);
+        if ierr != 0 { Err(ierr) } else { Ok(Opacity { kappa, dlnkap_dlnp: dp, dlnkap_dlnt: dt }) }
+    }
+}
+
+/// An IERR given by the caller as the code it is, or none if it does not fit.
+#[allow(clippy::useless_conversion, clippy::unnecessary_fallible_conversions)] // FInt is i32 or i64
+fn code_of(v: FInt) -> i32 {
+    i32::try_from(v).unwrap_or(i32::MIN)
+}
+
+fn null_kap() -> Error {
+    Error::InvalidArgument { name: "kap", value: f64::NAN, expected: "an opacity routine (a non-null function pointer)" }
+}
+
+export! {
+    /// The outer boundary condition: ln P and ln T at optical depth TAUB from
+    /// hydrostatic equilibrium dP/dtau = g/kappa integrated from tau -> 0
+    /// (P -> 0) with the process's T(tau) relation and the caller's opacity
+    /// KAP, with their partials. P in dyn cm^-2, T in K, natural logarithms,
+    /// partials with respect to ln Teff and ln g (g in cm s^-2; LOGG is still
+    /// log10 g), and DLNP_DLNKAP the response of ln P to multiplying kappa
+    /// everywhere by one factor (-1 for a constant kappa).
+    ///
+    /// Fortran: `CALL TTAU_ATMOSPHERE(TEFF, LOGG, TAUB, KAP, KDATA, LNP, LNT,
+    /// DLNP_DLNTEFF, DLNP_DLNG, DLNP_DLNKAP, DLNT_DLNTEFF, DLNT_DLNG, IERR)`
+    /// with `EXTERNAL KAP`; KAP is called as
+    /// `CALL KAP(LNP, LNT, KDATA, KAPPA, DLNKAP_DLNP, DLNKAP_DLNT, IERR)`.
+    /// IERR: 0, 1 (outside the grid: q(tau) of the nearest hull point), -1 bad
+    /// argument (TAUB <= 0, NaN, null KAP), -2 no q(tau) table, -3 the
+    /// integration cannot reach TAUB, -6 KAP set its IERR or returned a kappa
+    /// that is not finite and > 0. On IERR < 0 every real output is NaN.
+    ///
+    /// # Safety
+    /// Every pointer must be null or valid; `kap` must be null or a routine of
+    /// that signature; `kdata` is passed to it untouched.
+    aka [ttau_atmosphere__, trampedach_atmosphere]
+    fn ttau_atmosphere_(
+        teff: *const f64,
+        logg: *const f64,
+        tau_base: *const f64,
+        kap: KapFn,
+        kdata: *mut c_void,
+        lnp: *mut f64,
+        lnt: *mut f64,
+        dlnp_dlnteff: *mut f64,
+        dlnp_dlng: *mut f64,
+        dlnp_dlnkap: *mut f64,
+        dlnt_dlnteff: *mut f64,
+        dlnt_dlng: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [lnp, lnt, dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng], || {
+                let (teff, logg, tau_base) = (arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau_base, "tau_base")?);
+                let kap = kap.ok_or_else(null_kap)?;
+                let r = ttau()?.atmosphere().base(teff, logg, tau_base, opacity(kap, kdata))?;
+                let v = r.value;
+                Ok(([v.lnp, v.lnt, v.dlnp_dlnteff, v.dlnp_dlng, v.dlnp_dlnkap, v.dlnt_dlnteff, v.dlnt_dlng], r.location))
+            })
+        }
+    }
+}
+
+export! {
+    /// The atmosphere on the caller's mesh: LNP(K) and LNT(K) at the N depths
+    /// TAU(K), ascending, from one integration (as TTAU_ATMOSPHERE, without
+    /// partials).
+    ///
+    /// Fortran: `CALL TTAU_ATMOSPHERE_PROFILE(TEFF, LOGG, N, TAU, KAP, KDATA, LNP, LNT, IERR)`.
+    /// IERR as TTAU_ATMOSPHERE, and -1 if N < 0 or the depths are not
+    /// ascending; on IERR < 0 every LNP(K) and LNT(K) is NaN.
+    ///
+    /// # Safety
+    /// `tau`, `lnp` and `lnt` must be valid for N doubles and may not overlap;
+    /// other arguments as `ttau_atmosphere_`.
+    aka [ttau_atmosphere_profile__, trampedach_atmosphere_profile]
+    fn ttau_atmosphere_profile_(
+        teff: *const f64,
+        logg: *const f64,
+        n: *const FInt,
+        tau: *const f64,
+        kap: KapFn,
+        kdata: *mut c_void,
+        lnp: *mut f64,
+        lnt: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: n is null or valid (caller contract).
+        let len = unsafe { length(n, &[!tau.is_null(), !lnp.is_null(), !lnt.is_null()]) };
+        let n_ok = *len.as_ref().unwrap_or(&0);
+        // SAFETY: valid for n_ok doubles, not overlapping (caller contract).
+        let (tau_s, lnp_s, lnt_s) = unsafe { (input(tau, n_ok), output(lnp, n_ok), output(lnt, n_ok)) };
+        // SAFETY: ierr is null or valid, the scalars null or valid (caller contract).
+        unsafe {
+            arrays(ierr, [lnp_s, lnt_s], |[lnp_s, lnt_s]| {
+                len?;
+                let (teff, logg) = (arg(teff, "teff")?, arg(logg, "log_g")?);
+                let kap = kap.ok_or_else(null_kap)?;
+                let (location, _) = ttau()?.atmosphere().profile(teff, logg, tau_s, lnp_s, lnt_s, opacity(kap, kdata))?;
+                Ok(location)
+            })
+        }
+    }
+}
+
+export! {
+    /// Choose the data file (layout of `TtauFeH0.dat`) before any other call,
+    /// and load it now. PATH is a Fortran CHARACTER*(*); trailing blanks are
+    /// ignored. `path_len` is the hidden length Fortran passes.
+    ///
+    /// Fortran: `CALL TTAU_INIT(PATH, IERR)`. IERR: 0 loaded (or already loaded
+    /// from this same path), -1 blank path, -2 the file cannot be read or parsed
+    /// (see TTAU_ERRMSG), -4 the grid was already loaded from another source.
+    ///
+    /// # Safety
+    /// `path` must be valid for `path_len` bytes; `ierr` null or valid.
+    aka [ttau_init__]
+    fn ttau_init_(path: *const c_char, ierr: *mut FInt, path_len: usize) {
+        // SAFETY: path is valid for path_len bytes, ierr null or valid (caller contract).
+        unsafe { status_only(ierr, || init(fortran_str(path, path_len))) }
+    }
+}
+
+export! {
+    /// TTAU_INIT with the length as an explicit argument, for `bind(C)`
+    /// interfaces (the Fortran module's `ttau_init` calls it) and C callers.
+    /// A C string may be passed with its `strlen`.
+    ///
+    /// # Safety
+    /// As `ttau_init_`.
+    aka [trampedach_init]
+    fn ttau_init_c(path: *const c_char, path_len: usize, ierr: *mut FInt) {
+        // SAFETY: as ttau_init_.
+        unsafe { ttau_init_(path, ierr, path_len) }
+    }
+}
+
+export! {
+    /// Choose the T(tau) relation of HOPF_Q, HOPF_Q2, HOPF_Q_VEC, T_OF_TAU,
+    /// T_OF_TAU_D, TAU_OF_T, TTAU_GRADR_FACTOR and TTAU_ATMOSPHERE, before the
+    /// first of them is called. NAME (case-insensitive, trailing blanks
+    /// ignored): grid (default), grid_solar, trampedach_solar, eddington,
+    /// krishna_swamy, val_c. Overrides TRAMPEDACH_TTAU.
+    ///
+    /// Fortran: `CALL TTAU_SET_RELATION(NAME, IERR)`. IERR: 0 (also when that
+    /// relation is already in use), -1 unknown name (the message lists the valid
+    /// ones), -4 another relation is already in use.
+    ///
+    /// # Safety
+    /// `name` must be valid for `name_len` bytes; `ierr` null or valid.
+    aka [ttau_set_relation__]
+    fn ttau_set_relation_(name: *const c_char, ierr: *mut FInt, name_len: usize) {
+        // SAFETY: name is valid for name_len bytes, ierr null or valid (caller contract).
+        unsafe { status_only(ierr, || set_relation(fortran_str(name, name_len))) }
+    }
+}
+
+export! {
+    /// TTAU_SET_RELATION with the length as an explicit argument, for `bind(C)`
+    /// interfaces and C callers.
+    ///
+    /// # Safety
+    /// As `ttau_set_relation_`.
+    aka [trampedach_set_relation]
+    fn ttau_set_relation_c(name: *const c_char, name_len: usize, ierr: *mut FInt) {
+        // SAFETY: as ttau_set_relation_.
+        unsafe { ttau_set_relation_(name, ierr, name_len) }
+    }
+}
+
+export! {
+    /// The message of this thread's last non-zero IERR, blank-padded (or cut) to
+    /// the length of MSG; all blanks if there was none. TTAU_ERRMSG_LEN gives
+    /// the length it needs.
+    ///
+    /// Fortran: `CALL TTAU_ERRMSG(MSG)` with MSG a CHARACTER*(*). `msg_len` is the hidden length.
+    ///
+    /// # Safety
+    /// `msg` must be valid for `msg_len` bytes of writes.
+    aka [ttau_errmsg__]
+    fn ttau_errmsg_(msg: *mut c_char, msg_len: usize) {
+        ffi_panic_boundary!({
+            // SAFETY: msg is valid for msg_len bytes (caller contract).
+            last_message(&mut |text| unsafe { write_fortran_str(msg, msg_len, text) })
         })
     }
 }
 
-/// Rosseland optical depth TAU at which the T(tau) relation gives T (K).
-///
-/// Fortran: `CALL TAU_OF_T(TEFF, LOGG, T, TAU, IERR)`. IERR as HOPF_Q, and
-/// -3 when T is at or below T(tau -> 0), the lowest temperature of the relation.
-///
-/// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
-    unsafe {
-        boundary(ierr, [tau], || {
-            let r = grid()?.ttau(relation()?).tau_of_t(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
-            Ok(([r.value], r.location))
+export! {
+    /// TTAU_ERRMSG with the length as an explicit argument, for `bind(C)`
+    /// interfaces. The result is blank-padded, not NUL-terminated (C callers
+    /// who want a C string use `trampedach_errmsg`).
+    ///
+    /// # Safety
+    /// As `ttau_errmsg_`.
+    aka []
+    fn ttau_errmsg_c(msg: *mut c_char, msg_len: usize) {
+        // SAFETY: as ttau_errmsg_.
+        unsafe { ttau_errmsg_(msg, msg_len) }
+    }
+}
+
+export! {
+    /// The message of this thread's last non-zero IERR as a C string: at most
+    /// `size - 1` bytes (cut at a character boundary) and a NUL, like
+    /// `snprintf`. Returns the length of the whole message, so that a buffer
+    /// of that length + 1 holds it; 0 (and "") when there was no error.
+    ///
+    /// # Safety
+    /// `buf` must be null or valid for `size` bytes of writes.
+    aka []
+    fn trampedach_errmsg(buf: *mut c_char, size: usize) -> usize {
+        ffi_panic_boundary!({
+            let mut full = 0;
+            last_message(&mut |text| {
+                let mut c = Counter(0);
+                let _ = write!(c, "{text}");
+                full = c.0;
+                if !buf.is_null() && size > 0 {
+                    // SAFETY: valid for size bytes (caller contract).
+                    let out = unsafe { std::slice::from_raw_parts_mut(buf.cast::<u8>(), size) };
+                    let used = fill(&mut out[..size - 1], text);
+                    out[used] = 0;
+                }
+            });
+            full
         })
     }
 }
 
-/// Choose the data file (layout of `TtauFeH0.dat`) before any other call,
-/// and load it now. PATH is a Fortran CHARACTER*(*); trailing blanks are
-/// ignored. `path_len` is the hidden length Fortran passes.
-///
-/// Fortran: `CALL TTAU_INIT(PATH, IERR)`. IERR: 0 loaded (or already loaded
-/// from this same path), -1 blank path, -2 the file cannot be read or parsed
-/// (see TTAU_ERRMSG), -4 the grid was already loaded from another source.
-///
-/// # Safety
-/// `path` must be valid for `path_len` bytes; `ierr` null or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_init_(path: *const c_char, ierr: *mut c_int, path_len: size_t) {
-    let code = ffi_panic_boundary!({ init(unsafe { fortran_str(path, path_len) }) });
-    unsafe { set_ierr(ierr, code) }
-}
-
-/// TTAU_INIT with the length as an explicit argument, for `bind(C)`
-/// interfaces (the Fortran module's `ttau_init` calls it) and C callers.
-/// A C string may also be passed with its `strlen`.
-///
-/// # Safety
-/// As `ttau_init_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_init_c(path: *const c_char, path_len: size_t, ierr: *mut c_int) {
-    unsafe { ttau_init_(path, ierr, path_len) }
-}
-
-/// The message of this thread's last non-zero IERR, blank-padded (or cut) to
-/// the length of MSG; all blanks if there was none.
-///
-/// Fortran: `CALL TTAU_ERRMSG(MSG)` with MSG a CHARACTER*(*) (256 is enough
-/// for every message but the longest file paths). `msg_len` is the hidden length.
-///
-/// # Safety
-/// `msg` must be valid for `msg_len` bytes of writes.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_errmsg_(msg: *mut c_char, msg_len: size_t) {
-    let written = guarded(|| match last_error() {
-        // SAFETY: msg is valid for msg_len bytes (caller contract).
-        Some(e) => unsafe { write_fortran_str(msg, msg_len, &e) },
-        None => unsafe { write_fortran_str(msg, msg_len, &"") },
-    });
-    if written.is_err() {
-        // SAFETY: as above.
-        unsafe { write_fortran_str(msg, msg_len, &"internal error in trampedach while formatting a message") };
+export! {
+    /// The length (bytes) of this thread's last message, 0 if none: the
+    /// CHARACTER length TTAU_ERRMSG needs to give it whole.
+    ///
+    /// Fortran: `CALL TTAU_ERRMSG_LEN(N)`.
+    ///
+    /// # Safety
+    /// `n` must be null or valid for a write.
+    aka [ttau_errmsg_len__, trampedach_errmsg_len]
+    fn ttau_errmsg_len_(n: *mut FInt) {
+        let len = ffi_panic_boundary!({
+            let mut c = Counter(0);
+            last_message(&mut |text| {
+                let _ = write!(c, "{text}");
+            });
+            c.0
+        });
+        // SAFETY: null or valid (caller contract).
+        unsafe { put(n, len as FInt) };
     }
 }
 
-/// TTAU_ERRMSG with the length as an explicit argument, for `bind(C)`
-/// interfaces and C callers. The result is blank-padded, not NUL-terminated.
-///
-/// # Safety
-/// As `ttau_errmsg_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_errmsg_c(msg: *mut c_char, msg_len: size_t) {
-    unsafe { ttau_errmsg_(msg, msg_len) }
-}
-
-/// alpha and its partial derivatives d alpha / d ln Teff and d alpha / d log g
-/// (constant inside a triangle; on an edge those of the lowest-numbered
-/// triangle holding the point, at a node those of the lowest-numbered
-/// triangle at the node; outside, those of the hull value along the nearest
-/// hull edge, zero where that is a hull vertex).
-///
-/// Fortran: `CALL ALPHA_INTERP_D(TEFF, LOGG, ALPHA, DADLNTEFF, DADLOGG, IERR)`.
-/// IERR as ALPHA_INTERP.
-///
-/// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn alpha_interp_d_(
-    teff: *const f64,
-    logg: *const f64,
-    alpha: *mut f64,
-    dadlnteff: *mut f64,
-    dadlogg: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe {
-        boundary(ierr, [alpha, dadlnteff, dadlogg], || {
-            let a = grid()?.alpha_d(arg(teff, "teff")?, arg(logg, "log_g")?)?;
-            Ok(([a.value.alpha, a.value.dalpha_dln_teff, a.value.dalpha_dlog_g], a.location))
+export! {
+    /// What an IERR code means (stateless, like `strerror`), blank-padded
+    /// into the CHARACTER*(*) MSG.
+    ///
+    /// Fortran: `CALL TTAU_IERR_STRING(IERR, MSG)`.
+    ///
+    /// # Safety
+    /// `code` must be null or valid; `msg` valid for `msg_len` bytes of writes.
+    aka [ttau_ierr_string__]
+    fn ttau_ierr_string_(code: *const FInt, msg: *mut c_char, msg_len: usize) {
+        ffi_panic_boundary!({
+            // SAFETY: null or valid (caller contract).
+            let meaning = if code.is_null() { error::ierr_meaning(i32::MIN) } else { error::ierr_meaning(code_of(unsafe { *code })) };
+            // SAFETY: msg is valid for msg_len bytes (caller contract).
+            unsafe { write_fortran_str(msg, msg_len, &meaning) }
         })
     }
 }
 
-/// T and its partial derivatives with respect to TAU, TEFF (K) and LOGG,
-/// from the active T(tau) relation, like the T(tau) laws of CESAM-style codes.
-///
-/// Fortran: `CALL T_OF_TAU_D(TEFF, LOGG, TAU, T, DTDTAU, DTDTEFF, DTDLOGG, IERR)`.
-/// IERR as T_OF_TAU.
-///
-/// # Safety
-/// Every pointer must be null or point to a valid variable of its type.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn t_of_tau_d_(
-    teff: *const f64,
-    logg: *const f64,
-    tau: *const f64,
-    t: *mut f64,
-    dtdtau: *mut f64,
-    dtdteff: *mut f64,
-    dtdlogg: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe {
-        boundary(ierr, [t, dtdtau, dtdteff, dtdlogg], || {
-            let r = grid()?.ttau(relation()?).t_of_tau_d(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-            let v = r.value;
-            Ok(([v.t, v.dt_dtau, v.dt_dteff, v.dt_dlog_g], r.location))
-        })
+export! {
+    /// What an IERR code means, as a static C string (like `sqlite3_errstr`
+    /// and zlib's `zError`); never NULL, never to be freed.
+    ///
+    /// # Safety
+    /// None: any value is accepted.
+    aka []
+    fn trampedach_ierr_string(code: FInt) -> *const c_char {
+        ffi_panic_boundary!(error::ierr_meaning_nul(code_of(code)).as_ptr().cast())
     }
 }
 
-/// Choose the T(tau) relation of HOPF_Q, HOPF_Q_VEC, T_OF_TAU, T_OF_TAU_D
-/// and TAU_OF_T, before the first of them is called. NAME (case-insensitive,
-/// trailing blanks ignored): grid (default), grid_solar, trampedach_solar,
-/// eddington, krishna_swamy, val_c. Overrides TRAMPEDACH_TTAU.
-///
-/// Fortran: `CALL TTAU_SET_RELATION(NAME, IERR)`. IERR: 0 (also when that
-/// relation is already in use), -1 unknown name (the message lists the valid
-/// ones), -4 another relation is already in use.
-///
-/// # Safety
-/// `name` must be valid for `name_len` bytes; `ierr` null or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_set_relation_(name: *const c_char, ierr: *mut c_int, name_len: size_t) {
-    let code = ffi_panic_boundary!({ set_relation(unsafe { fortran_str(name, name_len) }) });
-    unsafe { set_ierr(ierr, code) }
-}
-
-/// TTAU_SET_RELATION with the length as an explicit argument, for `bind(C)`
-/// interfaces and C callers.
-///
-/// # Safety
-/// As `ttau_set_relation_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_set_relation_c(name: *const c_char, name_len: size_t, ierr: *mut c_int) {
-    unsafe { ttau_set_relation_(name, ierr, name_len) }
-}
-
-/// How many times this process has loaded the grid: 0 before the first
-/// call, 1 after it, never more (the load is done once, whatever the number
-/// of threads). A diagnostic for tests; it does not load anything.
-///
-/// Fortran: `CALL TTAU_LOAD_COUNT(N)`.
-///
-/// # Safety
-/// `n` must be null or valid for a write.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_load_count_(n: *mut c_int) {
-    if !n.is_null() {
-        // SAFETY: non-null and valid (caller contract).
-        unsafe { *n = LOADS.load(Ordering::SeqCst) };
+export! {
+    /// How many times this process has loaded the grid: 0 before the first
+    /// call, 1 after it, never more (the load is done once, whatever the number
+    /// of threads). A diagnostic for tests; it does not load anything.
+    ///
+    /// Fortran: `CALL TTAU_LOAD_COUNT(N)`.
+    ///
+    /// # Safety
+    /// `n` must be null or valid for a write.
+    aka [ttau_load_count__, trampedach_load_count]
+    fn ttau_load_count_(n: *mut FInt) {
+        // SAFETY: null or valid (caller contract).
+        unsafe { put(n, LOADS.load(Ordering::SeqCst) as FInt) };
     }
 }
 
-// Aliases. gfortran lowercases `CALL TAU_OF_T` to `tau_of_t_`; `tau_of_T_` is
-// the literal spelling for C callers and `bind(C, name='tau_of_T_')`. The
-// double-underscore names serve g77, f2c and `gfortran -fsecond-underscore`.
-
-/// Alias of `tau_of_t_` (literal spelling of TAU_OF_T for C and `bind(C)`).
-///
-/// # Safety
-/// As `tau_of_t_`.
-#[unsafe(no_mangle)]
-#[allow(non_snake_case)]
-pub unsafe extern "C" fn tau_of_T_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
-    unsafe { tau_of_t_(teff, logg, t, tau, ierr) }
+export! {
+    /// The library's version at run time, to compare with the header's
+    /// TRAMPEDACH_VERSION_MAJOR, _MINOR and _PATCH.
+    ///
+    /// Fortran: `CALL TTAU_VERSION(MAJOR, MINOR, PATCH)`.
+    ///
+    /// # Safety
+    /// Every pointer must be null or valid for a write.
+    aka [ttau_version__, trampedach_version]
+    fn ttau_version_(major: *mut FInt, minor: *mut FInt, patch: *mut FInt) {
+        // SAFETY: null or valid (caller contract).
+        unsafe {
+            put(major, VERSION_MAJOR as FInt);
+            put(minor, VERSION_MINOR as FInt);
+            put(patch, VERSION_PATCH as FInt);
+        }
+    }
 }
 
-/// Alias of `alpha_interp_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `alpha_interp_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn alpha_interp__(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut c_int) {
-    unsafe { alpha_interp_(teff, logg, alpha, ierr) }
-}
-
-/// Alias of `alpha_sigma_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `alpha_sigma_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn alpha_sigma__(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut c_int) {
-    unsafe { alpha_sigma_(teff, logg, sigma, ierr) }
-}
-
-/// Alias of `hopf_q_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `hopf_q_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn hopf_q__(
-    teff: *const f64,
-    logg: *const f64,
-    tau: *const f64,
-    q: *mut f64,
-    dqdtau: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe { hopf_q_(teff, logg, tau, q, dqdtau, ierr) }
-}
-
-/// Alias of `hopf_q_vec_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `hopf_q_vec_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn hopf_q_vec__(
-    teff: *const f64,
-    logg: *const f64,
-    n: *const c_int,
-    tau: *const f64,
-    q: *mut f64,
-    dqdtau: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe { hopf_q_vec_(teff, logg, n, tau, q, dqdtau, ierr) }
-}
-
-/// Alias of `t_of_tau_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `t_of_tau_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn t_of_tau__(
-    teff: *const f64,
-    logg: *const f64,
-    tau: *const f64,
-    t: *mut f64,
-    dtdtau: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe { t_of_tau_(teff, logg, tau, t, dtdtau, ierr) }
-}
-
-/// Alias of `tau_of_t_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `tau_of_t_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn tau_of_t__(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut c_int) {
-    unsafe { tau_of_t_(teff, logg, t, tau, ierr) }
-}
-
-/// Alias of `alpha_interp_d_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `alpha_interp_d_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn alpha_interp_d__(
-    teff: *const f64,
-    logg: *const f64,
-    alpha: *mut f64,
-    dadlnteff: *mut f64,
-    dadlogg: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe { alpha_interp_d_(teff, logg, alpha, dadlnteff, dadlogg, ierr) }
-}
-
-/// Alias of `t_of_tau_d_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `t_of_tau_d_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn t_of_tau_d__(
-    teff: *const f64,
-    logg: *const f64,
-    tau: *const f64,
-    t: *mut f64,
-    dtdtau: *mut f64,
-    dtdteff: *mut f64,
-    dtdlogg: *mut f64,
-    ierr: *mut c_int,
-) {
-    unsafe { t_of_tau_d_(teff, logg, tau, t, dtdtau, dtdteff, dtdlogg, ierr) }
-}
-
-/// Alias of `ttau_set_relation_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `ttau_set_relation_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_set_relation__(name: *const c_char, ierr: *mut c_int, name_len: size_t) {
-    unsafe { ttau_set_relation_(name, ierr, name_len) }
-}
-
-/// Alias of `ttau_init_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `ttau_init_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_init__(path: *const c_char, ierr: *mut c_int, path_len: size_t) {
-    unsafe { ttau_init_(path, ierr, path_len) }
-}
-
-/// Alias of `ttau_errmsg_` for `-fsecond-underscore` (g77, f2c).
-///
-/// # Safety
-/// As `ttau_errmsg_`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn ttau_errmsg__(msg: *mut c_char, msg_len: size_t) {
-    unsafe { ttau_errmsg_(msg, msg_len) }
+export! {
+    /// The library's version as a static C string, e.g. "0.1.0" (the
+    /// header's TRAMPEDACH_VERSION_STRING).
+    ///
+    /// # Safety
+    /// None.
+    aka []
+    fn trampedach_version_string() -> *const c_char {
+        VERSION_CSTR.as_ptr().cast()
+    }
 }
 
 #[cfg(test)]
@@ -768,6 +1187,7 @@ mod tests {
     #[test]
     fn fortran_strings_are_trimmed_and_padded() {
         let s = b"abc   ";
+        // SAFETY (this test): every pointer is to a local buffer of the length given.
         assert_eq!(unsafe { fortran_str(s.as_ptr().cast(), s.len()) }, b"abc");
         let mut buf = [0u8; 8];
         unsafe { write_fortran_str(buf.as_mut_ptr().cast(), buf.len(), &"hello") };
@@ -784,9 +1204,53 @@ mod tests {
         install_quiet_panic_hook();
         let mut out = 0.0f64;
         let mut ierr = 0;
-        unsafe { boundary(&mut ierr, [&mut out as *mut f64], || -> Result<([f64; 1], Location), Error> { panic!("boom") }) };
-        assert_eq!(ierr, crate::error::IERR_INTERNAL);
+        // SAFETY: both pointers are to local variables.
+        unsafe { scalar(&mut ierr, [&mut out as *mut f64], || -> Result<([f64; 1], Location), Error> { panic!("boom") }) };
+        assert_eq!(ierr, crate::error::IERR_INTERNAL as FInt);
         assert!(out.is_nan());
         assert!(last_error().unwrap().to_string().contains("boom"));
+    }
+
+    /// The longest message of each kind, with the widest numbers a double
+    /// prints as, the longest `expected` text, and caller names at their clip
+    /// length; file names (which a message repeats in full) left empty.
+    #[test]
+    fn messages_fit_in_errmsg_max_characters_plus_any_file_name() {
+        let wide = -2.2250738585072014e-300;
+        let long_name: Arc<str> = "x".repeat(200).into();
+        let empty: Arc<str> = "".into();
+        let expected = ["a Teff for which dT/dTeff is within the range of a double", "Teff and tau for which T is within the range of a double"];
+        let mut errors: Vec<Error> = expected.iter().map(|e| Error::InvalidArgument { name: "tau_base", value: wide, expected: e }).collect();
+        errors.extend([
+            Error::Outside { teff: wide, log_g: wide, nearest_teff: 123456.7, nearest_log_g: -12.3456 },
+            Error::UnknownRelation { name: long_name.clone() },
+            Error::NoSolarSimulation { source: "file ".into() },
+            Error::NoHopfTable { source: "the embedded Table 1".into() },
+            Error::NoHopfTable { source: "file ".into() },
+            Error::NoSolution { t: wide, t_min: 123456.78 },
+            Error::Io { file: empty.clone(), message: "Permission denied (os error 13)".into() },
+            Error::AlreadyLoaded { requested: "file ".into(), loaded: "file ".into() },
+            Error::RelationFixed { requested: "trampedach_solar", active: "krishna_swamy" },
+            Error::Internal { message: long_name },
+            Error::Opacity { ierr: i64::MIN, lnp: wide, lnt: wide, kappa: f64::NAN, dlnkap: (0.0, 0.0) },
+            Error::Opacity { ierr: 0, lnp: wide, lnt: wide, kappa: wide, dlnkap: (0.0, 0.0) },
+            Error::Opacity { ierr: 0, lnp: wide, lnt: wide, kappa: 1.0, dlnkap: (wide, wide) },
+            Error::Integration { tau_reached: wide, tau_target: wide, reason: "ln P or a partial is not finite" },
+        ]);
+        let longest = errors.iter().map(|e| AbiMessage(e).to_string().len()).max().unwrap();
+        let longest = longest as c_int;
+        assert!(longest <= ERRMSG_MAX, "longest message {longest} > {ERRMSG_MAX}");
+        // The bound is tight enough to mean something.
+        assert!(longest > ERRMSG_MAX - 40, "longest message {longest}");
+    }
+
+    #[test]
+    #[allow(clippy::unnecessary_cast)] // FInt is i32 or i64
+    fn the_c_strings_of_ierr_codes_are_the_core_meanings() {
+        for code in error::IERR_CODES.into_iter().chain([7, -7, i32::MAX]) {
+            // SAFETY: the routine returns a static NUL-terminated string.
+            let c = unsafe { std::ffi::CStr::from_ptr(trampedach_ierr_string(code as FInt)) };
+            assert_eq!(c.to_str().unwrap(), error::ierr_meaning(code), "code {code}");
+        }
     }
 }

@@ -8,9 +8,10 @@ use crate::data::{self, Node};
 use crate::error::{self, Error};
 use std::f64::consts::LN_10;
 
-use crate::hopf::{self, Hopf, HopfTable};
+use crate::hopf::{Hopf, HopfTable};
 use crate::relation::Relation;
-use crate::triangulation::{Triangulation, TriangulationError, Weights};
+use crate::triangulation::{Triangulation, TriangulationError, WeightGradient, Weights};
+use crate::ttau::{Temperature, Ttau};
 
 /// Where a grid came from.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,7 +27,7 @@ pub enum Source {
 impl std::fmt::Display for Source {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Source::Embedded => f.write_str("the embedded Table 1 of Trampedach et al. (2014) (alpha only)"),
+            Source::Embedded => f.write_str("the embedded Table 1"),
             Source::File(p) => write!(f, "file {p}"),
             Source::Text(n) => write!(f, "text {n}"),
         }
@@ -70,31 +71,18 @@ impl<T> Interp<T> {
         self.location == Location::Inside
     }
 
+    /// The value transformed, at the same location.
+    pub fn map<U>(self, f: impl FnOnce(T) -> U) -> Interp<U> {
+        Interp { value: f(self.value), location: self.location }
+    }
+
     /// The value if the point was inside, else [`Error::Outside`].
     pub fn inside_only(self) -> Result<T, Error> {
         match self.location {
             Location::Inside => Ok(self.value),
-            Location::Outside(o) => Err(Error::Outside {
-                teff: o.teff,
-                log_g: o.log_g,
-                nearest_teff: o.nearest_teff,
-                nearest_log_g: o.nearest_log_g,
-            }),
+            Location::Outside(o) => Err(o.into()),
         }
     }
-
-    fn map<U>(self, f: impl FnOnce(T) -> U) -> Interp<U> {
-        Interp { value: f(self.value), location: self.location }
-    }
-}
-
-/// T and dT/dtau at one depth.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Temperature {
-    /// Temperature, K.
-    pub t: f64,
-    /// dT/dtau, K (tau Rosseland, linear).
-    pub dt_dtau: f64,
 }
 
 /// A triangulated grid of simulations with alpha, sigma_alpha and, when
@@ -216,9 +204,8 @@ impl Grid {
 
     /// Interpolation weights at (Teff in K, log g in cgs dex).
     #[inline(always)]
-    fn weights(&self, teff: f64, log_g: f64) -> Result<(Weights, Location), Error> {
-        let teff = error::positive("teff", teff)?;
-        let log_g = error::finite("log_g", log_g)?;
+    pub(crate) fn weights(&self, teff: f64, log_g: f64) -> Result<(Weights, Location), Error> {
+        let (teff, log_g) = error::check_point(teff, log_g)?;
         let w = self.tri.locate(teff.log10(), log_g);
         let location = match w.outside {
             None => Location::Inside,
@@ -246,8 +233,28 @@ impl Grid {
         self.node_value(teff, log_g, |n| n.sigma_alpha)
     }
 
-    fn hopf_table(&self) -> Result<&HopfTable, Error> {
+    pub(crate) fn hopf_table(&self) -> Result<&HopfTable, Error> {
         self.hopf.as_ref().ok_or_else(|| Error::NoHopfTable { source: Arc::clone(&self.source_text) })
+    }
+
+    /// How the weights of a point change across the grid.
+    pub(crate) fn weight_gradient(&self, w: &Weights) -> WeightGradient {
+        self.tri.gradient(w)
+    }
+
+    /// The weights that give node `i` exactly.
+    pub(crate) fn node_weights(&self, i: usize) -> Weights {
+        self.tri.node_weights(i)
+    }
+
+    /// Index of the solar simulation (30), if the grid has it.
+    pub(crate) fn solar_node(&self) -> Option<usize> {
+        self.sun
+    }
+
+    /// The source, as text for messages.
+    pub(crate) fn source_text(&self) -> &Arc<str> {
+        &self.source_text
     }
 
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and Rosseland
@@ -297,7 +304,7 @@ impl Grid {
     /// The T(tau) relation `relation` on this grid: q(tau), T(tau) and
     /// tau(T) as that relation gives them.
     pub fn ttau(&self, relation: Relation) -> Ttau<'_> {
-        Ttau { grid: self, relation }
+        Ttau::new(self, relation)
     }
 }
 
@@ -310,197 +317,6 @@ pub struct AlphaD {
     pub dalpha_dln_teff: f64,
     /// d alpha / d log10 g.
     pub dalpha_dlog_g: f64,
-}
-
-/// T and its partial derivatives.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TemperatureD {
-    /// Temperature, K.
-    pub t: f64,
-    /// dT/dtau at fixed (Teff, log g), K.
-    pub dt_dtau: f64,
-    /// dT/dTeff at fixed (tau, log g).
-    pub dt_dteff: f64,
-    /// dT/d log10 g at fixed (tau, Teff), K.
-    pub dt_dlog_g: f64,
-}
-
-/// Where q comes from for one call.
-enum QSource<'a> {
-    /// Weighted simulations of the table.
-    Table(&'a HopfTable, Weights),
-    /// A closed-form relation.
-    Analytic(Relation),
-}
-
-/// One T(tau) relation on one grid (see [`Grid::ttau`]).
-#[derive(Clone, Copy, Debug)]
-pub struct Ttau<'a> {
-    grid: &'a Grid,
-    relation: Relation,
-}
-
-impl<'a> Ttau<'a> {
-    /// The relation.
-    pub fn relation(&self) -> Relation {
-        self.relation
-    }
-
-    /// Where q comes from at (Teff, log g), and whether that was inside the grid.
-    #[inline(always)]
-    fn source(&self, teff: f64, log_g: f64) -> Result<(QSource<'a>, Location), Error> {
-        let g = self.grid;
-        match self.relation {
-            Relation::Grid => {
-                let (w, location) = g.weights(teff, log_g)?;
-                Ok((QSource::Table(g.hopf_table()?, w), location))
-            }
-            Relation::GridSolar => {
-                error::positive("teff", teff)?;
-                error::finite("log_g", log_g)?;
-                let table = g.hopf_table()?;
-                let sun = g.sun.ok_or_else(|| Error::NoSolarSimulation { source: Arc::clone(&g.source_text) })?;
-                Ok((QSource::Table(table, g.tri.node_weights(sun)), Location::Inside))
-            }
-            analytic => {
-                error::positive("teff", teff)?;
-                error::finite("log_g", log_g)?;
-                Ok((QSource::Analytic(analytic), Location::Inside))
-            }
-        }
-    }
-
-    /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0.
-    #[inline]
-    pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
-        let tau = error::positive("tau", tau)?;
-        let (source, location) = self.source(teff, log_g)?;
-        Ok(Interp { value: q_at(&source, tau), location })
-    }
-
-    /// q and dq/dtau at many depths `tau` for one (Teff, log g): the point
-    /// is located once. Writes `q[k]`, `dq_dtau[k]` for each `tau[k]`; all
-    /// three slices must have the same length. On an error nothing is written.
-    pub fn hopf_q_many(&self, teff: f64, log_g: f64, tau: &[f64], q: &mut [f64], dq_dtau: &mut [f64]) -> Result<Location, Error> {
-        if q.len() != tau.len() || dq_dtau.len() != tau.len() {
-            return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
-        }
-        if let Some(&bad) = tau.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
-            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a finite number > 0 at every depth" });
-        }
-        let (source, location) = self.source(teff, log_g)?;
-        for k in 0..tau.len() {
-            let h = q_at(&source, tau[k]);
-            q[k] = h.q;
-            dq_dtau[k] = h.dq_dtau;
-        }
-        Ok(location)
-    }
-
-    /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
-    #[inline]
-    pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
-        let h = self.hopf_q(teff, log_g, tau)?;
-        let (t, dt_dtau) = hopf::temperature(teff, tau, h.value);
-        check_temperature(tau, t, dt_dtau)?;
-        Ok(h.map(|_| Temperature { t, dt_dtau }))
-    }
-
-    /// T and its partial derivatives with respect to tau, Teff and log g, as
-    /// the T(tau) laws of CESAM-style codes give them. The derivatives in
-    /// Teff and log g include how q changes across the grid (see
-    /// [`Grid::alpha_d`] for which triangle is used on an edge); they are
-    /// zero for the relations that do not depend on (Teff, log g).
-    pub fn t_of_tau_d(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<TemperatureD>, Error> {
-        let tau = error::positive("tau", tau)?;
-        let (source, location) = self.source(teff, log_g)?;
-        let h = q_at(&source, tau);
-        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
-        check_temperature(tau, t, dt_dtau)?;
-        // d q / d(u, v) at fixed tau, u = log10 Teff, v = log10 g.
-        let (dq_du, dq_dv) = match (&source, self.relation) {
-            (QSource::Table(table, w), Relation::Grid) => {
-                let gr = self.grid.tri.gradient(w);
-                let qk = gr.nodes.map(|n| table.eval(&[n, n, n], &[1.0, 0.0, 0.0], tau).q);
-                ((0..3).map(|k| gr.du[k] * qk[k]).sum(), (0..3).map(|k| gr.dv[k] * qk[k]).sum())
-            }
-            _ => (0.0, 0.0),
-        };
-        let s = tau + h.q;
-        let dt_dq = 0.25 * t / s;
-        let value = TemperatureD {
-            t,
-            dt_dtau,
-            dt_dteff: t / teff + dt_dq * dq_du / (teff * LN_10),
-            dt_dlog_g: dt_dq * dq_dv,
-        };
-        if !(value.dt_dteff.is_finite() && value.dt_dlog_g.is_finite()) {
-            // A Teff so small (or large) that dT/dTeff leaves the doubles.
-            return Err(Error::InvalidArgument { name: "teff", value: teff, expected: "a Teff for which dT/dTeff is within the range of a double" });
-        }
-        Ok(Interp { value, location })
-    }
-
-    /// The Rosseland optical depth at which the relation gives T (K).
-    /// [`Error::NoSolution`] for T at or below T(tau -> 0).
-    pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
-        let t = error::positive("t", t)?;
-        let (source, location) = self.source(teff, log_g)?;
-        let ratio = t / teff;
-        let r = 4.0 / 3.0 * (ratio * ratio) * (ratio * ratio);
-        if !r.is_finite() {
-            // tau would be about r: beyond the range of a double.
-            return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
-        }
-        let solved = match &source {
-            QSource::Table(table, w) => table.solve(&w.nodes, &w.w, r),
-            QSource::Analytic(rel) => solve_analytic(*rel, r),
-        };
-        match solved {
-            Ok(tau) => Ok(Interp { value: tau, location }),
-            Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),
-        }
-    }
-
-    /// tau_eff, where T = Teff: tau_eff + q(tau_eff) = 4/3.
-    pub fn tau_eff(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
-        self.tau_of_t(teff, log_g, teff)
-    }
-}
-
-#[inline(always)]
-fn q_at(source: &QSource<'_>, tau: f64) -> Hopf {
-    match source {
-        QSource::Table(table, w) => table.eval(&w.nodes, &w.w, tau),
-        QSource::Analytic(rel) => rel.analytic(tau).expect("analytic relation"),
-    }
-}
-
-fn check_temperature(tau: f64, t: f64, dt_dtau: f64) -> Result<(), Error> {
-    if t.is_finite() && dt_dtau.is_finite() {
-        Ok(())
-    } else {
-        Err(Error::InvalidArgument { name: "tau", value: tau, expected: "Teff and tau for which T is within the range of a double" })
-    }
-}
-
-/// The tau > 0 with tau + q(tau) = r for an analytic relation (whose q
-/// increases with tau, so there is at most one); `Err(q0)` below T(tau -> 0).
-fn solve_analytic(relation: Relation, r: f64) -> Result<f64, f64> {
-    let (q0, q_inf) = relation.analytic_limits().expect("analytic relation");
-    if !(r > q0) {
-        return Err(q0);
-    }
-    // q0 <= q <= q_inf brackets the root.
-    let (a, b) = ((r - q_inf).max(0.0), r - q0);
-    if q0 == q_inf {
-        return Ok(b);
-    }
-    let tau = hopf::safeguarded_newton(a, b, a + 0.5 * (b - a), |tau| {
-        let h = relation.analytic(tau).expect("analytic relation");
-        (tau + h.q - r, 1.0 + h.dq_dtau)
-    });
-    Ok(tau)
 }
 
 /// (log10 Teff, log10 g) of each node: the paper's triangulation coordinates, unscaled.

@@ -9,7 +9,7 @@
 use std::f64::consts::LN_10;
 
 use crate::data::HopfColumns;
-use crate::steffen;
+use crate::hermite::{self, Cubic};
 
 /// q and its derivative at one depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,6 +18,32 @@ pub struct Hopf {
     pub q: f64,
     /// dq/dtau (tau the Rosseland optical depth, linear).
     pub dq_dtau: f64,
+}
+
+/// q and its first two derivatives at one depth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hopf2 {
+    /// Generalised Hopf function q(tau), dimensionless.
+    pub q: f64,
+    /// dq/dtau.
+    pub dq_dtau: f64,
+    /// d2q/dtau2.
+    pub d2q_dtau2: f64,
+}
+
+impl Hopf2 {
+    /// From q and its derivatives in x = log10 tau at depth tau:
+    /// dq/dtau = q_x / (tau ln 10), d2q/dtau2 = (q_xx - ln 10 q_x) / (tau ln 10)^2.
+    #[inline]
+    pub(crate) fn from_log10(tau: f64, q: f64, q_x: f64, q_xx: f64) -> Hopf2 {
+        let s = tau * LN_10;
+        Hopf2 { q, dq_dtau: q_x / s, d2q_dtau2: (q_xx - LN_10 * q_x) / (s * s) }
+    }
+
+    /// q and dq/dtau alone.
+    pub fn first(self) -> Hopf {
+        Hopf { q: self.q, dq_dtau: self.dq_dtau }
+    }
 }
 
 /// Tabulated q with Steffen slopes, node-major: `qm[k * n + i]` is
@@ -33,6 +59,11 @@ pub(crate) struct HopfTable {
     q: Vec<f64>,
     /// 1 / (x[i+1] - x[i]).
     inv_h: Vec<f64>,
+    /// ln tau of the tabulated depths.
+    ln_tau: Vec<f64>,
+    /// Node-major |jump| of d2q/dx2 at each tabulated depth (where the
+    /// cubic is only C1); at the two ends |dq/dx| (q is held constant beyond).
+    kinks: Vec<f64>,
     /// (x0, 1/dx) when the log10 tau grid is uniform (to 1e-9 of a step):
     /// the interval is then found by arithmetic, not by search.
     uniform: Option<(f64, f64)>,
@@ -53,7 +84,7 @@ impl HopfTable {
         let mut qm = Vec::with_capacity(q.capacity());
         let mut monotone = true;
         for (k, col) in columns.q.iter().enumerate() {
-            let m = steffen::slopes(x, col);
+            let m = hermite::slopes(x, col);
             // T^4 must be positive at every depth: q(tau -> 0) > 0, and
             // tau + q > 0 over each interval (Steffen's cubic stays between
             // its end values, so the smaller end bounds it).
@@ -64,8 +95,8 @@ impl HopfTable {
                 if tau[i] + col[i].min(col[i + 1]) <= 0.0 {
                     return Err((k, i + 1, "tau + q(tau) must stay > 0 (T^4 would not be positive)"));
                 }
-                let h = x[i + 1] - x[i];
-                if tau[i] * LN_10 + steffen::min_slope(col[i], m[i], col[i + 1], m[i + 1], h) <= 0.0 {
+                let c = Cubic::new(x[i], x[i + 1] - x[i], (col[i], m[i]), (col[i + 1], m[i + 1]));
+                if tau[i] * LN_10 + c.min_slope() <= 0.0 {
                     monotone = false;
                 }
             }
@@ -75,7 +106,19 @@ impl HopfTable {
         let dx = (x[n - 1] - x[0]) / (n - 1) as f64;
         let uniform = x.iter().enumerate().all(|(i, &v)| (v - (x[0] + i as f64 * dx)).abs() <= 1e-9 * dx).then_some((x[0], 1.0 / dx));
         let inv_h = x.windows(2).map(|p| 1.0 / (p[1] - p[0])).collect();
-        Ok(HopfTable { log_tau: x.clone(), tau, n, qm, q, inv_h, uniform, monotone })
+        let ln_tau = x.iter().map(|v| v * LN_10).collect();
+        let mut kinks = Vec::with_capacity(qm.len());
+        for col in qm.chunks(n) {
+            let cubic = |i: usize| Cubic::new(x[i], x[i + 1] - x[i], (col[i][0], col[i][1]), (col[i + 1][0], col[i + 1][1]));
+            for i in 0..n {
+                kinks.push(if i == 0 || i == n - 1 {
+                    col[i][1].abs()
+                } else {
+                    (cubic(i).eval2(x[i]).2 - cubic(i - 1).eval2(x[i]).2).abs()
+                });
+            }
+        }
+        Ok(HopfTable { log_tau: x.clone(), tau, n, qm, q, inv_h, ln_tau, kinks, uniform, monotone })
     }
 
     /// The tabulated log10 tau.
@@ -108,7 +151,7 @@ impl HopfTable {
             c[3] += w[k] * m1;
         }
         let h = self.log_tau[i + 1] - self.log_tau[i];
-        Cubic { x0: self.log_tau[i], h, inv_h: self.inv_h[i], q0: c[0], m0: c[1], q1: c[2], m1: c[3] }
+        Cubic { x0: self.log_tau[i], h, inv_h: self.inv_h[i], y0: c[0], m0: c[1], y1: c[2], m1: c[3] }
     }
 
     /// The interval i with x[i] <= x <= x[i+1], for x inside the table.
@@ -144,6 +187,63 @@ impl HopfTable {
         }
         let (q, dq_dx) = self.cubic(nodes, w, self.interval(x)).eval(x);
         Hopf { q, dq_dtau: dq_dx / (tau * LN_10) }
+    }
+
+    /// q and its first two derivatives in tau, for the weighted nodes.
+    /// Beyond the table both derivatives are 0; at a tabulated depth the
+    /// second is that of the interval above it (q is only C1 there).
+    pub(crate) fn eval2(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64) -> Hopf2 {
+        let x = log10(tau);
+        let last = self.n - 1;
+        if !(x >= self.log_tau[0]) {
+            return Hopf2 { q: self.q_row(nodes, w, 0), dq_dtau: 0.0, d2q_dtau2: 0.0 };
+        }
+        if x > self.log_tau[last] {
+            return Hopf2 { q: self.q_row(nodes, w, last), dq_dtau: 0.0, d2q_dtau2: 0.0 };
+        }
+        let (q, q_x, q_xx) = self.cubic(nodes, w, self.interval(x)).eval2(x);
+        Hopf2::from_log10(tau, q, q_x, q_xx)
+    }
+
+    /// q of each of three nodes at tau, unweighted (for gradients across the grid).
+    #[inline]
+    pub(crate) fn node_values(&self, nodes: &[usize; 3], tau: f64) -> [f64; 3] {
+        let x = log10(tau);
+        let last = self.n - 1;
+        let row = if !(x >= self.log_tau[0]) {
+            Some(0)
+        } else if x > self.log_tau[last] {
+            Some(last)
+        } else {
+            None
+        };
+        match row {
+            Some(i) => nodes.map(|k| self.qm[k * self.n + i][0]),
+            None => {
+                let i = self.interval(x);
+                nodes.map(|k| self.cubic(&[k, k, k], &[1.0, 0.0, 0.0], i).value(x))
+            }
+        }
+    }
+
+    /// The first tabulated depth with ln tau > s where q(tau) of the weighted
+    /// nodes is not smooth enough for an integrator to step across: the two
+    /// ends of the table (q is held beyond them: dq/dtau jumps), and the
+    /// depths where d2q/dx2 jumps by more than `jump(tau, q)`.
+    pub(crate) fn next_kink(&self, nodes: &[usize; 3], w: &[f64; 3], s: f64, jump: impl Fn(f64, f64) -> f64) -> f64 {
+        let last = self.n - 1;
+        let mut i = self.ln_tau.partition_point(|&v| v <= s);
+        while i <= last {
+            if i == 0 || i == last {
+                return self.ln_tau[i];
+            }
+            let size: f64 = (0..3).map(|k| w[k].abs() * self.kinks[nodes[k] * self.n + i]).sum();
+            if size > jump(self.tau[i], self.q_row(nodes, w, i)) {
+                return self.ln_tau[i];
+            }
+            i += 1;
+        }
+        f64::INFINITY
     }
 
     /// The smallest tau > 0 at which tau + q(tau) = r, with r = (4/3)(T/Teff)^4.
@@ -182,7 +282,7 @@ impl HopfTable {
     fn newton(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize, r: f64) -> f64 {
         let cubic = self.cubic(nodes, w, i);
         let (a, b) = (self.tau[i], self.tau[i + 1]);
-        let (ga, gb) = (a + cubic.q0 - r, b + cubic.q1 - r);
+        let (ga, gb) = (a + cubic.y0 - r, b + cubic.y1 - r);
         let start = a + (b - a) * (-ga / (gb - ga));
         safeguarded_newton(a, b, start, |tau| {
             let (q, dq_dx) = cubic.eval(log10(tau));
@@ -224,34 +324,6 @@ pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(
 #[inline(always)]
 fn log10(x: f64) -> f64 {
     x.ln() * std::f64::consts::LOG10_E
-}
-
-/// The cubic Hermite interpolant of one interval, in x = log10 tau.
-#[derive(Clone, Copy, Debug)]
-struct Cubic {
-    x0: f64,
-    h: f64,
-    inv_h: f64,
-    q0: f64,
-    m0: f64,
-    q1: f64,
-    m1: f64,
-}
-
-impl Cubic {
-    /// (q, dq/dx) at x.
-    #[inline(always)]
-    fn eval(&self, x: f64) -> (f64, f64) {
-        let t = (x - self.x0) * self.inv_h;
-        let dq = self.q1 - self.q0;
-        let (hm0, hm1) = (self.h * self.m0, self.h * self.m1);
-        // q0 + t hm0 + t^2 (3 dq - 2 hm0 - hm1) + t^3 (hm0 + hm1 - 2 dq)
-        let c2 = 3.0 * dq - 2.0 * hm0 - hm1;
-        let c3 = hm0 + hm1 - 2.0 * dq;
-        let q = self.q0 + t * (hm0 + t * (c2 + t * c3));
-        let dq_dx = (hm0 + t * (2.0 * c2 + 3.0 * t * c3)) * self.inv_h;
-        (q, dq_dx)
-    }
 }
 
 /// First i in 0..n for which `below(i)` is false, for `below` true then false.

@@ -2,12 +2,13 @@
 //!
 //! Outer boundary physics for 1D stellar structure and evolution codes,
 //! calibrated on the grid of 3D convection simulations of Trampedach et al.
-//! (2014, MNRAS 442, 805 and 445, 4366): the mixing-length parameter alpha
-//! and the T(tau) relation `T^4 = (3/4) Teff^4 [tau + q(tau)]`, interpolated
-//! linearly on the Delaunay triangulation of the grid in (log10 Teff, log10 g).
+//! (2014, MNRAS 442, 805 and 445, 4366): the mixing-length parameter alpha,
+//! the T(tau) relation `T^4 = (3/4) Teff^4 [tau + q(tau)]` interpolated
+//! linearly on the Delaunay triangulation of the grid in (log10 Teff, log10 g),
+//! and the atmosphere integrated with that relation and the caller's opacity.
 //!
 //! Units everywhere: Teff and T in K, log g = log10 of g in cm s^-2, tau the
-//! Rosseland optical depth (linear).
+//! Rosseland optical depth (linear), P in dyn cm^-2, kappa in cm^2 g^-1.
 //!
 //! ```
 //! let grid = trampedach::Grid::embedded();
@@ -17,19 +18,30 @@
 //! ```
 //!
 //! The safe core knows nothing of C or Fortran; [`ffi`] is the C-ABI boundary
-//! used by the shared library.
+//! used by the shared library, and the only module with `unsafe`.
+#![deny(unsafe_code)]
+#![warn(missing_docs)]
+#![deny(rustdoc::broken_intra_doc_links)]
+// `!(x > 0.0)` is how NaN is refused along with the other bad values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod atmosphere;
 mod data;
 pub mod error;
+#[allow(unsafe_code)]
 pub mod ffi;
 mod grid;
+mod hermite;
 mod hopf;
+mod ode;
 mod relation;
-mod steffen;
 mod triangulation;
+mod ttau;
 
+pub use atmosphere::{Atmosphere, AtmosphereBase, DEFAULT_START_FACTOR, DEFAULT_TOLERANCE, Opacity, OpacityError, Stats};
 pub use data::Node;
 pub use error::Error;
-pub use grid::{AlphaD, Grid, Interp, Location, Outside, Source, Temperature, TemperatureD, Ttau, same_simulation};
-pub use hopf::Hopf;
+pub use grid::{AlphaD, Grid, Interp, Location, Outside, Source, same_simulation};
+pub use hopf::{Hopf, Hopf2};
 pub use relation::{Relation, hyp2f1_1c};
+pub use ttau::{Temperature, TemperatureD, Ttau};

@@ -1,12 +1,12 @@
-//! The T(tau) relations a stellar code may choose, in the form q(tau)
-//! (REFERENCE.md, section 3): the simulation grid, the solar simulation at
-//! every (Teff, log g), and the classic analytic ones.
+//! The T(tau) relations a stellar code may choose, in the form q(tau): the
+//! simulation grid, the solar simulation at every (Teff, log g), and the
+//! classic analytic ones (docs/method.md gives their sources).
 
 use std::f64::consts::{LN_10, PI};
 use std::sync::Arc;
 
 use crate::error::Error;
-use crate::hopf::Hopf;
+use crate::hopf::{Hopf, Hopf2};
 
 /// A T(tau) relation, written as its Hopf function q(tau).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,50 +60,146 @@ impl Relation {
 
     /// True for the relations that need the grid's Hopf-function table.
     pub fn needs_table(self) -> bool {
-        matches!(self, Relation::Grid | Relation::GridSolar)
+        matches!(self.kind(), Kind::Table(_))
     }
 
-    /// q and dq/dtau of an analytic relation; None for the grid-based ones.
-    pub(crate) fn analytic(self, tau: f64) -> Option<Hopf> {
-        let (q, dq_dtau) = match self {
-            Relation::Grid | Relation::GridSolar => return None,
-            Relation::Eddington => (2.0 / 3.0, 0.0),
-            Relation::KrishnaSwamy => two_exponentials(tau, 1.39, 0.815, 2.54, 0.025, 30.0),
-            Relation::ValC => two_exponentials(tau, 1.0361, 0.3134, 2.44799995, 0.29589999, 30.0),
-            Relation::TrampedachSolar => {
-                let x = tau.log10();
-                if x < BALL_X_MIN {
-                    (ball_q(BALL_X_MIN), 0.0)
-                } else {
-                    (ball_q(x), ball_dq_dx(x) / (tau * LN_10))
-                }
-            }
-        };
-        Some(Hopf { q, dq_dtau })
-    }
-
-    /// q(tau -> 0) and q(tau -> infinity) of an analytic relation.
-    pub(crate) fn analytic_limits(self) -> Option<(f64, f64)> {
+    /// Where the relation's q comes from.
+    pub(crate) fn kind(self) -> Kind {
         match self {
-            Relation::Grid | Relation::GridSolar => None,
-            Relation::Eddington => Some((2.0 / 3.0, 2.0 / 3.0)),
-            Relation::KrishnaSwamy => Some((1.39 - 0.815 - 0.025, 1.39)),
-            Relation::ValC => Some((1.0361 - 0.3134 - 0.29589999, 1.0361)),
-            Relation::TrampedachSolar => Some((ball_q(BALL_X_MIN), ball_q(300.0))),
+            Relation::Grid => Kind::Table(Table::Grid),
+            Relation::GridSolar => Kind::Table(Table::SolarSimulation),
+            Relation::TrampedachSolar => Kind::Analytic(Analytic::BallSolar),
+            Relation::Eddington => Kind::Analytic(Analytic::Eddington),
+            Relation::KrishnaSwamy => Kind::Analytic(Analytic::TwoExp(KRISHNA_SWAMY)),
+            Relation::ValC => Kind::Analytic(Analytic::TwoExp(VAL_C)),
         }
     }
 }
 
-/// q = a - b exp(-k tau) - c exp(-m tau), and its derivative.
-fn two_exponentials(tau: f64, a: f64, b: f64, k: f64, c: f64, m: f64) -> (f64, f64) {
-    let (e1, e2) = ((-k * tau).exp(), (-m * tau).exp());
-    (a - b * e1 - c * e2, b * k * e1 + c * m * e2)
+/// The two kinds of relation: interpolated in the grid's table, or a closed form.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Kind {
+    Table(Table),
+    Analytic(Analytic),
+}
+
+/// Which simulations of the table give q.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Table {
+    /// Interpolated at (Teff, log g).
+    Grid,
+    /// The solar simulation at every (Teff, log g).
+    SolarSimulation,
+}
+
+/// A relation with q(tau) in closed form, the same for every (Teff, log g).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Analytic {
+    /// q = 2/3.
+    Eddington,
+    /// q = a - b exp(-k tau) - c exp(-m tau).
+    TwoExp(TwoExp),
+    /// Ball (2021) full form.
+    BallSolar,
+}
+
+/// q = a - b exp(-k tau) - c exp(-m tau).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct TwoExp {
+    a: f64,
+    b: f64,
+    k: f64,
+    c: f64,
+    m: f64,
+}
+
+/// Krishna Swamy (1966, ApJ 145, 174).
+const KRISHNA_SWAMY: TwoExp = TwoExp { a: 1.39, b: 0.815, k: 2.54, c: 0.025, m: 30.0 };
+
+/// VAL-C (Vernazza, Avrett & Loeser 1981) as fitted in MESA (`solar_Hopf`)
+/// and ASTEC's default: these exact decimals, so that runs reproduce theirs.
+const VAL_C: TwoExp = TwoExp { a: 1.0361, b: 0.3134, k: 2.44799995, c: 0.29589999, m: 30.0 };
+
+impl TwoExp {
+    fn at(&self, tau: f64) -> Hopf2 {
+        let (e1, e2) = ((-self.k * tau).exp(), (-self.m * tau).exp());
+        let (b1, c2) = (self.b * e1, self.c * e2);
+        Hopf2 {
+            q: self.a - b1 - c2,
+            dq_dtau: self.k * b1 + self.m * c2,
+            d2q_dtau2: -(self.k * self.k * b1 + self.m * self.m * c2),
+        }
+    }
+}
+
+impl Analytic {
+    /// q and dq/dtau at tau > 0.
+    #[inline]
+    pub(crate) fn hopf(self, tau: f64) -> Hopf {
+        match self {
+            Analytic::Eddington => Hopf { q: 2.0 / 3.0, dq_dtau: 0.0 },
+            Analytic::TwoExp(f) => f.at(tau).first(),
+            Analytic::BallSolar => {
+                let x = tau.log10();
+                if x < BALL_X_MIN { Hopf { q: ball_q(BALL_X_MIN), dq_dtau: 0.0 } } else { Hopf { q: ball_q(x), dq_dtau: ball_dq_dx(x) / (tau * LN_10) } }
+            }
+        }
+    }
+
+    /// q and its first two derivatives at tau > 0.
+    pub(crate) fn hopf2(self, tau: f64) -> Hopf2 {
+        match self {
+            Analytic::Eddington => Hopf2 { q: 2.0 / 3.0, dq_dtau: 0.0, d2q_dtau2: 0.0 },
+            Analytic::TwoExp(f) => f.at(tau),
+            Analytic::BallSolar => {
+                let x = tau.log10();
+                if x < BALL_X_MIN {
+                    Hopf2 { q: ball_q(BALL_X_MIN), dq_dtau: 0.0, d2q_dtau2: 0.0 }
+                } else {
+                    Hopf2::from_log10(tau, ball_q(x), ball_dq_dx(x), ball_d2q_dx2(x))
+                }
+            }
+        }
+    }
+
+    /// ln tau where dq/dtau jumps, if anywhere: the Ball fit is held below
+    /// log10 tau = -5.
+    pub(crate) fn kink(self) -> Option<f64> {
+        match self {
+            Analytic::BallSolar => Some(BALL_X_MIN * LN_10),
+            Analytic::Eddington | Analytic::TwoExp(_) => None,
+        }
+    }
+
+    /// The first ln tau > s at which an integrator should end a step: the
+    /// hold of the Ball fit, and its knee at log10 tau = b, where q turns
+    /// flat within a few w = 0.05 dex (an error estimate straddling it can
+    /// be too small): its centre and two widths either side.
+    pub(crate) fn next_break(self, s: f64) -> f64 {
+        match self {
+            Analytic::BallSolar => [BALL_X_MIN, B - 2.0 * W, B, B + 2.0 * W]
+                .into_iter()
+                .map(|x| x * LN_10)
+                .find(|&b| b > s)
+                .unwrap_or(f64::INFINITY),
+            Analytic::Eddington | Analytic::TwoExp(_) => f64::INFINITY,
+        }
+    }
+
+    /// q(tau -> 0) and q(tau -> infinity).
+    pub(crate) fn limits(self) -> (f64, f64) {
+        match self {
+            Analytic::Eddington => (2.0 / 3.0, 2.0 / 3.0),
+            Analytic::TwoExp(f) => (f.a - f.b - f.c, f.a),
+            Analytic::BallSolar => (ball_q(BALL_X_MIN), ball_q(300.0)),
+        }
+    }
 }
 
 // Ball (2021) coefficients of the fit to the solar simulation.
 const C0: f64 = 0.6887302005929656;
 const C1: f64 = 0.0668697860833449;
-const A: f64 = 0.9262126497691250;
+const A: f64 = 0.926212649769125;
 const V: f64 = 0.7657856893402466;
 const B: f64 = 0.1148742902769433;
 const W: f64 = 0.0514999047169869;
@@ -122,6 +218,24 @@ pub(crate) fn ball_dq_dx(x: f64) -> f64 {
         (C1 * e + ((x - A) / V - s).exp()) / (1.0 + e)
     } else {
         (C1 + ((x - A) / V).exp()) / (1.0 + s.exp())
+    }
+}
+
+/// d2q/dx2 of the fit: the derivative of Ball's dq/dx = N/D, with
+/// N = c1 + e^((x-a)/v) and D = 1 + e^((x-b)/w):
+/// (e^((x-a)/v)/v) / D - N e^((x-b)/w) / (w D^2), arranged not to overflow.
+pub(crate) fn ball_d2q_dx2(x: f64) -> f64 {
+    let s = (x - B) / W;
+    let p = (x - A) / V;
+    if s > 0.0 {
+        // Divided through by e^s, so that nothing overflows deep down.
+        let e = (-s).exp();
+        let ep = (p - s).exp();
+        ep / (V * (1.0 + e)) - (C1 * e + ep) / (W * (1.0 + e) * (1.0 + e))
+    } else {
+        let (ea, eb) = (p.exp(), s.exp());
+        let d = 1.0 + eb;
+        ea / (V * d) - (C1 + ea) * eb / (W * d * d)
     }
 }
 
@@ -242,11 +356,23 @@ mod tests {
             let d = ball_dq_dx(x);
             assert!((fd - d).abs() < 1e-8 * (1.0 + d.abs()), "x = {x}: {d} vs {fd}");
         }
-        // Deep in the star q tends to a constant, about 0.956 (REFERENCE.md).
+        // Deep in the star q tends to a constant, about 0.956 (docs/method.md).
         let deep = ball_q(300.0);
         assert!((deep - 0.956).abs() < 0.001, "q(deep) = {deep}");
         assert!((ball_q(50.0) - deep).abs() < 1e-12 && ball_dq_dx(300.0) == 0.0);
         assert!(ball_q(1e6).is_finite() && ball_dq_dx(1e6).is_finite());
+    }
+
+    #[test]
+    fn ball_second_derivative_is_the_derivative_of_the_first() {
+        for k in 0..=500 {
+            let x = -5.0 + 25.0 * k as f64 / 500.0;
+            let h = 1e-5;
+            let fd = (ball_dq_dx(x + h) - ball_dq_dx(x - h)) / (2.0 * h);
+            let d2 = ball_d2q_dx2(x);
+            assert!((fd - d2).abs() < 1e-7 * (1.0 + d2.abs()), "x = {x}: {d2} vs {fd}");
+        }
+        assert!(ball_d2q_dx2(1e6) == 0.0 && ball_d2q_dx2(-300.0).is_finite());
     }
 
     #[test]

@@ -296,8 +296,8 @@ impl Triangulation {
         };
         let tri = &self.tris[t as usize];
         // Near the hull, the float coordinates cannot tell inside from outside.
-        for k in 0..3 {
-            if tri.nb[k] == HULL && l[k] < NEAR_EDGE {
+        for (nb, lk) in tri.nb.iter().zip(l) {
+            if *nb == HULL && lk < NEAR_EDGE {
                 return self.robust(u, v);
             }
         }

@@ -13,30 +13,30 @@ use std::ffi::c_char;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use trampedach::ffi;
+use trampedach::ffi::{self, FInt};
 
 /// One call's IERR and the thread's message after it.
-fn report(ierr: i32) {
+fn report(ierr: FInt) {
     let mut buf = vec![b' '; 600];
     unsafe { ffi::ttau_errmsg_(buf.as_mut_ptr().cast::<c_char>(), buf.len()) };
     let msg = String::from_utf8_lossy(&buf).trim_end().to_string();
     println!("RESULT {ierr} {msg}");
 }
 
-fn init(path: &str) -> i32 {
+fn init(path: &str) -> FInt {
     let mut ierr = 99;
     unsafe { ffi::ttau_init_(path.as_ptr().cast::<c_char>(), &mut ierr, path.len()) };
     ierr
 }
 
-fn alpha() -> i32 {
+fn alpha() -> FInt {
     let (mut a, mut ierr) = (0.0, 99);
     unsafe { ffi::alpha_interp_(&5774.0, &4.438, &mut a, &mut ierr) };
     assert!(if ierr < 0 { a.is_nan() } else { a.is_finite() }, "alpha {a} with IERR {ierr}");
     ierr
 }
 
-fn hopf() -> i32 {
+fn hopf() -> FInt {
     let (mut q, mut d, mut ierr) = (0.0, 0.0, 99);
     unsafe { ffi::hopf_q_(&5774.0, &4.438, &0.5, &mut q, &mut d, &mut ierr) };
     assert!(if ierr < 0 { q.is_nan() && d.is_nan() } else { q.is_finite() }, "q {q} with IERR {ierr}");
@@ -126,6 +126,11 @@ fn assert_refused(path: &Path, by_init: bool, line: Option<usize>, reason: &str)
         assert_eq!((*code, msg), (-2, first_msg), "every later call: same -2, same message");
     }
     assert_eq!(last.0, -4, "TTAU_INIT with another path after the load: {}", last.1);
+    // Beyond the file names they repeat, messages fit in TTAU_ERRMSG_MAX.
+    for (_, msg) in &results {
+        let names = msg.matches(name.as_str()).count() * name.len() + msg.matches("/another/TtauFeH0.dat").count() * 21;
+        assert!(msg.len() - names <= ffi::ERRMSG_MAX as usize, "{} characters beyond file names: {msg}", msg.len() - names);
+    }
 }
 
 #[test]

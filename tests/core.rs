@@ -54,7 +54,7 @@ fn file_alpha_takes_precedence_and_matches_table1_by_teff_and_log_g() {
 fn triangulation_in_raw_log_coordinates_has_the_documented_shape() {
     let grid = Grid::embedded();
     let tris = grid.triangles();
-    // REFERENCE.md: 59 triangles, 13 hull vertices, smallest angle ~0.013 deg.
+    // Measured once and recorded in docs/method.md: 59 triangles, 13 hull vertices, smallest angle ~0.013 deg.
     assert_eq!(tris.len(), 59);
     assert_eq!(grid.hull().len(), 13);
     // Euler: T = 2n - 2 - h for a triangulated point set.
@@ -427,4 +427,51 @@ fn hopf_q_many_equals_hopf_q_at_each_depth() {
     assert!(matches!(grid.hopf_q_many(5400.0, 4.1, &bad, &mut q, &mut d), Err(Error::InvalidArgument { name: "tau", .. })));
     assert!(grid.hopf_q_many(5400.0, 4.1, &tau, &mut q[..3], &mut d).is_err());
     assert!(matches!(Grid::embedded().hopf_q_many(5400.0, 4.1, &tau, &mut q, &mut d), Err(Error::NoHopfTable { .. })));
+}
+
+#[test]
+fn a_non_uniform_depth_grid_is_read_and_interpolated_like_a_uniform_one() {
+    // The real file very likely has irregular log10 tau steps: the parser and
+    // the per-depth search must not assume a uniform grid.
+    let text = synthetic::grid_text_on(Form::Curved, Alpha::Table1, synthetic::Depths::NonUniform);
+    let grid = Grid::parse(&text, "synthetic non-uniform").unwrap();
+    let x = synthetic::log_tau_grid_nonuniform();
+    assert_eq!(grid.log_tau().unwrap(), &x[..]);
+    let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let (hmin, hmax) = steps.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &h| (a.min(h), b.max(h)));
+    assert!(hmin < 0.035 && hmax > 0.16, "the grid is really irregular: steps {hmin}..{hmax}");
+    let mut rng = Rng(11);
+    let mut worst = 0.0f64;
+    for (k, node) in grid.nodes().iter().enumerate() {
+        let column = grid.q_column(k).unwrap();
+        for (i, &xi) in x.iter().enumerate() {
+            let q = grid.hopf_q(node.teff, node.log_g, 10f64.powf(xi)).unwrap().value.q;
+            assert!((q - column[i]).abs() <= 1e-14, "node {k}, depth {i}");
+        }
+        // dq/dtau against a centred difference within one interval (the
+        // stencil spans 0.4 of it, so it never crosses a tabulated depth).
+        for _ in 0..10 {
+            let i = rng.uniform(0.0, 80.0).floor() as usize;
+            let h = steps[i];
+            let xm = x[i] + h * rng.uniform(0.45, 0.55);
+            let d = 0.1 * h;
+            let f = |xx: f64| grid.hopf_q(node.teff, node.log_g, 10f64.powf(xx)).unwrap().value.q;
+            let dq_dx = (8.0 * (f(xm + d) - f(xm - d)) - (f(xm + 2.0 * d) - f(xm - 2.0 * d))) / (12.0 * d);
+            let got = grid.hopf_q(node.teff, node.log_g, 10f64.powf(xm)).unwrap().value.dq_dtau * 10f64.powf(xm) * std::f64::consts::LN_10;
+            if got.abs() > 1e-6 {
+                worst = worst.max((got - dq_dx).abs() / got.abs());
+            }
+        }
+    }
+    eprintln!("non-uniform depths: worst relative dq/dx vs centred difference {worst:e}");
+    assert!(worst < 1e-6, "{worst}");
+    // Between depths the interpolant stays close to the closed form, as on the uniform grid.
+    let linear = Grid::parse(&synthetic::grid_text_on(Form::Linear, Alpha::Table1, synthetic::Depths::NonUniform), "s").unwrap();
+    let mut err = 0.0f64;
+    for k in 0..=8000 {
+        let xx = -5.0 + k as f64 * 1e-3;
+        let q = linear.hopf_q(5774.0, 4.438, 10f64.powf(xx)).unwrap().value.q;
+        err = err.max((q - synthetic::q_linear(5774f64.log10(), 4.438, xx).0).abs());
+    }
+    assert!(err < 5e-4, "{err}");
 }

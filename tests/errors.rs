@@ -77,7 +77,9 @@ fn no_hopf_table_in_the_embedded_default() {
     ] {
         assert_eq!(e.code(), -2);
         let m = e.to_string();
-        assert!(m.contains("no Hopf-function table") && m.contains("TtauFeH0.dat") && m.contains("TRAMPEDACH_DATA"), "{m}");
+        assert!(m.contains("no q(tau) table") && m.contains("TtauFeH0.dat") && m.contains(trampedach::error::DATA_URL), "{m}");
+        // The Rust API's advice is its own; the C/Fortran wording is the ABI's.
+        assert!(m.contains("Grid::from_path") && !m.contains("TTAU_INIT"), "{m}");
     }
 }
 
@@ -177,17 +179,17 @@ fn table_errors() {
 }
 
 #[test]
-fn every_error_has_a_distinct_code_and_a_message() {
+fn every_code_is_distinct_and_has_a_meaning() {
     use trampedach::error::*;
-    let codes = [IERR_OK, IERR_OUTSIDE, IERR_INVALID, IERR_NO_DATA, IERR_NO_SOLUTION, IERR_ALREADY_LOADED, IERR_INTERNAL];
-    let mut sorted = codes.to_vec();
+    let mut sorted = IERR_CODES.to_vec();
     sorted.sort();
     sorted.dedup();
-    assert_eq!(sorted.len(), codes.len());
+    assert_eq!(sorted.len(), IERR_CODES.len());
+    let meanings: Vec<&str> = IERR_CODES.iter().map(|&c| ierr_meaning(c)).collect();
+    assert!(meanings.iter().all(|m| !m.is_empty() && !m.ends_with('\0')));
+    assert_eq!(ierr_meaning(12345), "not an IERR code of trampedach");
     let e = Error::AlreadyLoaded { requested: "b.dat".into(), loaded: "file a.dat".into() };
-    assert_eq!(e.code(), IERR_ALREADY_LOADED);
     assert!(e.to_string().contains("b.dat") && e.to_string().contains("a.dat"));
     let e = Error::Internal { message: "boom".into() };
-    assert_eq!(e.code(), IERR_INTERNAL);
-    assert!(e.to_string().contains("boom"));
+    assert!(e.to_string().contains("boom") && e.to_string().contains("please report"));
 }

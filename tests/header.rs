@@ -1,93 +1,131 @@
-//! The committed C header and Fortran module are true to the Rust exports.
+//! The committed C header, the Fortran module and the README agree with the
+//! library. The header is cbindgen's (from src/ffi.rs; `make test` checks it
+//! is fresh), so it is the one list of exported names these tests read.
 
 use std::path::Path;
-
-const FRESH: &str = include_str!(concat!(env!("OUT_DIR"), "/trampedach.h"));
 
 fn repo(path: &str) -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-/// Exported function names in the header, in order.
-fn header_functions(header: &str) -> Vec<String> {
-    header
-        .lines()
-        .filter(|l| l.starts_with("void "))
-        .map(|l| l["void ".len()..l.find('(').unwrap()].to_string())
-        .collect()
+/// A function of the header: its name, its documentation, and whether it is
+/// an alias (and of what).
+struct Function {
+    name: String,
+    doc: String,
+    alias_of: Option<String>,
 }
 
-#[test]
-fn committed_header_is_what_cbindgen_generates() {
-    let committed = repo("include/trampedach.h");
-    if committed != FRESH {
-        if std::env::var_os("TRAMPEDACH_BLESS").is_some() {
-            std::fs::write(Path::new(env!("CARGO_MANIFEST_DIR")).join("include/trampedach.h"), FRESH).unwrap();
-            return;
-        }
-        panic!("include/trampedach.h is stale: run `make header` and commit it");
-    }
-}
-
-#[test]
-fn header_declares_every_required_symbol_with_documentation() {
-    let names = header_functions(FRESH);
-    for required in [
-        "alpha_interp_", "hopf_q_", "tau_of_t_", "tau_of_T_", "t_of_tau_", "alpha_sigma_", "ttau_init_", "ttau_errmsg_",
-        "alpha_interp__", "hopf_q__", "tau_of_t__", "t_of_tau__", "alpha_sigma__", "ttau_init__", "ttau_errmsg__",
-        "ttau_init_c", "ttau_errmsg_c", "hopf_q_vec_", "hopf_q_vec__", "ttau_load_count_",
-        "alpha_interp_d_", "alpha_interp_d__", "t_of_tau_d_", "t_of_tau_d__", "ttau_set_relation_", "ttau_set_relation__", "ttau_set_relation_c",
-    ] {
-        assert!(names.iter().any(|n| n == required), "{required} missing from the header");
-    }
-    // Every prototype is preceded by its comment.
-    let lines: Vec<&str> = FRESH.lines().collect();
+fn functions(header: &str) -> Vec<Function> {
+    let lines: Vec<&str> = header.lines().collect();
+    let mut out = Vec::new();
     for (i, l) in lines.iter().enumerate() {
-        if l.starts_with("void ") {
-            assert_eq!(lines[i - 1].trim(), "*/", "no documentation before {l}");
+        // Declarations start with their return type: void, size_t or const char *.
+        let Some(rest) = ["void ", "size_t ", "const char *"].iter().find_map(|t| l.strip_prefix(t)) else { continue };
+        let Some(open) = rest.find('(') else { continue };
+        let name = rest[..open].to_string();
+        assert_eq!(lines[i - 1].trim(), "*/", "no documentation before {name}");
+        let start = (0..i).rev().find(|&k| lines[k].starts_with("/*")).unwrap();
+        let doc = lines[start + 1..i - 1].join("\n");
+        let alias_of = doc.trim().strip_prefix("Alias of `").map(|r| r[..r.find('`').unwrap()].to_string());
+        out.push(Function { name, doc, alias_of });
+    }
+    out
+}
+
+fn header() -> Vec<Function> {
+    functions(&repo("include/trampedach.h"))
+}
+
+/// The primary routines with a Fortran name (`hopf_q_`), in header order.
+fn fortran_routines() -> Vec<String> {
+    header().into_iter().filter(|f| f.alias_of.is_none() && f.name.ends_with('_')).map(|f| f.name).collect()
+}
+
+#[test]
+fn every_routine_has_its_three_names() {
+    let fs = header();
+    let names: Vec<&str> = fs.iter().map(|f| f.name.as_str()).collect();
+    assert!(fs.len() > 60, "{} functions", fs.len());
+    for r in fortran_routines() {
+        let base = r.trim_end_matches('_');
+        // g77 / -fsecond-underscore spelling of a name with an underscore in it.
+        assert!(names.contains(&format!("{r}_").as_str()), "no {r}_ for {r}");
+        let c_name = format!("trampedach_{}", base.strip_prefix("ttau_").unwrap_or(base));
+        let hidden_length = fs.iter().any(|f| f.name == r && f.doc.contains("hidden"));
+        if !hidden_length {
+            assert!(names.contains(&c_name.as_str()), "no C name {c_name} for {r}");
         }
+    }
+    // Every alias names a function of the header.
+    for f in &fs {
+        if let Some(of) = &f.alias_of {
+            assert!(names.contains(&of.as_str()), "{} aliases unknown {of}", f.name);
+        }
+    }
+    assert!(names.contains(&"tau_of_T_"), "the literal spelling of TAU_OF_T");
+}
+
+#[test]
+fn header_has_the_version_macros_of_the_crate() {
+    let h = repo("include/trampedach.h");
+    let v: Vec<&str> = env!("CARGO_PKG_VERSION").split('.').collect();
+    for (name, value) in [("MAJOR", v[0]), ("MINOR", v[1]), ("PATCH", v[2])] {
+        assert!(h.contains(&format!("#define TRAMPEDACH_VERSION_{name} {value}\n")), "TRAMPEDACH_VERSION_{name}");
+    }
+    assert!(h.contains(&format!("#define TRAMPEDACH_VERSION_STRING \"{}\"\n", env!("CARGO_PKG_VERSION"))), "TRAMPEDACH_VERSION_STRING");
+    // C89-clean: no // comments outside URLs.
+    for l in h.lines() {
+        assert!(!l.replace("://", "").contains("//"), "C++ comment in the header: {l}");
     }
 }
 
 #[test]
 fn fortran_module_constants_equal_the_rust_codes() {
     use trampedach::error::*;
-    let module = repo("fortran/trampedach.f90").to_lowercase();
+    let module = repo("fortran/trampedach.F90").to_lowercase();
+    let header = repo("include/trampedach.h");
     for (name, value) in [
-        ("ttau_ok", IERR_OK),
-        ("ttau_outside", IERR_OUTSIDE),
-        ("ttau_invalid", IERR_INVALID),
-        ("ttau_no_data", IERR_NO_DATA),
-        ("ttau_no_solution", IERR_NO_SOLUTION),
-        ("ttau_already_loaded", IERR_ALREADY_LOADED),
-        ("ttau_internal", IERR_INTERNAL),
+        ("ok", IERR_OK),
+        ("outside", IERR_OUTSIDE),
+        ("invalid", IERR_INVALID),
+        ("no_data", IERR_NO_DATA),
+        ("no_solution", IERR_NO_SOLUTION),
+        ("already_loaded", IERR_ALREADY_LOADED),
+        ("internal", IERR_INTERNAL),
+        ("opacity", IERR_OPACITY),
     ] {
-        let decl = format!(":: {name} = {value}");
-        assert!(module.contains(&decl), "fortran/trampedach.f90 lacks `{decl}`");
+        let decl = format!(":: ttau_{name} = {value}");
+        assert!(module.contains(&decl), "fortran/trampedach.F90 lacks `{decl}`");
+        let define = format!("#define TRAMPEDACH_IERR_{} {value}\n", name.to_uppercase());
+        assert!(header.contains(&define), "header lacks `{define}`");
+    }
+    assert_eq!(IERR_CODES.len(), 8, "a new code needs its line here");
+    let max = trampedach::ffi::ERRMSG_MAX;
+    assert!(module.contains(&format!(":: ttau_errmsg_max = {max}\n")), "module's ttau_errmsg_max");
+    assert!(header.contains(&format!("#define TRAMPEDACH_ERRMSG_MAX {max}\n")), "header's TRAMPEDACH_ERRMSG_MAX");
+}
+
+#[test]
+fn fortran_module_binds_every_routine() {
+    let module = repo("fortran/trampedach.F90");
+    for name in fortran_routines() {
+        // Routines with a hidden CHARACTER length are served by module
+        // procedures over their explicit-length variants.
+        let bound = module.contains(&format!("name='{name}'"));
+        let wrapped = module.contains(&format!("subroutine {}(", name.trim_end_matches('_')));
+        assert!(bound || wrapped, "no interface for {name} in the module");
     }
 }
 
 #[test]
-fn fortran_module_binds_every_primary_export() {
-    let module = repo("fortran/trampedach.f90");
-    for name in header_functions(FRESH) {
-        // Aliases (tau_of_T_ and the double-underscore names) and the routines
-        // with a hidden length (served by the module procedures over the _c
-        // variants) have no interface of their own.
-        if name.ends_with("__") || ["tau_of_T_", "ttau_init_", "ttau_errmsg_", "ttau_set_relation_"].contains(&name.as_str()) {
-            continue;
-        }
-        assert!(module.contains(&format!("name='{name}'")), "no bind(C, name='{name}') interface in the module");
-    }
-}
-
-#[test]
-fn readme_documents_every_primary_export_and_code() {
+fn readme_documents_every_routine_and_code() {
     let readme = repo("README.md");
-    for name in ["ALPHA_INTERP", "ALPHA_SIGMA", "HOPF_Q", "HOPF_Q_VEC", "TTAU_LOAD_COUNT", "ALPHA_INTERP_D", "T_OF_TAU_D", "TTAU_SET_RELATION", "T_OF_TAU", "TAU_OF_T", "TTAU_INIT", "TTAU_ERRMSG"] {
-        assert!(readme.contains(&format!("CALL {name}(")), "README lacks CALL {name}(");
+    for name in fortran_routines() {
+        let call = format!("CALL {}(", name.trim_end_matches('_').to_uppercase());
+        assert!(readme.contains(&call), "README lacks {call}");
     }
-    for code in ["| `0` |", "| `1` |", "| `-1` |", "| `-2` |", "| `-3` |", "| `-4` |", "| `-5` |"] {
-        assert!(readme.contains(code), "README IERR table lacks {code}");
+    for code in trampedach::error::IERR_CODES {
+        assert!(readme.contains(&format!("| `{code}` |")), "README IERR table lacks {code}");
     }
 }

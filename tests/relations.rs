@@ -1,6 +1,7 @@
 //! The classic T(tau) relations under the same API, and the derivatives for
-//! Newton solvers. The analytic relations are published formulas
-//! (REFERENCE.md, section 3); grid-based values come from the SYNTHETIC grid.
+//! Newton solvers. The analytic relations are checked against numbers MESA
+//! tabulates for them and against finite differences; grid-based values come
+//! from the SYNTHETIC grid.
 
 mod common;
 
@@ -17,19 +18,26 @@ fn analytic_relations_work_without_a_data_file() {
     assert_eq!(edd.hopf_q(teff, log_g, 0.1).unwrap().value.q, 2.0 / 3.0);
     let tau_eff = edd.tau_eff(teff, log_g).unwrap().value;
     assert!((tau_eff - 2.0 / 3.0).abs() <= f64::EPSILON, "Eddington tau_eff {tau_eff}");
-    // Krishna Swamy and VAL-C, the published formulas.
-    for tau in [1e-6, 0.01, 0.3, 1.0, 5.0, 100.0] {
-        let ks = grid.ttau(Relation::KrishnaSwamy).hopf_q(teff, log_g, tau).unwrap().value.q;
-        assert!((ks - (1.39 - 0.815 * (-2.54 * tau).exp() - 0.025 * (-30.0 * tau).exp())).abs() < 1e-15);
-        let valc = grid.ttau(Relation::ValC).hopf_q(teff, log_g, tau).unwrap().value.q;
-        assert!((valc - (1.0361 - 0.3134 * (-2.44799995 * tau).exp() - 0.29589999 * (-30.0 * tau).exp())).abs() < 1e-15);
+    // Where T = Teff, against the values MESA tabulates for the same
+    // relations (atm/private/atm_t_tau_relations.f90, get_T_tau_base):
+    // numbers computed elsewhere, from the published fits. MESA's
+    // Trampedach_solar uses Ball's short form, which the full form leaves by
+    // about 1e-6 at tau ~ 0.5.
+    for (r, mesa, tol) in [
+        (Relation::ValC, 0.4116433502, 1e-10),
+        (Relation::KrishnaSwamy, 0.3121563, 1e-7),
+        (Relation::TrampedachSolar, 0.5147929058057147, 1e-5),
+    ] {
+        let tau_eff = grid.ttau(r).tau_eff(teff, log_g).unwrap().value;
+        assert!((tau_eff - mesa).abs() < tol * mesa, "{}: tau_eff {tau_eff} vs MESA's {mesa}", r.name());
     }
-    // trampedach_solar: Ball's short form where it is valid, about 0.956 deep.
+    // The exponential fits tend to their first coefficient deep down
+    // (q(inf) = 1.39 for Krishna Swamy 1966, 1.0361 for VAL-C).
+    for (r, q_inf) in [(Relation::KrishnaSwamy, 1.39), (Relation::ValC, 1.0361)] {
+        assert_eq!(grid.ttau(r).hopf_q(teff, log_g, 1e3).unwrap().value.q, q_inf, "{}", r.name());
+    }
+    // trampedach_solar: about 0.956 deep down (the full form).
     let ball = grid.ttau(Relation::TrampedachSolar);
-    let x: f64 = -3.0;
-    let short = 0.6887302005929656 + 0.0668697860833449 * (x - 0.1148742902769433)
-        + 0.7657856893402466 * ((x - 0.9262126497691250) / 0.7657856893402466).exp();
-    assert!((ball.hopf_q(teff, log_g, 1e-3).unwrap().value.q - short).abs() < 1e-14);
     let deep = ball.hopf_q(teff, log_g, 1e6).unwrap().value;
     assert!((deep.q - 0.956).abs() < 1e-3 && deep.dq_dtau.abs() < 1e-12, "{deep:?}");
     // The same value for any (Teff, log g): no grid involved, no IERR = 1.
@@ -154,6 +162,64 @@ fn huge_t_over_teff_is_solved_or_refused_never_infinite() {
                 Ok(tau) => assert!(tau.value.is_finite() && tau.value > 1e300, "{}: tau {}", r.name(), tau.value),
                 Err(e) => assert_eq!(e.code(), -1, "{}: {e}", r.name()),
             }
+        }
+    }
+}
+
+#[test]
+fn second_derivatives_match_differences_of_the_first() {
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    let (teff, log_g) = (5400.0, 4.1);
+    // Eddington: q = 2/3, no derivatives.
+    for tau in [1e-6, 0.3, 30.0] {
+        let e = grid.ttau(Relation::Eddington).hopf_q2(teff, log_g, tau).unwrap().value;
+        assert_eq!((e.q, e.dq_dtau, e.d2q_dtau2), (2.0 / 3.0, 0.0, 0.0));
+    }
+    // Every other relation: d2q/dtau2 is the derivative of dq/dtau (centred
+    // difference inside the tabulated intervals: 0.037 dex from the depths),
+    // and q, dq/dtau are HOPF_Q's.
+    let mut worst = 0.0f64;
+    for r in [Relation::Grid, Relation::GridSolar, Relation::TrampedachSolar, Relation::KrishnaSwamy, Relation::ValC] {
+        let t = grid.ttau(r);
+        for k in 0..80 {
+            let tau = 10f64.powf(-4.9 + 0.1 * k as f64 + 0.037);
+            let h2 = t.hopf_q2(teff, log_g, tau).unwrap().value;
+            let h1 = t.hopf_q(teff, log_g, tau).unwrap().value;
+            assert_eq!((h2.q, h2.dq_dtau), (h1.q, h1.dq_dtau));
+            let e = 1e-5;
+            let up = t.hopf_q(teff, log_g, tau * (1.0 + e)).unwrap().value.dq_dtau;
+            let down = t.hopf_q(teff, log_g, tau * (1.0 - e)).unwrap().value.dq_dtau;
+            let fd = (up - down) / (2.0 * e * tau);
+            let err = (h2.d2q_dtau2 - fd).abs() / (fd.abs() + 1e-3 / (tau * tau));
+            worst = worst.max(err);
+            assert!(err < 1e-6, "{} tau {tau}: d2q {} vs {fd}", r.name(), h2.d2q_dtau2);
+        }
+        // Beyond the table (and deep for Ball) q is constant: both derivatives vanish.
+        let deep = t.hopf_q2(teff, log_g, 1e8).unwrap().value;
+        assert!(deep.dq_dtau.abs() < 1e-20 && deep.d2q_dtau2.abs() < 1e-20, "{}: {deep:?}", r.name());
+    }
+    eprintln!("d2q/dtau2 against centred differences of dq/dtau: worst {worst:.1e}");
+}
+
+#[test]
+fn the_gradient_factor_is_one_plus_dq_dtau() {
+    // d T^4/d tau = (3/4) Teff^4 (1 + dq/dtau): the factor on the diffusion
+    // gradient, checked against a centred difference of T^4 from T_OF_TAU.
+    let grid = common::synthetic(Form::Curved, Alpha::Table1);
+    for r in Relation::ALL {
+        let t = grid.ttau(r);
+        for &(teff, log_g) in &[(5400.0, 4.1), (4600.0, 3.0)] {
+            for k in 0..40 {
+                let tau = 10f64.powf(-4.9 + 0.2 * k as f64 + 0.037);
+                let f = t.gradr_factor(teff, log_g, tau).unwrap().value;
+                let t4 = |ta: f64| t.t_of_tau(teff, log_g, ta).unwrap().value.t.powi(4);
+                // Wide enough for T^4 to change well above rounding near the top.
+                let e = 1e-4;
+                let fd = (t4(tau * (1.0 + e)) - t4(tau * (1.0 - e))) / (2.0 * e * tau) / (0.75 * teff.powi(4));
+                assert!((f - fd).abs() < 1e-6 * f, "{} tau {tau}: {f} vs {fd}", r.name());
+            }
+            // Deep down (q constant) the radiative gradient is the diffusion one.
+            assert_eq!(t.gradr_factor(teff, log_g, 1e7).unwrap().value, 1.0, "{}", r.name());
         }
     }
 }

@@ -38,9 +38,10 @@ fn values_with_ierr_in_words() {
     let (code, out, _) = ttau(&["alpha", "8000", "4.4"]);
     assert_eq!(code, 0);
     assert!(out.contains("IERR 1: outside the grid, value of the nearest hull point"), "{out}");
-    let (code, out, _) = ttau(&["q", "5774", "4.438", "0.5"]);
-    assert_eq!(code, 1, "no Hopf table in the embedded default");
+    let (code, out, _) = ttau(&["q", "5774", "4.438", "0.5", "1", "2"]);
+    assert_eq!(code, 1, "no q(tau) table in the embedded default");
     assert!(out.contains("IERR -2") && out.contains("TtauFeH0.dat"), "{out}");
+    assert_eq!(out.matches("IERR -2").count(), 1, "the missing table is said once, not per depth: {out}");
     let (code, out, _) = ttau(&["t", "5774", "4.438", "0.5", "-1", "--relation", "eddington"]);
     assert_eq!(code, 1, "one depth was invalid");
     let t = 5774.0 * (0.75f64 * (0.5 + 2.0 / 3.0)).powf(0.25);
@@ -49,8 +50,19 @@ fn values_with_ierr_in_words() {
     assert!(code == 0 && out.contains("tau_eff = 0.6666666667"), "{out}");
     let (code, _, err) = ttau(&["tau-eff", "5774", "4.438", "--relation", "milne"]);
     assert!(code == 2 && err.contains("unknown T(tau) relation 'milne'"), "{err}");
-    let (code, _, err) = ttau(&["frobnicate"]);
-    assert!(code == 2 && err.contains("unknown command") && err.contains("usage:"), "{err}");
+    // A usage error: one line and a hint, status 2.
+    let (code, out, err) = ttau(&["frobnicate"]);
+    assert!(code == 2 && out.is_empty() && err == "ttau: unknown command 'frobnicate'\nTry 'ttau --help'.\n", "{err}");
+    let (code, _, err) = ttau(&["--frob"]);
+    assert!(code == 2 && err.lines().count() == 2 && err.contains("unknown option '--frob'"), "{err}");
+    // --help to stdout, status 0; --version.
+    let (code, out, err) = ttau(&["--help"]);
+    assert!(code == 0 && err.is_empty() && out.starts_with("usage:") && out.contains("ttau map"), "{out}");
+    let (code, out, _) = ttau(&["--version"]);
+    assert_eq!((code, out.trim()), (0, format!("ttau {} (trampedach)", env!("CARGO_PKG_VERSION")).as_str()));
+    // A bad data file is not a usage error: its message, status 1.
+    let (code, _, err) = ttau(&["alpha", "5774", "4.438", "--data", "/nonexistent.dat"]);
+    assert!(code == 1 && err.contains("IERR -2") && !err.contains("usage"), "{err}");
 }
 
 #[test]
@@ -90,6 +102,12 @@ fn assert_svg(path: &std::path::Path, min_rects: usize) {
     assert!(s.contains("<text"), "no text");
 }
 
+/// The text of every <text> element of an SVG file, trimmed.
+fn svg_texts(path: &std::path::Path) -> Vec<String> {
+    let s = std::fs::read_to_string(path).unwrap();
+    s.split("<text").skip(1).filter_map(|t| Some(t[t.find('>')? + 1..t.find("</text>")?].trim().to_string())).collect()
+}
+
 fn assert_png(path: &std::path::Path, size: (u32, u32)) {
     let b = std::fs::read(path).unwrap();
     assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
@@ -113,6 +131,17 @@ fn maps_and_profiles_are_valid_pictures() {
             assert_eq!(code, 0, "{stdout}{err}");
             if check {
                 assert_svg(out, 150 * 110);
+                let texts = svg_texts(out);
+                // The colour bar names its quantity, the caption the faded area;
+                // alpha's ticks are round numbers.
+                let label = if q == "alpha" { "mixing-length alpha" } else { "sigma of alpha" };
+                assert!(texts.iter().any(|t| t == label), "{q}: no bar label in {texts:?}");
+                assert!(texts.iter().any(|t| t.starts_with("faded: outside the convex hull")), "{q}");
+                if q == "alpha" {
+                    for tick in ["1.6", "1.7", "1.8", "1.9", "2.0"] {
+                        assert!(texts.iter().any(|t| t == tick), "tick {tick} in {texts:?}");
+                    }
+                }
             } else {
                 assert_png(out, (900, 640));
             }

@@ -11,6 +11,8 @@
 //! Options: `--data PATH` (else TRAMPEDACH_DATA, else the embedded Table 1),
 //! `--relation NAME` (else TRAMPEDACH_TTAU, else grid). Built with
 //! `cargo build --release --features tool`; the library does not depend on it.
+//! Text is drawn with the DejaVu Sans font compiled in (assets/fonts), so
+//! the tool needs no font library of the system.
 
 use std::process::ExitCode;
 
@@ -29,7 +31,30 @@ const USAGE: &str = "usage:
 options: --data PATH (else TRAMPEDACH_DATA, else the embedded Table 1)
          --relation NAME (grid, grid_solar, trampedach_solar, eddington, krishna_swamy, val_c;
                           else TRAMPEDACH_TTAU, else grid)
+         --help, --version
 Teff in K, LOGG = log10 g in cgs, TAU the Rosseland optical depth.";
+
+/// What `run` wants printed on the way out.
+enum Exit {
+    /// Usage and the like: to stdout, status 0.
+    Print(String),
+    /// A usage error: one line to stderr and a hint, status 2.
+    Usage(String),
+    /// Nothing to work with (the data file, say): its message, status 1.
+    Fail(String),
+}
+
+impl From<String> for Exit {
+    fn from(s: String) -> Exit {
+        Exit::Usage(s)
+    }
+}
+
+impl From<&str> for Exit {
+    fn from(s: &str) -> Exit {
+        Exit::Usage(s.to_string())
+    }
+}
 
 struct Options {
     data: Option<String>,
@@ -39,17 +64,19 @@ struct Options {
     words: Vec<String>,
 }
 
-fn parse_options(args: Vec<String>) -> Result<Options, String> {
+fn parse_options(args: Vec<String>) -> Result<Options, Exit> {
     let mut o = Options { data: None, relation: None, quantity: "alpha".into(), out: None, words: Vec::new() };
     let mut it = args.into_iter();
     while let Some(a) = it.next() {
-        let mut value = |name: &str| it.next().ok_or_else(|| format!("{name} needs a value"));
+        let mut value = |name: &str| it.next().ok_or_else(|| Exit::Usage(format!("{name} needs a value")));
         match a.as_str() {
             "--data" => o.data = Some(value("--data")?),
             "--relation" => o.relation = Some(value("--relation")?),
             "--quantity" => o.quantity = value("--quantity")?,
             "--out" => o.out = Some(value("--out")?),
-            "-h" | "--help" => return Err(String::new()),
+            "-h" | "--help" => return Err(Exit::Print(USAGE.to_string())),
+            "-V" | "--version" => return Err(Exit::Print(format!("ttau {} (trampedach)", env!("CARGO_PKG_VERSION")))),
+            s if s.starts_with('-') && s.parse::<f64>().is_err() => return Err(Exit::Usage(format!("unknown option '{s}'"))),
             _ => o.words.push(a),
         }
     }
@@ -61,10 +88,10 @@ fn number(word: Option<&String>, what: &str) -> Result<f64, String> {
     w.parse().map_err(|_| format!("{what}: '{w}' is not a number"))
 }
 
-fn load(o: &Options) -> Result<Grid, String> {
+fn load(o: &Options) -> Result<Grid, Exit> {
     let path = o.data.clone().or_else(|| std::env::var("TRAMPEDACH_DATA").ok().filter(|p| !p.trim().is_empty()));
     match path {
-        Some(p) => Grid::from_path(&p).map_err(|e| format!("IERR {}: {e}", e.code())),
+        Some(p) => Grid::from_path(&p).map_err(|e| Exit::Fail(format!("IERR {}: {e}", e.code()))),
         None => Ok(Grid::embedded()),
     }
 }
@@ -98,9 +125,9 @@ macro_rules! say {
     }};
 }
 
-fn run(args: Vec<String>, out: &mut String) -> Result<ExitCode, String> {
+fn run(args: Vec<String>, out: &mut String) -> Result<ExitCode, Exit> {
     let o = parse_options(args)?;
-    let Some(command) = o.words.first().cloned() else { return Err(String::new()) };
+    let Some(command) = o.words.first().cloned() else { return Err("no command given".into()) };
     let grid = load(&o)?;
     let rel = relation(&o)?;
     let ttau = grid.ttau(rel);
@@ -126,20 +153,20 @@ fn run(args: Vec<String>, out: &mut String) -> Result<ExitCode, String> {
             say!(out, "# relation {}, Teff = {teff} K, log g = {log_g}", rel.name());
             for w in &o.words[3..] {
                 let tau = number(Some(w), "TAU")?;
-                if command == "q" {
-                    let r = ttau.hopf_q(teff, log_g, tau);
-                    match &r {
-                        Ok(h) => say!(out, "tau = {tau:<12e} q = {:.10}  dq/dtau = {:.6e}  ({})", h.value.q, h.value.dq_dtau, meaning(&r, uses_grid)),
-                        Err(_) => say!(out, "tau = {tau:<12e} {}", meaning(&r, uses_grid)),
-                    }
-                    note(r.is_err());
+                let r = if command == "q" {
+                    ttau.hopf_q(teff, log_g, tau).map(|h| h.map(|v| format!("q = {:.10}  dq/dtau = {:.6e}", v.q, v.dq_dtau)))
                 } else {
-                    let r = ttau.t_of_tau(teff, log_g, tau);
-                    match &r {
-                        Ok(t) => say!(out, "tau = {tau:<12e} T = {:.4} K  dT/dtau = {:.6e} K  ({})", t.value.t, t.value.dt_dtau, meaning(&r, uses_grid)),
-                        Err(_) => say!(out, "tau = {tau:<12e} {}", meaning(&r, uses_grid)),
+                    ttau.t_of_tau(teff, log_g, tau).map(|h| h.map(|v| format!("T = {:.4} K  dT/dtau = {:.6e} K", v.t, v.dt_dtau)))
+                };
+                note(r.is_err());
+                match &r {
+                    Ok(v) => say!(out, "tau = {tau:<12e} {}  ({})", v.value, meaning(&r, uses_grid)),
+                    Err(Error::InvalidArgument { name: "tau", .. }) => say!(out, "tau = {tau:<12e} {}", meaning(&r, uses_grid)),
+                    // Not about this depth (no data, a bad point): said once.
+                    Err(_) => {
+                        say!(out, "{}", meaning(&r, uses_grid));
+                        break;
                     }
-                    note(r.is_err());
                 }
             }
         }
@@ -157,7 +184,7 @@ fn run(args: Vec<String>, out: &mut String) -> Result<ExitCode, String> {
             let file = o.out.as_deref().ok_or("map needs --out FILE.svg or FILE.png")?;
             let quantity = Quantity::parse(&o.quantity)?;
             if !(file.ends_with(".svg") || file.ends_with(".png")) {
-                return Err(format!("{file}: the file name must end in .svg or .png"));
+                return Err(format!("{file}: the file name must end in .svg or .png").into());
             }
             match render(file, (900, 640), Plot::Map(&grid, ttau, quantity)) {
                 Ok(missing) => {
@@ -176,7 +203,7 @@ fn run(args: Vec<String>, out: &mut String) -> Result<ExitCode, String> {
             render(file, (900, 600), Plot::Profile(&grid, teff, log_g))?;
             say!(out, "wrote {file} (q(tau) at Teff = {teff} K, log g = {log_g})");
         }
-        other => return Err(format!("unknown command '{other}'")),
+        other => return Err(format!("unknown command '{other}'").into()),
     }
     Ok(if failed { ExitCode::from(1) } else { ExitCode::SUCCESS })
 }
@@ -334,6 +361,7 @@ where
     let mut chart = ChartBuilder::on(&main)
         .caption(format!("{}: {}", q.label(), describe(grid)), ("sans-serif", 16))
         .margin(12)
+        .margin_bottom(30)
         .x_label_area_size(40)
         .y_label_area_size(50)
         .build_cartesian_2d(TeffAxis(x0..x1), y0..y1)?;
@@ -345,20 +373,32 @@ where
         .y_label_formatter(&|y| format!("{:.1}", -y))
         .draw()?;
 
-    // The field, cell by cell; outside the hull faded (extrapolated).
+    // The field, cell by cell; outside the hull faded (extrapolated). Cells
+    // the hull crosses are drawn in 6 x 6 parts, so that the fading follows
+    // the hull's edge rather than a staircase of cells.
     let (nx, ny) = (150, 110);
+    let (dx, dy) = ((x1 - x0) / nx as f64, (y1 - y0) / ny as f64);
     let mut cells = Vec::with_capacity(nx * ny);
     let mut missing = false;
+    let inside_at = |x: f64, y: f64| matches!(grid.alpha(10f64.powf(-x), -y), Ok(a) if a.is_inside());
     for j in 0..ny {
         for i in 0..nx {
-            let (x, y) = (x0 + (x1 - x0) * (i as f64 + 0.5) / nx as f64, y0 + (y1 - y0) * (j as f64 + 0.5) / ny as f64);
-            match q.value(grid, ttau, 10f64.powf(-x), -y) {
-                Ok(v) => cells.push((i, j, v.value, v.is_inside())),
-                Err(_) => missing = true,
+            let (x, y) = (x0 + dx * i as f64, y0 + dy * j as f64);
+            let corners = [(x, y), (x + dx, y), (x, y + dy), (x + dx, y + dy)].map(|(a, b)| inside_at(a, b));
+            let parts = if corners.iter().all(|&c| c == corners[0]) { 1 } else { 6 };
+            let (sx, sy) = (dx / parts as f64, dy / parts as f64);
+            for b in 0..parts {
+                for a in 0..parts {
+                    let (xa, yb) = (x + sx * a as f64, y + sy * b as f64);
+                    match q.value(grid, ttau, 10f64.powf(-(xa + 0.5 * sx)), -(yb + 0.5 * sy)) {
+                        Ok(v) => cells.push((xa, yb, sx, sy, v.value, v.is_inside())),
+                        Err(_) => missing = true,
+                    }
+                }
             }
         }
     }
-    let inside: Vec<f64> = cells.iter().filter(|c| c.3).map(|c| c.2).collect();
+    let inside: Vec<f64> = cells.iter().filter(|c| c.5).map(|c| c.4).collect();
     if inside.is_empty() {
         let e = q.value(grid, ttau, 5774.0, 4.438).err().map_or("no values".to_string(), |e| format!("IERR {}: {e}", e.code()));
         return Err(format!("nothing to map: {e}").into());
@@ -366,9 +406,7 @@ where
     let (lo, hi) = inside.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, &v| (a.0.min(v), a.1.max(v)));
     let (lo, hi) = if lo < hi { (lo, hi) } else { (lo - 0.5, lo + 0.5) };
     let colour = |v: f64| ViridisRGB::get_color_normalized(v.clamp(lo, hi), lo, hi);
-    let (dx, dy) = ((x1 - x0) / nx as f64, (y1 - y0) / ny as f64);
-    chart.draw_series(cells.iter().map(|&(i, j, v, inside)| {
-        let (x, y) = (x0 + dx * i as f64, y0 + dy * j as f64);
+    chart.draw_series(cells.iter().map(|&(x, y, dx, dy, v, inside)| {
         let c = colour(v);
         // Outside: faded towards white, opaque (overlapping translucent cells would streak).
         let fade = |v: u8| ((v as f64) * 0.35 + 255.0 * 0.65).round() as u8;
@@ -376,27 +414,50 @@ where
         Rectangle::new([(x + dx, y + dy), (x, y)], c.filled())
     }))?;
 
-    // Triangle edges, the simulations and their numbers, the Sun.
+    // Triangle edges, the hull as a polygon, the simulations and their
+    // numbers, the Sun.
     let at = |k: usize| (-grid.nodes()[k].teff.log10(), -grid.nodes()[k].log_g);
     for t in grid.triangles() {
         chart.draw_series(std::iter::once(PathElement::new(vec![at(t[0]), at(t[1]), at(t[2]), at(t[0])], BLACK.mix(0.45))))?;
     }
-    for (k, n) in grid.nodes().iter().enumerate() {
-        let label = n.sim.map_or(format!("c{}", k + 1), |s| s.to_string());
-        chart.draw_series(std::iter::once(
-            EmptyElement::at(at(k)) + Circle::new((0, 0), 3, BLACK.filled()) + Text::new(label, (4, -14), ("sans-serif", 12).into_font()),
-        ))?;
-    }
+    let mut hull: Vec<(f64, f64)> = grid.hull().iter().map(|&k| at(k)).collect();
+    hull.push(hull[0]);
+    chart.draw_series(std::iter::once(PathElement::new(hull, BLACK.stroke_width(2))))?;
     let sun = (-5774f64.log10(), -4.438);
     chart.draw_series(std::iter::once(
-        EmptyElement::at(sun)
-            + Circle::new((0, 0), 8, RED.stroke_width(2))
-            + Circle::new((0, 0), 2, RED.filled())
-            + Text::new("Sun", (-12, 10), ("sans-serif", 13).into_font().color(&RED)),
+        EmptyElement::at(sun) + Circle::new((0, 0), 8, RED.stroke_width(2)) + Circle::new((0, 0), 2, RED.filled()),
+    ))?;
+    chart.draw_series(grid.nodes().iter().enumerate().map(|(k, _)| Circle::new(at(k), 3, BLACK.filled())))?;
+    // Labels placed where they overlap no other label and no simulation.
+    let font = ("sans-serif", 12).into_font();
+    let mut labels: Vec<((f64, f64), String, RGBColor)> = Vec::new();
+    labels.push((sun, "Sun".to_string(), RED));
+    for (k, n) in grid.nodes().iter().enumerate() {
+        labels.push((at(k), n.sim.map_or(format!("c{}", k + 1), |s| s.to_string()), BLACK));
+    }
+    let dots: Vec<(i32, i32)> = (0..grid.nodes().len()).map(|k| chart.backend_coord(&at(k))).collect();
+    let mut taken: Vec<(i32, i32, i32, i32)> = dots.iter().map(|&(x, y)| (x - 4, y - 4, x + 4, y + 4)).collect();
+    for (pos, text, colour) in labels {
+        let (w, h) = main.estimate_text_size(&text, &TextStyle::from(font.clone()))?;
+        let (w, h) = (w as i32, h as i32);
+        let (px, py) = chart.backend_coord(&pos);
+        let r = if text == "Sun" { 10 } else { 4 };
+        let candidates = [(r, -h - 2), (r, 2), (-w - r, -h - 2), (-w - r, 2), (-w / 2, -h - r - 2), (-w / 2, r + 2), (r + 6, -h / 2), (-w - r - 6, -h / 2)];
+        let free = |(dx, dy): (i32, i32)| {
+            let b = (px + dx, py + dy, px + dx + w, py + dy + h);
+            taken.iter().all(|t| b.2 <= t.0 || b.0 >= t.2 || b.3 <= t.1 || b.1 >= t.3)
+        };
+        let (dx, dy) = candidates.iter().copied().find(|&c| free(c)).unwrap_or(candidates[0]);
+        taken.push((px + dx, py + dy, px + dx + w, py + dy + h));
+        chart.draw_series(std::iter::once(EmptyElement::at(pos) + Text::new(text, (dx, dy), font.clone().color(&colour))))?;
+    }
+    main.draw(&Text::new(
+        "faded: outside the convex hull of the simulations, the value of its nearest point (IERR = 1)",
+        (70, main.dim_in_pixel().1 as i32 - 20),
+        ("sans-serif", 12).into_font().color(&BLACK.mix(0.8)),
     ))?;
 
-    // Colour bar.
-    // The bar fills x in 0..1 of a 0..3 chart; its labels are drawn beside it.
+    // Colour bar, with ticks at round values and its quantity along it.
     let mut cb = ChartBuilder::on(&bar).margin_top(40).margin_bottom(52).margin_right(8).build_cartesian_2d(0.0..3.0, lo..hi)?;
     let steps = 100;
     cb.draw_series((0..steps).map(|k| {
@@ -404,11 +465,31 @@ where
         Rectangle::new([(0.0, a), (1.0, b)], colour(0.5 * (a + b)).filled())
     }))?;
     cb.draw_series(std::iter::once(Rectangle::new([(0.0, lo), (1.0, hi)], BLACK.stroke_width(1))))?;
-    cb.draw_series((0..=6).map(|k| {
-        let v = lo + (hi - lo) * k as f64 / 6.0;
-        EmptyElement::at((1.0, v)) + PathElement::new(vec![(0, 0), (5, 0)], BLACK) + Text::new(format!("{v:.3}"), (8, -6), ("sans-serif", 12).into_font())
+    let (ticks, decimals) = round_ticks(lo, hi);
+    cb.draw_series(ticks.into_iter().map(|v| {
+        EmptyElement::at((1.0, v))
+            + PathElement::new(vec![(0, 0), (5, 0)], BLACK)
+            + Text::new(format!("{v:.decimals$}"), (8, -6), ("sans-serif", 12).into_font())
     }))?;
+    let (bw, bh) = bar.dim_in_pixel();
+    bar.draw(&Text::new(
+        q.label(),
+        (bw as i32 - 22, bh as i32 / 2 + 60),
+        ("sans-serif", 14).into_font().transform(FontTransform::Rotate270),
+    ))?;
     Ok(missing)
+}
+
+/// Ticks at round values (1, 2 or 5 times a power of ten apart) within
+/// [lo, hi], and the decimals that show them.
+fn round_ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
+    let raw = (hi - lo) / 5.0;
+    let p = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0].into_iter().map(|m| m * p).find(|s| *s >= raw).unwrap_or(10.0 * p);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    let ticks = (first..=last).map(|k| k as f64 * step).collect();
+    (ticks, (-step.log10().floor()).max(0.0) as usize)
 }
 
 fn draw_profile<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, grid: &Grid, teff: f64, log_g: f64) -> DrawResult<()>
@@ -447,20 +528,30 @@ where
 }
 
 fn main() -> ExitCode {
+    // The font of every picture, compiled in: no font library is needed.
+    if plotters::style::register_font("sans-serif", FontStyle::Normal, include_bytes!("../../assets/fonts/DejaVuSans.ttf")).is_err() {
+        eprintln!("ttau: the compiled-in font could not be read");
+        return ExitCode::from(1);
+    }
     let mut out = String::new();
     let result = run(std::env::args().skip(1).collect(), &mut out);
+    let code = match result {
+        Ok(code) => code,
+        Err(Exit::Print(text)) => {
+            out.push_str(&text);
+            out.push('\n');
+            ExitCode::SUCCESS
+        }
+        Err(Exit::Usage(message)) => {
+            eprintln!("ttau: {message}\nTry 'ttau --help'.");
+            ExitCode::from(2)
+        }
+        Err(Exit::Fail(message)) => {
+            eprintln!("ttau: {message}");
+            ExitCode::from(1)
+        }
+    };
     // A reader that went away (`ttau grid | head`) is not an error.
     let _ = std::io::Write::write_all(&mut std::io::stdout().lock(), out.as_bytes());
-    match result {
-        Ok(code) => code,
-        Err(message) => {
-            if message.is_empty() {
-                println!("{USAGE}");
-                ExitCode::from(2)
-            } else {
-                eprintln!("ttau: {message}\n{USAGE}");
-                ExitCode::from(2)
-            }
-        }
-    }
+    code
 }

@@ -8,6 +8,15 @@
 
 #include "trampedach.h"
 
+/* kappa = 0.3 cm^2/g for TTAU_ATMOSPHERE. */
+static void constant_kap(const double *lnp, const double *lnt, void *kdata, double *kappa, double *dlnkap_dlnp,
+                         double *dlnkap_dlnt, trampedach_int *ierr) {
+    (void)lnp, (void)lnt, (void)kdata;
+    *kappa = 0.3;
+    *dlnkap_dlnp = *dlnkap_dlnt = 0.0;
+    *ierr = 0;
+}
+
 int main(int argc, char **argv) {
     FILE *f = argc > 1 ? fopen(argv[1], "r") : NULL;
     if (!f) {
@@ -23,8 +32,9 @@ int main(int argc, char **argv) {
         double in[3] = {5774.0, 4.438, strcmp(routine, "TAU_OF_T") == 0 ? 6000.0 : 0.5};
         int k = strcmp(arg, "TEFF") == 0 ? 0 : strcmp(arg, "LOGG") == 0 ? 1 : 2;
         in[k] = value;
-        double out[4] = {12345.0, 12345.0, 12345.0, 12345.0};
-        int nout = 1, ierr = 99;
+        double out[7] = {12345.0, 12345.0, 12345.0, 12345.0, 12345.0, 12345.0, 12345.0};
+        int nout = 1;
+        trampedach_int ierr = 99;
         if (strcmp(routine, "ALPHA_INTERP") == 0) {
             alpha_interp_(&in[0], &in[1], &out[0], &ierr);
         } else if (strcmp(routine, "ALPHA_SIGMA") == 0) {
@@ -43,6 +53,15 @@ int main(int argc, char **argv) {
             nout = 4;
         } else if (strcmp(routine, "TAU_OF_T") == 0) {
             tau_of_t_(&in[0], &in[1], &in[2], &out[0], &ierr);
+        } else if (strcmp(routine, "HOPF_Q2") == 0) {
+            hopf_q2_(&in[0], &in[1], &in[2], &out[0], &out[1], &out[2], &ierr);
+            nout = 3;
+        } else if (strcmp(routine, "TTAU_GRADR_FACTOR") == 0) {
+            ttau_gradr_factor_(&in[0], &in[1], &in[2], &out[0], &ierr);
+        } else if (strcmp(routine, "TTAU_ATMOSPHERE") == 0) {
+            ttau_atmosphere_(&in[0], &in[1], &in[2], constant_kap, NULL, &out[0], &out[1], &out[2], &out[3], &out[4],
+                             &out[5], &out[6], &ierr);
+            nout = 7;
         } else {
             printf("FAIL: line %d: unknown routine %s\n", lineno, routine);
             nfail++;
@@ -55,10 +74,10 @@ int main(int argc, char **argv) {
         } else {
             nfail++;
             printf("FAIL: line %d: %s %s = %s: IERR %d (expected %d), outputs %g %g\n", lineno, routine, arg, token,
-                   ierr, expected, out[0], nout > 1 ? out[1] : 0.0);
+                   (int)ierr, expected, out[0], nout > 1 ? out[1] : 0.0);
         }
     }
     fclose(f);
     printf("%d passed, %d failed\n", npass, nfail);
-    return nfail != 0 || npass < 150;
+    return nfail != 0 || npass < 250;
 }

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod opacity;
 pub mod synthetic;
 
 use trampedach::Grid;
@@ -60,7 +61,7 @@ pub fn depth_inside(hull: &[(f64, f64)], u: f64, v: f64) -> f64 {
         .map(|k| {
             let (a, b) = (hull[k], hull[(k + 1) % n]);
             let (eu, ev) = (b.0 - a.0, b.1 - a.1);
-            ((u - a.0) * ev * -1.0 + (v - a.1) * eu) / (eu * eu + ev * ev).sqrt()
+            (-(u - a.0) * ev + (v - a.1) * eu) / (eu * eu + ev * ev).sqrt()
         })
         .fold(f64::INFINITY, f64::min)
 }

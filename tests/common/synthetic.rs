@@ -79,8 +79,43 @@ pub fn log_tau_grid() -> Vec<f64> {
     (-50..=30).map(|i| i as f64 / 10.0).collect()
 }
 
-/// Table 1 rows: (sim, Teff, log g, alpha, sigma).
-pub fn table1() -> Vec<(u32, f64, f64, f64, f64)> {
+/// A NON-UNIFORM log10 tau grid, -5 to +3 in 81 depths, densest near
+/// log10 tau = -1 (steps from 0.03 to 0.17 dex), its values not round: the
+/// shape the real file very likely has. x = -1 + 4 (0.3 y + 0.7 y |y|) for
+/// y uniform in [-1, 1], rounded to 8 decimals.
+pub fn log_tau_grid_nonuniform() -> Vec<f64> {
+    (0..=80)
+        .map(|i| {
+            let y = i as f64 / 40.0 - 1.0;
+            let x = -1.0 + 4.0 * (0.3 * y + 0.7 * y * y.abs());
+            (x * 1e8).round() / 1e8
+        })
+        .collect()
+}
+
+/// Which log10 tau grid a file is written on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Depths {
+    /// `log_tau_grid`: 0.1 dex steps.
+    Uniform,
+    /// `log_tau_grid_nonuniform`.
+    NonUniform,
+}
+
+impl Depths {
+    pub fn log_tau(self) -> Vec<f64> {
+        match self {
+            Depths::Uniform => log_tau_grid(),
+            Depths::NonUniform => log_tau_grid_nonuniform(),
+        }
+    }
+}
+
+/// A Table 1 row: (sim, Teff, log g, alpha, sigma).
+pub type Row = (u32, f64, f64, f64, f64);
+
+/// Table 1 rows.
+pub fn table1() -> Vec<Row> {
     include_str!("../../data/trampedach2014_table1.dat")
         .lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
@@ -104,16 +139,21 @@ fn fortran(v: f64) -> String {
     format!("{v:E}").replace('E', "D")
 }
 
-/// The text of a synthetic grid file.
+/// The text of a synthetic grid file on the uniform depth grid.
 pub fn grid_text(form: Form, alpha: Alpha) -> String {
+    grid_text_on(form, alpha, Depths::Uniform)
+}
+
+/// The text of a synthetic grid file on the given depth grid.
+pub fn grid_text_on(form: Form, alpha: Alpha, depths: Depths) -> String {
     let rows = table1();
     let cols: Vec<_> = column_order().into_iter().map(|k| rows[k]).collect();
     let mut s = format!(
-        "SYNTHETIC test grid, form {form:?}, alpha {alpha:?}: written by tests/common/synthetic.rs; \
+        "SYNTHETIC test grid, form {form:?}, alpha {alpha:?}, depths {depths:?}: written by tests/common/synthetic.rs; \
          q(tau) is a closed form, NOT the data of Trampedach et al. (2014)\n"
     );
     s.push_str("# Layout of TtauFeH0.dat (CDS J/MNRAS/442/805): header rows, then log10(tau) and q per column\n");
-    let row = |s: &mut String, label: &str, f: &dyn Fn(&(u32, f64, f64, f64, f64)) -> String| {
+    let row = |s: &mut String, label: &str, f: &dyn Fn(&Row) -> String| {
         s.push_str(label);
         for c in &cols {
             s.push(' ');
@@ -134,8 +174,8 @@ pub fn grid_text(form: Form, alpha: Alpha) -> String {
             row(&mut s, "sigma alpha", &|c| fortran(sigma_linear(c.1.log10(), c.2)));
         }
     }
-    for x in log_tau_grid() {
-        s.push_str(&format!("{x:5.1}"));
+    for x in depths.log_tau() {
+        s.push_str(&format!("{x:11.8}"));
         for c in &cols {
             s.push(' ');
             s.push_str(&fortran(q_form(form, c.1.log10(), c.2, x).0));

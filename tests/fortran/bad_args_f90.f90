@@ -1,15 +1,35 @@
 ! Bad and extreme arguments through the Fortran interfaces, from the table
 ! tests/bad_args.txt (expected IERR per case), on the SYNTHETIC linear grid
 ! loaded by TTAU_INIT. Usage: bad_args_f90 TABLE GRID
+module bad_args_kap
+  use, intrinsic :: iso_c_binding, only: c_double, c_ptr
+  use trampedach, only: ttau_int
+  implicit none
+contains
+  ! kappa = 0.3 cm^2/g for TTAU_ATMOSPHERE.
+  subroutine constant_kap(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
+    real(c_double), intent(in) :: lnp, lnt
+    type(c_ptr), value :: kdata
+    real(c_double), intent(out) :: kappa, dlnkap_dlnp, dlnkap_dlnt
+    integer(ttau_int), intent(out) :: ierr
+    kappa = 0.3_c_double + 0 * (lnp + lnt)
+    dlnkap_dlnp = 0
+    dlnkap_dlnt = 0
+    ierr = 0
+  end subroutine constant_kap
+end module bad_args_kap
+
 program bad_args_f90
   use, intrinsic :: ieee_arithmetic, only: ieee_is_nan, ieee_is_finite
+  use, intrinsic :: iso_c_binding, only: c_null_ptr
   use trampedach
+  use bad_args_kap
   implicit none
   integer, parameter :: dp = kind(1d0)
   character(len=512) :: table, grid
   character(len=256) :: line
   character(len=32) :: routine, arg, token
-  real(dp) :: in(3), out(4), value
+  real(dp) :: in(3), out(7), value
   integer :: expected, ierr, ios, k, nout, lineno = 0
   logical :: ok
 
@@ -47,6 +67,13 @@ program bad_args_f90
     case ('TAU_OF_T'); call tau_of_t(in(1), in(2), in(3), out(1), ierr)
     case ('ALPHA_INTERP_D'); call alpha_interp_d(in(1), in(2), out(1), out(2), out(3), ierr); nout = 3
     case ('T_OF_TAU_D'); call t_of_tau_d(in(1), in(2), in(3), out(1), out(2), out(3), out(4), ierr); nout = 4
+    case ('HOPF_Q2'); call hopf_q2(in(1), in(2), in(3), out(1), out(2), out(3), ierr); nout = 3
+    case ('TTAU_GRADR_FACTOR'); call ttau_gradr_factor(in(1), in(2), in(3), out(1), ierr)
+    case ('TTAU_ATMOSPHERE')
+      call ttau_atmosphere(in(1), in(2), in(3), constant_kap, c_null_ptr, out(1), out(2), out(3), out(4), out(5), out(6), &
+           out(7), ierr)
+      nout = 7
+    case default; ierr = 12345
     end select
     ok = ierr == expected
     if (expected < 0) then
@@ -56,10 +83,10 @@ program bad_args_f90
     end if
     ! The table's subnormal really is one here.
     if (token(1:6) == '4.9406') ok = ok .and. value > 0 .and. value < 1e-300_dp
-    if (.not. ok) write (*, '(a, i0, 5a, i0, a, i0, a, 4es12.4)') 'line ', lineno, ': ', trim(routine), ' ', &
+    if (.not. ok) write (*, '(a, i0, 5a, i0, a, i0, a, 7es12.4)') 'line ', lineno, ': ', trim(routine), ' ', &
          trim(arg), ' = '//trim(token)//': IERR ', ierr, ' (expected ', expected, '), outputs ', out(1:nout)
     call check(ok, 'tests/bad_args.txt')
   end do
   close (10)
-  call summary(150)
+  call summary(250)
 end program bad_args_f90

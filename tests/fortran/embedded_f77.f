@@ -103,14 +103,14 @@ C
 C     A success leaves the last error's message in place.
       CALL ALPHA_INTERP(5774D0, 4.438D0, ALPHA, IERR)
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(IERR .EQ. 0 .AND. INDEX(MSG, 'Hopf') .GT. 0,
+      CALL CHECK(IERR .EQ. 0 .AND. INDEX(MSG, 'no q(tau)') .GT. 0,
      &     'errmsg keeps the last non-zero IERR')
 C
 C     Too late to choose a file: the embedded grid is loaded.
       CALL TTAU_INIT('data/TtauFeH0.dat    ', IERR)
       CALL CHECK(IERR .EQ. -4, 'TTAU_INIT after first use gives -4')
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(INDEX(MSG, 'data/TtauFeH0.dat)') .GT. 0,
+      CALL CHECK(INDEX(MSG, 'load data/TtauFeH0.dat:') .GT. 0,
      &     'TTAU_INIT path without trailing blanks')
 C
       CALL SUMMARY(1)

@@ -1,11 +1,45 @@
 ! OpenMP: 8 threads make the very first call together (one load), 1e6 calls
 ! in parallel equal the same calls made serially bit for bit, whatever the
-! order, and TTAU_ERRMSG is per thread. Runs on the SYNTHETIC curved grid
+! order, TTAU_ERRMSG is per thread, and atmospheres with two different
+! opacity routines integrate at once. Runs on the SYNTHETIC curved grid
 ! named by TRAMPEDACH_DATA (set by the Makefile).
+module omp_opacities
+  use, intrinsic :: iso_c_binding, only: c_double, c_ptr, c_f_pointer
+  use trampedach, only: ttau_int
+  implicit none
+contains
+  ! kappa = k(1) P^k(2), k = KDATA: every thread passes its own.
+  subroutine power_kap(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
+    real(c_double), intent(in) :: lnp, lnt
+    type(c_ptr), value :: kdata
+    real(c_double), intent(out) :: kappa, dlnkap_dlnp, dlnkap_dlnt
+    integer(ttau_int), intent(out) :: ierr
+    real(c_double), pointer :: k(:)
+    call c_f_pointer(kdata, k, [2])
+    kappa = k(1) * exp(k(2) * lnp)
+    dlnkap_dlnp = k(2)
+    dlnkap_dlnt = 0 * lnt
+    ierr = 0
+  end subroutine power_kap
+  ! kappa = 1e-3 (T/5000)^3: another routine, with no KDATA.
+  subroutine t_kap(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
+    real(c_double), intent(in) :: lnp, lnt
+    type(c_ptr), value :: kdata
+    real(c_double), intent(out) :: kappa, dlnkap_dlnp, dlnkap_dlnt
+    integer(ttau_int), intent(out) :: ierr
+    kappa = 1e-3_c_double * exp(3 * (lnt - log(5000.0_c_double))) + 0 * lnp
+    dlnkap_dlnp = 0
+    dlnkap_dlnt = 3
+    ierr = 0
+  end subroutine t_kap
+end module omp_opacities
+
 program threads_omp
   use, intrinsic :: iso_fortran_env, only: int64
+  use, intrinsic :: iso_c_binding, only: c_loc, c_null_ptr
   use omp_lib
   use trampedach
+  use omp_opacities
   implicit none
   integer, parameter :: dp = kind(1d0), nthreads = 8, n = 1000000
   integer :: loads, i, k, ierr
@@ -71,6 +105,10 @@ program threads_omp
   !$omp end parallel
   call check(all(own), 'each thread reads its own last error message')
 
+  ! 4. Atmospheres: half the threads with one opacity routine (and each its
+  ! own KDATA), half with another, all at once; each equals its serial value.
+  call atmospheres()
+
   call summary(1)
 
 contains
@@ -135,5 +173,49 @@ contains
     case (3); write (num, '(i0)') -1 - k; is_own = index(msg, 'tau = '//trim(num)) > 0
     end select
   end function is_own
+
+  subroutine atmospheres()
+    integer, parameter :: m = 400
+    real(dp), target :: kd(2, 0:nthreads - 1)
+    real(dp) :: lnp_s(m), lnp_p(m)
+    integer :: j, e_s(m), e_p(m), t
+    do t = 0, nthreads - 1
+      kd(:, t) = [1e-3_dp * (1 + t), 0.1_dp * t]
+    end do
+    do j = 1, m
+      call one_atmosphere(j, kd(:, mod(j, nthreads)), lnp_s(j), e_s(j))
+    end do
+    !$omp parallel do schedule(dynamic, 3)
+    do j = m, 1, -1
+      call one_atmosphere(j, kd(:, mod(j, nthreads)), lnp_p(j), e_p(j))
+    end do
+    !$omp end parallel do
+    call check(all(e_s == 0) .and. all(e_p == 0), 'atmospheres in parallel: IERR 0')
+    call check(all(transfer(lnp_s, 0_int64, m) == transfer(lnp_p, 0_int64, m)), &
+         'atmospheres with two opacity routines at once: bit-identical to serial')
+    ! The closed form of the power law, P^(1+a) = (1+a) g tau / k0, checks
+    ! that each call had its own KDATA.
+    do j = 2, m, 2
+      t = mod(j, nthreads)
+      if (abs(lnp_p(j) - log((1 + kd(2, t)) * 10.0_dp**4.1_dp * (1 + mod(j, 5)) / kd(1, t)) / (1 + kd(2, t))) > 1e-8_dp) e_p(j) = 99
+    end do
+    call check(all(e_p == 0), 'power-law atmospheres in parallel, each with its thread''s KDATA: closed form')
+  end subroutine atmospheres
+
+  ! Even j: the power law with KDATA kd; odd j: the T law without.
+  subroutine one_atmosphere(j, kd, lnp, e)
+    integer, intent(in) :: j
+    real(dp), intent(in), target :: kd(2)
+    real(dp), intent(out) :: lnp
+    integer, intent(out) :: e
+    real(dp) :: lnt, d(5)
+    if (mod(j, 2) == 0) then
+      call ttau_atmosphere(5400.0_dp, 4.1_dp, 1.0_dp + mod(j, 5), power_kap, c_loc(kd), lnp, lnt, &
+           d(1), d(2), d(3), d(4), d(5), e)
+    else
+      call ttau_atmosphere(5400.0_dp, 4.1_dp, 1.0_dp + mod(j, 5), t_kap, c_null_ptr, lnp, lnt, &
+           d(1), d(2), d(3), d(4), d(5), e)
+    end if
+  end subroutine one_atmosphere
 
 end program threads_omp

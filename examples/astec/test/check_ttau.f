@@ -1,0 +1,105 @@
+C     examples/astec/ttau.f against stand-in common blocks (ASTEC's
+C     constants in cgs, values of ASTEC's era) for the relation named on
+C     the command line, the same one TRAMPEDACH_TTAU names:
+C       val_c, eddington: T, q, dq/dtau, d2q/dtau2, dtrs, dtls, dttau
+C         against closed forms (VAL-C with MESA's and ASTEC's coefficients);
+C       grid: dtrs and dtls against centred differences in ln R and ln L
+C         (SYNTHETIC curved grid), and the ars <= 0 path.
+      PROGRAM CHKTTA
+      IMPLICIT DOUBLE PRECISION (A-H,O-Z)
+      COMMON/CQHOPF/ D2QHPF
+      COMMON /FCONST/ PI, EBASE, AMU, AME, CLIGHT, PLANCK, BOLTZM,
+     *  CGRAV, AMSUN, ECHAR, ERGEV, SYEAR
+      COMMON/CONSTS/ AV,AH,AHE,AZ,AVDA,AVD1,CK1,CK2,EXH,EXHE,EXHEP,
+     .  CT,CRHO,CPE,CHE,CA03,CAA,CKH,CAR,ERGEV1,EXHM
+      CHARACTER*16 REL
+      DIMENSION TAUS(6)
+      DATA TAUS /1D-4, 0.01D0, 0.3D0, 0.6667D0, 2D0, 20D0/
+      PI = 4*ATAN(1D0)
+      CLIGHT = 2.997925D10
+      CGRAV = 6.67232D-8
+      AMSUN = 1.989D33
+      CAR = 7.56591D-15
+      CALL GET_COMMAND_ARGUMENT(1, REL)
+C
+C     Before any call with ars > 0, ars = 0 gives q at the Sun's point.
+      CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, 0.02D0, T, Q0, DQ0,
+     *  DTRS, DTLS, DTTAU)
+      CALL HOPF_Q(5774D0, 4.438D0, 0.3D0, Q, DQ, IERR)
+      CALL CHECK(Q0 .EQ. Q .AND. DQ0 .EQ. DQ,
+     *  'ars = 0 before any star: the solar point')
+C
+C     A star: 1 Msun, log g = 4.3, Teff = 5600 K in ASTEC's constants.
+      AMS = AMSUN
+      ARS = SQRT(CGRAV*AMS/10D0**4.3D0)
+      CTEFF = 0.75/(PI*CLIGHT*CAR)
+      ALS = 0.75D0*5600D0**4*ARS**2/CTEFF
+      NBAD = 0
+      DTRS3 = -0.5D0
+      DO 10 K = 1, 6
+        TAU = TAUS(K)
+        CALL TTAU(TAU, AMS, ARS, ALS, 0.7D0, 0.02D0, T, QH, DQH,
+     *    DTRS, DTLS, DTTAU)
+        D2Q = D2QHPF
+        IF (REL .EQ. 'val_c' .OR. REL .EQ. 'eddington') THEN
+          IF (REL .EQ. 'val_c') THEN
+            E1 = -.3134D0*EXP(-2.44799995D0*TAU)
+            E2 = -.29589999D0*EXP(-30D0*TAU)
+            QX = 1.0361D0 + E1 + E2
+            DQX = -2.44799995D0*E1 - 30D0*E2
+            D2QX = 2.44799995D0**2*E1 + 30D0**2*E2
+          ELSE
+            QX = 2D0/3D0
+            DQX = 0
+            D2QX = 0
+          END IF
+C         ASTEC's own formulas for T and its logarithmic derivatives.
+          TX = (CTEFF*ALS*(TAU + QX)/ARS**2)**0.25D0
+          DTTX = TAU*(1 + DQX)/(4*(TAU + QX))
+          IF (ABS(QH - QX) .GT. 1D-15 .OR. ABS(DQH - DQX) .GT. 1D-14
+     *      .OR. ABS(D2Q - D2QX) .GT. 1D-13) NBAD = NBAD + 1
+          IF (ABS(T/TX - 1) .GT. 1D-14) NBAD = NBAD + 1
+          IF (DTRS .NE. -0.5D0 .OR. DTLS .NE. 0.25D0) NBAD = NBAD + 1
+          IF (ABS(DTTAU - DTTX) .GT. 1D-14) NBAD = NBAD + 1
+        ELSE
+C         Centred differences in ln R and ln L at fixed tau and M.
+          H = 1D-5
+          CALL TTAU(TAU, AMS, ARS*EXP(H), ALS, 0.7D0, 0.02D0, TU,
+     *      QU, DQU, X1, X2, X3)
+          CALL TTAU(TAU, AMS, ARS*EXP(-H), ALS, 0.7D0, 0.02D0, TD,
+     *      QD, DQD, X1, X2, X3)
+          FDR = (LOG(TU) - LOG(TD))/(2*H)
+          CALL TTAU(TAU, AMS, ARS, ALS*EXP(H), 0.7D0, 0.02D0, TU,
+     *      QU, DQU, X1, X2, X3)
+          CALL TTAU(TAU, AMS, ARS, ALS*EXP(-H), 0.7D0, 0.02D0, TD,
+     *      QD, DQD, X1, X2, X3)
+          FDL = (LOG(TU) - LOG(TD))/(2*H)
+          IF (ABS(DTRS - FDR) .GT. 1D-7 .OR. ABS(DTLS - FDL) .GT. 1D-7)
+     *      THEN
+            NBAD = NBAD + 1
+            WRITE (*, *) 'tau', TAU, DTRS, FDR, DTLS, FDL
+          END IF
+C         q depends on the star here: dtrs is not -1/2 at every depth.
+          IF (K .EQ. 3) DTRS3 = DTRS
+        END IF
+   10 CONTINUE
+      CALL CHECK(NBAD .EQ. 0, 'T, q, derivatives at six depths')
+      IF (REL .EQ. 'grid') CALL CHECK(ABS(DTRS3 + 0.5D0) .GT. 1D-4,
+     *  'grid: q moves with R, so dtrs differs from -1/2')
+C
+C     ars = 0 after the star: q at the star's (Teff, log g).
+      CALL TTAU(0.3D0, AMS, ARS, ALS, 0.7D0, 0.02D0, T, QS, DQS,
+     *  DTRS, DTLS, DTTAU)
+      D2QS = D2QHPF
+      CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, 0.02D0, T, Q0, DQ0,
+     *  DTRS, DTLS, DTTAU)
+      CALL CHECK(Q0 .EQ. QS .AND. DQ0 .EQ. DQS .AND. D2QHPF .EQ. D2QS,
+     *  'ars = 0: q of the latest star')
+C     tau < 0 is tau = 0, as in ASTEC.
+      CALL TTAU(-1D0, AMS, ARS, ALS, 0.7D0, 0.02D0, T, QN, DQN,
+     *  DTRS, DTLS, DTTAU)
+      TX = (CTEFF*ALS*QN/ARS**2)**0.25D0
+      CALL CHECK(DTTAU .EQ. 0 .AND. ABS(T/TX - 1) .LT. 1D-14,
+     *  'tau < 0 taken as 0')
+      CALL SUMMARY(4)
+      END

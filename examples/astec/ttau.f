@@ -1,0 +1,79 @@
+      subroutine ttau(tau,ams,ars,als,x,z,t,qhopf,dqhopf,
+     *  dtrs,dtls,dttau)
+c
+c  ASTEC's T(tau) routine, from trampedach: a drop-in replacement for
+c  prg/ttau.nnz.d.f with the same interface and common-block contract.
+c
+c  in:  tau (Rosseland optical depth), ams (mass, g), ars (radius, cm),
+c       als (luminosity, erg/s), x, z (not used: the relation is the
+c       process's, TRAMPEDACH_TTAU or TTAU_SET_RELATION, default the grid)
+c  out: t (K), qhopf = q(tau), dqhopf = dq/dtau, dtrs = dlog T/dlog R,
+c       dtls = dlog T/dlog L, dttau = dlog T/dlog tau at fixed M, R, L;
+c       d2q/dtau2 in the first word of common/cqhopf/.
+c
+c  T**4 = 3/4 Teff**4 (tau + q) with Teff from L and R through ASTEC's own
+c  constants (cteff = 0.75/(pi*clight*car), as ASTEC's routine has it):
+c  T**4 = cteff*L*(tau + q)/R**2, i.e. Teff**4 = cteff*L/(0.75 R**2);
+c  g = cgrav*M/R**2.
+c
+c  With a q that depends on (Teff, log g), T depends on R and L also
+c  through q. The chain rule, at fixed tau, with Teff ~ L**(1/4) R**(-1/2)
+c  and g ~ M R**(-2):
+c    dtrs = dln T/dln Teff * (-1/2) + dln T/dln g * (-2)
+c    dtls = dln T/dln Teff * (1/4)
+c  where dln T/dln Teff = (Teff/T) dT/dTeff and dln T/dln g =
+c  (1/(T ln 10)) dT/dlog g, both from T_OF_TAU_D. For a q independent of
+c  (Teff, log g) this is ASTEC's dtrs = -1/2, dtls = 1/4.
+c
+c  ars <= 0: ASTEC's interior asks only for q, dq/dtau and d2q/dtau2 (the
+c  radiative-gradient factor 1 + dq/dtau and its derivatives). Such a call
+c  does not say which star it is for: the (Teff, log g) of the latest call
+c  with ars > 0 is used; before any such call, the solar simulation's
+c  (5774 K, 4.438). tau < 0 is taken as tau = 0, as ASTEC does.
+c
+c  An error of the library (IERR < 0: no q(tau) table for the grid
+c  relation, say) stops the run with the library's message on unit 0.
+c
+      implicit double precision (a-h,o-z)
+      common/cqhopf/ d2qhpf
+      common /fconst/ pi, ebase, amu, ame, clight, planck, boltzm,
+     *  cgrav, amsun, echar, ergev, syear
+      common/consts/ av,ah,ahe,az,avda,avd1,ck1,ck2,exh,exhe,exhep,
+     .  ct,crho,cpe,che,ca03,caa,ckh,car,ergev1,exhm
+      character*300 msg
+      save teffs,gloggs
+      data teffs,gloggs /5774.d0,4.438d0/
+c
+      if(tau.le.0) then
+        taul=0.d0
+c  q is held constant above the top of the tables: tiny tau is tau = 0.
+        tauq=1.d-300
+      else
+        taul=tau
+        tauq=tau
+      end if
+c
+      if(ars.gt.0) then
+        cteff=0.75/(pi*clight*car)
+        teffs=(cteff*als/(0.75d0*ars*ars))**0.25d0
+        gloggs=log10(cgrav*ams/(ars*ars))
+      end if
+c
+      call hopf_q2(teffs,gloggs,tauq,qhopf,dqhopf,d2qhpf,ierr)
+      if(ierr.lt.0) go to 90
+      if(ars.le.0) return
+c
+      call t_of_tau_d(teffs,gloggs,tauq,t,dtdtau,dtdtef,dtdlgg,ierr)
+      if(ierr.lt.0) go to 90
+      dlntef=teffs*dtdtef/t
+      dlnglg=dtdlgg/(t*log(10.d0))
+      dtrs=-0.5d0*dlntef-2*dlnglg
+      dtls=0.25d0*dlntef
+      dttau=taul*dtdtau/t
+      return
+c
+   90 call ttau_errmsg(msg)
+      write(0,'(a,i3,a/a)') ' ttau (trampedach): IERR =', ierr, ':',
+     *  msg(1:len_trim(msg))
+      stop 'ttau'
+      end

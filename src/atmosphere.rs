@@ -1,0 +1,432 @@
+//! The outer boundary condition: hydrostatic equilibrium through the
+//! atmosphere on the optical-depth scale, dP/dtau = g / kappa(P, T(tau)),
+//! integrated from tau -> 0 down to tau_base with the T(tau) relation and the
+//! caller's opacity, with the partial derivatives a Newton (Henyey) solver
+//! needs from the sensitivity equations integrated alongside.
+//!
+//! In s = ln tau and y = ln P the equation is dy/ds = F = tau g / (kappa P).
+//! For a parameter theta of the problem (ln Teff, ln g, or ln f with kappa
+//! multiplied everywhere by a constant f) the sensitivity S = dy/dtheta obeys
+//!
+//!   dS/ds = dF/dy S + dF/dtheta,   dF/dy = -F (1 + a),   a = dln kappa/dln P,
+//!
+//! with dF/dln Teff = -F b dln T/dln Teff, dF/dln g = F (1 - b dln T/dln g),
+//! dF/dln f = -F, b = dln kappa/dln T, and dln T/d(ln Teff, ln g) at fixed
+//! tau from the relation (including how q(tau) moves across the grid).
+//!
+//! The start, at tau0 = min(1e-4 tau_base, 1e-4, tau_top), tau_top the depth above
+//! which q is constant (the top of a table, the hold of the Ball fit) or
+//! linear in tau (1 for the exponential fits): above tau0 the temperature
+//! little, and hydrostatic equilibrium integrates to
+//! integral_0^P kappa(P', T(tau(P'))) dP' = g tau0: an 8-point
+//! Gauss-Laguerre quadrature in ln P (exact when kappa is a power law in P,
+//! each node at the depth that law gives it), solved for P by Newton's
+//! method. A remaining error decays like tau0/tau on the way down, and the
+//! tests check that moving tau0 changes nothing.
+//!
+//! The steps (Dormand-Prince 5(4), in ln tau) end at the depths where q(tau)
+//! is not smooth: the ends of a table and, inside it, the tabulated depths
+//! where d2q/dx2 jumps enough to matter (Steffen's cubic is C1 only).
+
+use std::f64::consts::LN_10;
+
+use crate::error::{self, Error};
+use crate::grid::{Interp, Location};
+use crate::ode::{self, Control, Stop};
+pub use crate::ode::Stats;
+use crate::ttau::{Local, Ttau};
+
+/// What an opacity routine returns at one (P, T).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Opacity {
+    /// Rosseland mean opacity kappa, cm^2 g^-1.
+    pub kappa: f64,
+    /// d ln kappa / d ln P at constant T.
+    pub dlnkap_dlnp: f64,
+    /// d ln kappa / d ln T at constant P.
+    pub dlnkap_dlnt: f64,
+}
+
+/// P and T at the base of the atmosphere, with their partial derivatives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AtmosphereBase {
+    /// ln P at tau_base, P in dyn cm^-2 (the weight of the column above:
+    /// P -> 0 as tau -> 0).
+    pub lnp: f64,
+    /// ln T at tau_base, T in K.
+    pub lnt: f64,
+    /// d ln P / d ln Teff at fixed g and tau_base.
+    pub dlnp_dlnteff: f64,
+    /// d ln P / d ln g at fixed Teff and tau_base (g in cm s^-2).
+    pub dlnp_dlng: f64,
+    /// d ln P / d ln f for kappa multiplied everywhere by a constant f
+    /// (-1 for a constant kappa).
+    pub dlnp_dlnkap: f64,
+    /// d ln T / d ln Teff at fixed g and tau_base.
+    pub dlnt_dlnteff: f64,
+    /// d ln T / d ln g at fixed Teff and tau_base.
+    pub dlnt_dlng: f64,
+    /// The work done, opacity evaluations included.
+    pub stats: Stats,
+}
+
+/// The opacity routine's own failure: its ierr.
+pub type OpacityError = i64;
+
+/// The error allowed per integration step in ln P and in each partial, by
+/// default: gives ln P and its partials at the base to 1e-8 (measured,
+/// README, Performance).
+pub const DEFAULT_TOLERANCE: f64 = 5e-9;
+
+/// Start depth tau0 = f min(shallowest depth wanted, top of the relation / f)
+/// with this f by default (module documentation).
+pub const DEFAULT_START_FACTOR: f64 = 1e-4;
+
+/// A tabulated depth is a step boundary where the jump of d2q/dx2 there,
+/// times this, exceeds tol (tau + q): about the error of a step of a fifth
+/// of an e-fold across it when ln kappa changes ten times as fast as ln T
+/// (measured: smaller weights cost steps and gain no accuracy).
+const KINK_WEIGHT: f64 = 0.0025;
+
+/// Above tau = RELAX_TAU (or tau_base, if shallower) the tolerance per step
+/// grows as exp(RELAX (ln RELAX_TAU - ln tau)): there T hardly changes, the
+/// solution is near the local power law, and a perturbation of ln P decays
+/// like tau^-((1+a)F), (1+a)F close to 1 (above 0.5 for opacities rising
+/// with T as steeply as T^20), so an error made there is at least that much
+/// smaller by the time it reaches the photosphere. The tests check the result.
+const RELAX: f64 = 0.5;
+const RELAX_TAU: f64 = 0.1;
+
+/// Gauss-Laguerre nodes and weights, 8 points: integral_0^inf e^-w f(w) dw.
+const LAGUERRE: [(f64, f64); 8] = [
+    (0.170279632305101, 0.3691885893416332),
+    (0.9037017767993801, 0.41878678081434334),
+    (2.2510866298661307, 0.17579498663717236),
+    (4.266700170287659, 0.03334349226121559),
+    (7.0459054023934655, 0.0027945362352256734),
+    (10.758516010180996, 9.076508773358205e-5),
+    (15.740678641278004, 8.485746716272538e-7),
+    (22.863131736889265, 1.0480011748715096e-9),
+];
+
+/// The atmosphere of one T(tau) relation, integrated with a caller's opacity
+/// (see [`Ttau::atmosphere`]). Settings are builder methods.
+#[derive(Clone, Copy, Debug)]
+pub struct Atmosphere<'a> {
+    ttau: Ttau<'a>,
+    tol: f64,
+    start_factor: f64,
+    max_steps: usize,
+}
+
+/// The state: ln P and its sensitivities to ln Teff, ln g, ln kappa.
+type State = [f64; 4];
+
+impl<'a> Atmosphere<'a> {
+    pub(crate) fn new(ttau: Ttau<'a>) -> Atmosphere<'a> {
+        Atmosphere { ttau, tol: DEFAULT_TOLERANCE, start_factor: DEFAULT_START_FACTOR, max_steps: 5000 }
+    }
+
+    /// The absolute error allowed per step in ln P and in each partial
+    /// (default [`DEFAULT_TOLERANCE`]). The error at the base is of the same
+    /// order or smaller (measured: README, Performance).
+    pub fn tolerance(self, tol: f64) -> Atmosphere<'a> {
+        Atmosphere { tol, ..self }
+    }
+
+    /// The start depth: tau0 = factor min(shallowest depth wanted, 1,
+    /// tau_top / [`DEFAULT_START_FACTOR`]), tau_top the depth above which
+    /// q(tau) is constant or linear in tau (default factor
+    /// [`DEFAULT_START_FACTOR`]: tau0 = min(1e-4 tau, 1e-4, tau_top)).
+    pub fn start_factor(self, factor: f64) -> Atmosphere<'a> {
+        Atmosphere { start_factor: factor, ..self }
+    }
+
+    /// Most integration steps before giving up (default 5000).
+    pub fn max_steps(self, n: usize) -> Atmosphere<'a> {
+        Atmosphere { max_steps: n, ..self }
+    }
+
+    /// The point, with g = 10^log_g a finite number (the integration works
+    /// with g itself).
+    fn check_point(teff: f64, log_g: f64) -> Result<(), Error> {
+        error::check_point(teff, log_g)?;
+        if log_g.abs() > 300.0 {
+            return Err(Error::InvalidArgument { name: "log_g", value: log_g, expected: "|log g| <= 300, so that g is a finite number" });
+        }
+        Ok(())
+    }
+
+    fn check_settings(&self) -> Result<(), Error> {
+        let bad = |name, value: f64, expected| Err(Error::InvalidArgument { name, value, expected });
+        if !(self.tol.is_finite() && self.tol > 0.0) {
+            return bad("tolerance", self.tol, "a finite number > 0");
+        }
+        if !(self.start_factor > 0.0 && self.start_factor < 1.0) {
+            return bad("start_factor", self.start_factor, "a number in (0, 1)");
+        }
+        Ok(())
+    }
+
+    /// ln P and ln T at optical depth `tau_base`, and their partials, for
+    /// (Teff in K, log g = log10 g in cgs) and an opacity routine
+    /// `kappa(ln P, ln T)`. Errors: [`Error::InvalidArgument`] for bad
+    /// arguments, [`Error::Opacity`] when the routine fails or returns an
+    /// unusable value, [`Error::Integration`] when tau_base is not reached.
+    pub fn base(
+        &self,
+        teff: f64,
+        log_g: f64,
+        tau_base: f64,
+        mut kappa: impl FnMut(f64, f64) -> Result<Opacity, OpacityError>,
+    ) -> Result<Interp<AtmosphereBase>, Error> {
+        self.check_settings()?;
+        Self::check_point(teff, log_g)?;
+        let tau_base = error::positive("tau_base", tau_base)?;
+        let local = self.ttau.local(teff, log_g, true)?;
+        let p = Problem::new(&local, log_g);
+        let mut evals = 0;
+        let mut kap = |lnp: f64, lnt: f64| {
+            evals += 1;
+            call_kappa(&mut kappa, lnp, lnt)
+        };
+        let s0 = self.start_depth(tau_base, &local);
+        let y0 = p.start(s0, &mut kap)?;
+        let s1 = tau_base.ln();
+        let control = self.control(s0, s1, RELAX);
+        let (y, mut stats) = ode::integrate(|s, y: &State| p.rhs(s, y, &mut kap), s0, y0, s1, control, |s| p.next_kink(s, control.tol_at(s)), |_| Ok(()))
+            .map_err(|e| stopped(e, tau_base))?;
+        stats.evaluations = evals;
+        let (lnt, dlnt_dlnteff, dlnt_dlng) = p.temperature(tau_base);
+        let value = AtmosphereBase {
+            lnp: y[0],
+            lnt,
+            dlnp_dlnteff: y[1],
+            dlnp_dlng: y[2],
+            dlnp_dlnkap: y[3],
+            dlnt_dlnteff,
+            dlnt_dlng,
+            stats,
+        };
+        if !(value.lnp.is_finite() && value.dlnp_dlnteff.is_finite() && value.dlnp_dlng.is_finite() && value.dlnp_dlnkap.is_finite()) {
+            return Err(Error::Integration { tau_reached: tau_base, tau_target: tau_base, reason: "ln P or a partial is not finite" });
+        }
+        Ok(Interp { value, location: local.location })
+    }
+
+    /// ln P and ln T at the ascending depths `tau` (all > 0), from one
+    /// integration down to the last; dense output between the steps.
+    /// Writes `lnp[k]`, `lnt[k]`; the slices must have equal lengths.
+    pub fn profile(
+        &self,
+        teff: f64,
+        log_g: f64,
+        tau: &[f64],
+        lnp: &mut [f64],
+        lnt: &mut [f64],
+        mut kappa: impl FnMut(f64, f64) -> Result<Opacity, OpacityError>,
+    ) -> Result<(Location, Stats), Error> {
+        self.check_settings()?;
+        Self::check_point(teff, log_g)?;
+        if lnp.len() != tau.len() || lnt.len() != tau.len() {
+            return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
+        }
+        if let Some(&bad) = tau.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
+            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a finite number > 0 at every depth" });
+        }
+        if let Some(k) = (1..tau.len()).find(|&k| !(tau[k] > tau[k - 1])) {
+            return Err(Error::InvalidArgument { name: "tau", value: tau[k], expected: "depths in ascending order, tau(k) > tau(k-1)" });
+        }
+        let local = self.ttau.local(teff, log_g, false)?;
+        let Some((&first, &last)) = tau.first().zip(tau.last()) else {
+            return Ok((local.location, Stats::default()));
+        };
+        let p = Problem::new(&local, log_g);
+        let mut evals = 0;
+        let mut kap = |lnp: f64, lnt: f64| {
+            evals += 1;
+            call_kappa(&mut kappa, lnp, lnt)
+        };
+        let s0 = self.start_depth(first, &local);
+        let y0 = p.start(s0, &mut kap)?;
+        let s1 = last.ln();
+        let mut next = 0;
+        let ((), mut stats) = {
+            let mut out = |d: &ode::Dense<1>| {
+                while next < tau.len() && tau[next].ln() <= d.x0 + d.h {
+                    lnp[next] = d.at(tau[next].ln())[0];
+                    next += 1;
+                }
+                Ok(())
+            };
+            // Every depth is a result: relaxed only above the first.
+            let control = Control { x_relax: first.min(RELAX_TAU).ln(), ..self.control(s0, s1, RELAX) };
+            let (y, stats) =
+                ode::integrate(|s, y: &[f64; 1]| p.rhs_p(s, y, &mut kap), s0, [y0[0]], s1, control, |s| p.next_kink(s, control.tol_at(s)), &mut out)
+                    .map_err(|e| stopped(e, last))?;
+            // The last depth is the end point itself, not an interpolation.
+            lnp[tau.len() - 1] = y[0];
+            ((), stats)
+        };
+        stats.evaluations = evals;
+        for k in 0..tau.len() {
+            lnt[k] = p.temperature(tau[k]).0;
+        }
+        if let Some(k) = lnp.iter().position(|v| !v.is_finite()) {
+            return Err(Error::Integration { tau_reached: tau[k], tau_target: last, reason: "ln P is not finite" });
+        }
+        Ok((local.location, stats))
+    }
+
+    /// ln tau0, tau0 = f min(tau_first, 1, tau_top / f_default): by default
+    /// the smallest of 1e-4 tau_first, 1e-4 and tau_top, above which T^4 is
+    /// linear in tau. In logarithms, so that a subnormal tau_first works.
+    fn start_depth(&self, tau_first: f64, local: &Local<'_>) -> f64 {
+        self.start_factor.ln() + tau_first.ln().min(0.0).min(local.top().ln() - DEFAULT_START_FACTOR.ln())
+    }
+
+    fn control(&self, s0: f64, s1: f64, relax: f64) -> Control {
+        Control { tol: self.tol, relax, x_relax: s1.min(RELAX_TAU.ln()), h0: (s1 - s0).min(1.0), h_max: f64::INFINITY, max_steps: self.max_steps }
+    }
+}
+
+impl<'a> Ttau<'a> {
+    /// The atmosphere of this relation: P(tau) and T(tau) from hydrostatic
+    /// equilibrium with an opacity routine of the caller's.
+    pub fn atmosphere(&self) -> Atmosphere<'a> {
+        Atmosphere::new(*self)
+    }
+}
+
+/// The opacity at (ln P, ln T), checked.
+fn call_kappa(kappa: &mut impl FnMut(f64, f64) -> Result<Opacity, OpacityError>, lnp: f64, lnt: f64) -> Result<Opacity, Error> {
+    let fail = |ierr, o: Option<Opacity>| {
+        let o = o.unwrap_or(Opacity { kappa: f64::NAN, dlnkap_dlnp: f64::NAN, dlnkap_dlnt: f64::NAN });
+        Error::Opacity { ierr, lnp, lnt, kappa: o.kappa, dlnkap: (o.dlnkap_dlnp, o.dlnkap_dlnt) }
+    };
+    match kappa(lnp, lnt) {
+        Err(ierr) => Err(fail(ierr, None)),
+        Ok(o) if o.kappa.is_finite() && o.kappa > 0.0 && o.dlnkap_dlnp.is_finite() && o.dlnkap_dlnt.is_finite() => Ok(o),
+        Ok(o) => Err(fail(0, Some(o))),
+    }
+}
+
+fn stopped(e: Stop<Error>, tau_target: f64) -> Error {
+    match e {
+        Stop::Rhs(e) => e,
+        Stop::Failed { x, reason } => Error::Integration { tau_reached: x.exp(), tau_target, reason },
+    }
+}
+
+/// One atmosphere: the relation at its point, and ln g.
+struct Problem<'l, 'a> {
+    local: &'l Local<'a>,
+    ln_g: f64,
+    ln_teff: f64,
+}
+
+impl<'l, 'a> Problem<'l, 'a> {
+    fn new(local: &'l Local<'a>, log_g: f64) -> Self {
+        Problem { local, ln_g: log_g * LN_10, ln_teff: local.teff.ln() }
+    }
+
+    /// ln T at tau and its partials in ln Teff and ln g at fixed tau.
+    #[inline]
+    fn temperature(&self, tau: f64) -> (f64, f64, f64) {
+        let g = self.local.q_grad(tau);
+        let s = tau + g.q;
+        let lnt = self.ln_teff + 0.25 * (0.75 * s).ln();
+        // T^4 ~ Teff^4 (tau + q): dln T = dln Teff + dq / (4 s); q moves with
+        // u = log10 Teff and v = log10 g, so dq/dln Teff = dq_du / ln 10.
+        let c = 0.25 / (s * LN_10);
+        (lnt, 1.0 + c * g.dq_du, c * g.dq_dv)
+    }
+
+    /// ln T at tau alone.
+    #[inline]
+    fn lnt(&self, tau: f64) -> f64 {
+        self.ln_teff + 0.25 * (0.75 * (tau + self.local.hopf(tau).q)).ln()
+    }
+
+    /// The next step boundary after s: where q(tau) is not smooth enough.
+    fn next_kink(&self, s: f64, tol: f64) -> f64 {
+        self.local.next_kink(s, |tau, q| tol * (tau + q) / KINK_WEIGHT)
+    }
+
+    /// y(tau0) and its sensitivities (module documentation), s0 = ln tau0.
+    fn start(&self, s0: f64, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<State, Error> {
+        let tau0 = s0.exp();
+        let (lnt, dlnt_dlnteff, dlnt_dlng) = self.temperature(tau0);
+        let ln_gt = self.ln_g + s0;
+        let fail = |reason| Err(Error::Integration { tau_reached: tau0, tau_target: tau0, reason });
+        // First the local power law kappa ~ P^a: Newton on
+        // r(y) = y - ln((1 + a) g tau0 / kappa(y)), r' = 1 + a.
+        let mut y = ln_gt;
+        let mut o = kap(y, lnt)?;
+        for k in 0.. {
+            if !(o.dlnkap_dlnp > -1.0) {
+                return fail("d ln kappa / d ln P <= -1 at the top: no atmosphere starts from P = 0");
+            }
+            let step = (y - ((1.0 + o.dlnkap_dlnp).ln() + ln_gt - o.kappa.ln())) / (1.0 + o.dlnkap_dlnp);
+            y -= step;
+            o = kap(y, lnt)?;
+            if step.abs() <= 1e-6 {
+                break;
+            }
+            if k == 60 {
+                return fail("the starting pressure did not converge");
+            }
+        }
+        // Then integral_0^P kappa(P', T(tau(P'))) dP' = g tau0, the integral
+        // as (P/c) sum_j W_j e^(w_j a0/c) kappa(P_j, T(tau_j)) with
+        // P_j = P e^(-w_j/c), c = 1 + a0: exact for kappa ~ P^a0, where the
+        // depth of P_j is tau_j = tau0 e^(-w_j). d ln I / d ln P = P kappa / I.
+        let c = 1.0 + o.dlnkap_dlnp;
+        let lnt_j = LAGUERRE.map(|(w, _)| self.lnt(tau0 * (-w).exp()));
+        let (mut slope, mut mean_b) = (c, o.dlnkap_dlnt);
+        for k in 0.. {
+            let (mut sum, mut sum_b) = (0.0, 0.0);
+            for ((w, weight), &lnt_w) in LAGUERRE.iter().zip(&lnt_j) {
+                let ok = kap(y - w / c, lnt_w)?;
+                let term = weight * (w * (c - 1.0) / c).exp() * ok.kappa;
+                sum += term;
+                sum_b += term * ok.dlnkap_dlnt;
+            }
+            let ln_i = y - c.ln() + sum.ln();
+            o = kap(y, lnt)?;
+            slope = (y + o.kappa.ln() - ln_i).exp();
+            // d ln I / d ln T0: the mean of d ln kappa / d ln T, weighted by kappa.
+            mean_b = sum_b / sum;
+            let step = (ln_i - ln_gt) / slope;
+            y -= step;
+            if step.abs() <= 1e-12 {
+                break;
+            }
+            if k == 20 {
+                return fail("the starting pressure did not converge");
+            }
+        }
+        // Differentiate ln I(P0, T0) = ln (g tau0): slope d ln P0 + mean_b d ln T0 = d ln g.
+        let k = 1.0 / slope;
+        Ok([y, -mean_b * dlnt_dlnteff * k, (1.0 - mean_b * dlnt_dlng) * k, -k])
+    }
+
+    /// dy/ds and the sensitivity equations.
+    #[inline]
+    fn rhs(&self, s: f64, y: &State, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<State, Error> {
+        let tau = s.exp();
+        let (lnt, dlnt_dlnteff, dlnt_dlng) = self.temperature(tau);
+        let o = kap(y[0], lnt)?;
+        let f = (s + self.ln_g - o.kappa.ln() - y[0]).exp();
+        let (a, b) = (o.dlnkap_dlnp, o.dlnkap_dlnt);
+        let dfdy = -f * (1.0 + a);
+        Ok([f, dfdy * y[1] - f * b * dlnt_dlnteff, dfdy * y[2] + f * (1.0 - b * dlnt_dlng), dfdy * y[3] - f])
+    }
+
+    /// dy/ds alone, for profiles.
+    #[inline]
+    fn rhs_p(&self, s: f64, y: &[f64; 1], kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<[f64; 1], Error> {
+        let o = kap(y[0], self.lnt(s.exp()))?;
+        Ok([(s + self.ln_g - o.kappa.ln() - y[0]).exp()])
+    }
+}

@@ -1,0 +1,278 @@
+//! The atmosphere integration (Ttau::atmosphere) against closed forms, an
+//! independent quadrature, and finite differences of its own results. Grid
+//! relations run on the SYNTHETIC curved grid (not the paper's q(tau)).
+
+mod common;
+
+use common::opacity::{power_law, toy};
+use common::synthetic::{Alpha, Form};
+use trampedach::{Error, Grid, Opacity, Relation};
+
+fn grid() -> Grid {
+    common::synthetic(Form::Curved, Alpha::Table1)
+}
+
+const SUN: (f64, f64) = (5774.0, 4.438);
+const GIANT: (f64, f64) = (4750.0, 2.5);
+
+/// Adaptive Simpson on [a, b] to absolute accuracy `eps`.
+fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, eps: f64) -> f64 {
+    #[allow(clippy::too_many_arguments)]
+    fn step(f: &dyn Fn(f64) -> f64, a: f64, b: f64, fa: f64, fm: f64, fb: f64, whole: f64, eps: f64, depth: u32) -> f64 {
+        let m = 0.5 * (a + b);
+        let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
+        let (flm, frm) = (f(lm), f(rm));
+        let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+        let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+        let d = left + right - whole;
+        if depth == 0 || d.abs() <= 15.0 * eps {
+            return left + right + d / 15.0;
+        }
+        step(f, a, m, fa, flm, fm, left, eps / 2.0, depth - 1) + step(f, m, b, fm, frm, fb, right, eps / 2.0, depth - 1)
+    }
+    let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
+    step(f, a, b, fa, fm, fb, (b - a) / 6.0 * (fa + 4.0 * fm + fb), eps, 40)
+}
+
+#[test]
+fn constant_opacity_gives_g_tau_over_kappa_for_every_relation() {
+    let grid = grid();
+    let kappa0 = 0.37;
+    for r in Relation::ALL {
+        let t = grid.ttau(r);
+        for &(teff, log_g) in &[SUN, GIANT] {
+            let tau_eff = t.tau_eff(teff, log_g).unwrap().value;
+            for tau_b in [2.0 / 3.0, tau_eff, 1.0, 10.0, 100.0] {
+                let b = t.atmosphere().base(teff, log_g, tau_b, power_law(kappa0, 0.0, 0.0)).unwrap().value;
+                let exact = 10f64.powf(log_g) * tau_b / kappa0;
+                assert!((b.lnp.exp() / exact - 1.0).abs() < 1e-10, "{}: tau {tau_b}: P = {} vs {exact}", r.name(), b.lnp.exp());
+                // Exact partials: P does not see Teff, and ~ g / kappa.
+                assert!(b.dlnp_dlnteff.abs() < 1e-10 && (b.dlnp_dlng - 1.0).abs() < 1e-10 && (b.dlnp_dlnkap + 1.0).abs() < 1e-10, "{b:?}");
+                // ln T is the relation's.
+                let tt = t.t_of_tau(teff, log_g, tau_b).unwrap().value.t;
+                assert!((b.lnt - tt.ln()).abs() < 1e-14, "{}: ln T {} vs {}", r.name(), b.lnt, tt.ln());
+            }
+        }
+    }
+}
+
+#[test]
+fn pressure_power_law_has_its_closed_form() {
+    // kappa = k0 P^a: P^(1+a) = (1+a) g tau / k0.
+    let grid = grid();
+    for r in [Relation::Grid, Relation::Eddington, Relation::TrampedachSolar] {
+        for a in [0.5, 1.0] {
+            for tau_b in [0.1, 2.0 / 3.0, 5.0, 100.0f64] {
+                let k0 = 1e-3;
+                let (teff, log_g) = SUN;
+                let b = grid.ttau(r).atmosphere().base(teff, log_g, tau_b, power_law(k0, a, 0.0)).unwrap().value;
+                let g = 10f64.powf(log_g);
+                let exact = ((1.0 + a) * g * tau_b / k0).ln() / (1.0 + a);
+                assert!((b.lnp - exact).abs() < 1e-9, "a = {a}, tau {tau_b}: ln P {} vs {exact}", b.lnp);
+                let k = 1.0 / (1.0 + a);
+                assert!(b.dlnp_dlnteff.abs() < 1e-9 && (b.dlnp_dlng - k).abs() < 1e-9 && (b.dlnp_dlnkap + k).abs() < 1e-9, "{b:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn temperature_power_law_against_an_independent_quadrature() {
+    // kappa = k0 T^b: P(tau) = (g/k0) integral_0^tau T(t)^-b dt. Above the
+    // table (t < 1e-5) q is constant and the integral is closed; below it
+    // adaptive Simpson in ln t, interval by interval of the tabulated depths.
+    let grid = grid();
+    let t = grid.ttau(Relation::Grid);
+    let x = grid.log_tau().unwrap().to_vec();
+    for &(teff, log_g) in &[SUN, GIANT, (6200.0, 4.2)] {
+        let q0 = t.hopf_q(teff, log_g, 1e-9).unwrap().value.q;
+        for b in [3.0, -4.0] {
+            for tau_b in [2.0 / 3.0, 10.0f64] {
+                let k0 = 1e-3 * 5000f64.powf(-b);
+                // integral_0^1e-5 ((3/4)(t + q0))^(-b/4) Teff^-b dt, closed form.
+                let c = 1.0 - b / 4.0;
+                let top = teff.powf(-b) * 0.75f64.powf(-b / 4.0) * ((1e-5 + q0).powf(c) - q0.powf(c)) / c;
+                let tt = |s: f64| {
+                    let tau = s.exp();
+                    tau * t.t_of_tau(teff, log_g, tau).unwrap().value.t.powf(-b)
+                };
+                let mut edges: Vec<f64> = x.iter().map(|v| v * std::f64::consts::LN_10).filter(|&s| s < tau_b.ln()).collect();
+                edges.push(tau_b.ln());
+                let mut integral = top;
+                for w in edges.windows(2) {
+                    integral += simpson(&tt, w[0], w[1], 1e-15 * integral.abs().max(1e-300));
+                }
+                let exact = (10f64.powf(log_g) / k0 * integral).ln();
+                let r = t.atmosphere().base(teff, log_g, tau_b, power_law(k0, 0.0, b)).unwrap().value;
+                assert!((r.lnp - exact).abs() < 1e-8, "b = {b}, ({teff}, {log_g}), tau {tau_b}: ln P {} vs {exact}", r.lnp);
+            }
+        }
+    }
+}
+
+/// Centred finite differences of the library's own results at a tight
+/// tolerance, against the partials from the sensitivity equations, at
+/// points inside triangles (at a node or on an edge q(tau) has a kink across
+/// the grid, and the partials are one side's).
+#[test]
+fn partials_match_finite_differences() {
+    let grid = grid();
+    let h = 1e-4;
+    let mut worst = 0.0f64;
+    for r in [Relation::Grid, Relation::GridSolar, Relation::TrampedachSolar] {
+        let atm = grid.ttau(r).atmosphere().tolerance(1e-12);
+        for &(teff, log_g) in &[(5700.0, 4.4), GIANT, (5400.0, 4.1), (6300.0, 4.3), (4400.0, 3.6)] {
+            for tau_b in [2.0 / 3.0, 3.0f64] {
+                let at = |lnteff: f64, lng: f64, f: f64| {
+                    let kap = |lnp: f64, lnt: f64| toy(lnp, lnt).map(|o| Opacity { kappa: o.kappa * f, ..o });
+                    atm.base(lnteff.exp(), lng / std::f64::consts::LN_10, tau_b, kap).unwrap().value
+                };
+                let (lt, lg) = (teff.ln(), log_g * std::f64::consts::LN_10);
+                let b = at(lt, lg, 1.0);
+                let fd = |up: trampedach::AtmosphereBase, down: trampedach::AtmosphereBase| {
+                    ((up.lnp - down.lnp) / (2.0 * h), (up.lnt - down.lnt) / (2.0 * h))
+                };
+                let (dp_dteff, dt_dteff) = fd(at(lt + h, lg, 1.0), at(lt - h, lg, 1.0));
+                let (dp_dg, dt_dg) = fd(at(lt, lg + h, 1.0), at(lt, lg - h, 1.0));
+                let (dp_dk, _) = fd(at(lt, lg, h.exp()), at(lt, lg, (-h).exp()));
+                for (name, exact, approx) in [
+                    ("dlnp_dlnteff", b.dlnp_dlnteff, dp_dteff),
+                    ("dlnp_dlng", b.dlnp_dlng, dp_dg),
+                    ("dlnp_dlnkap", b.dlnp_dlnkap, dp_dk),
+                    ("dlnt_dlnteff", b.dlnt_dlnteff, dt_dteff),
+                    ("dlnt_dlng", b.dlnt_dlng, dt_dg),
+                ] {
+                    let err = (exact - approx).abs() / exact.abs().max(1e-2);
+                    worst = worst.max(err);
+                    assert!(err < 1e-6, "{} ({teff}, {log_g}) tau {tau_b}: {name} = {exact} vs finite difference {approx}", r.name());
+                }
+            }
+        }
+    }
+    eprintln!("partials vs centred differences: worst relative error {worst:.1e}");
+}
+
+#[test]
+fn the_result_does_not_depend_on_where_the_integration_starts() {
+    let grid = grid();
+    for r in [Relation::Grid, Relation::Eddington] {
+        let t = grid.ttau(r);
+        for &(teff, log_g) in &[SUN, GIANT] {
+            for tau_b in [2.0 / 3.0, 20.0] {
+                let at = |factor: f64| t.atmosphere().tolerance(1e-13).start_factor(factor).base(teff, log_g, tau_b, toy).unwrap().value.lnp;
+                let reference = at(trampedach::DEFAULT_START_FACTOR);
+                for factor in [0.5, 0.1] {
+                    let other = at(trampedach::DEFAULT_START_FACTOR * factor);
+                    assert!((other - reference).abs() < 1e-9, "{} ({teff}, {log_g}), tau {tau_b}: start x{factor} moves ln P by {:e}", r.name(), other - reference);
+                }
+                // A start ten times deeper than the default still agrees to a few 1e-8.
+                let deeper = at(trampedach::DEFAULT_START_FACTOR * 10.0);
+                assert!((deeper - reference).abs() < 5e-8, "start x10: {:e}", deeper - reference);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_default_tolerance_gives_ln_p_to_1e_8() {
+    let grid = grid();
+    let mut worst = 0.0f64;
+    let mut most = 0;
+    for r in Relation::ALL {
+        let t = grid.ttau(r);
+        for &(teff, log_g) in &[SUN, GIANT, (6500.0, 4.3), (4300.0, 2.5), (4200.0, 4.7)] {
+            for tau_b in [2.0 / 3.0, 1.0, 10.0, 100.0] {
+                let fine = t.atmosphere().tolerance(1e-13).base(teff, log_g, tau_b, toy).unwrap().value;
+                let b = t.atmosphere().base(teff, log_g, tau_b, toy).unwrap().value;
+                let err = (b.lnp - fine.lnp).abs().max((b.dlnp_dlnteff - fine.dlnp_dlnteff).abs()).max((b.dlnp_dlng - fine.dlnp_dlng).abs());
+                worst = worst.max(err);
+                most = most.max(b.stats.evaluations);
+                assert!(err < 1e-8, "{} ({teff}, {log_g}), tau {tau_b}: error {err:e}", r.name());
+            }
+        }
+    }
+    eprintln!("default tolerance: worst error in ln P and its partials {worst:.1e}, at most {most} opacity evaluations");
+}
+
+#[test]
+fn a_toy_physical_atmosphere_has_photospheric_pressures() {
+    let grid = grid();
+    for r in [Relation::Grid, Relation::Eddington, Relation::KrishnaSwamy] {
+        let t = grid.ttau(r);
+        let sun = t.atmosphere().base(SUN.0, SUN.1, 2.0 / 3.0, toy).unwrap();
+        let p = sun.value.lnp.exp();
+        assert!(sun.is_inside() && (1e4..1e6).contains(&p), "{}: the Sun's photospheric P = {p:e}", r.name());
+        let giant = t.atmosphere().base(GIANT.0, GIANT.1, 2.0 / 3.0, toy).unwrap();
+        let pg = giant.value.lnp.exp();
+        // g is 85 times smaller: the giant's photosphere is thinner.
+        assert!(pg < p / 5.0 && pg > p / 1000.0, "{}: giant P = {pg:e}, Sun {p:e}", r.name());
+        eprintln!(
+            "{:16} Sun: P(2/3) = {p:.4e} dyn/cm2, T = {:.1} K, {} opacity calls; giant: P = {pg:.4e}, {} calls",
+            r.name(),
+            sun.value.lnt.exp(),
+            sun.value.stats.evaluations,
+            giant.value.stats.evaluations
+        );
+    }
+}
+
+#[test]
+fn a_profile_is_the_base_at_every_depth() {
+    let grid = grid();
+    let t = grid.ttau(Relation::Grid);
+    let tau: Vec<f64> = (0..40).map(|k| 10f64.powf(-4.0 + 0.15 * k as f64)).collect();
+    let (mut lnp, mut lnt) = (vec![0.0; 40], vec![0.0; 40]);
+    let (location, stats) = t.atmosphere().profile(SUN.0, SUN.1, &tau, &mut lnp, &mut lnt, toy).unwrap();
+    assert_eq!(location, trampedach::Location::Inside);
+    for k in 0..tau.len() {
+        let b = t.atmosphere().start_factor(1e-6 * tau[0] / tau[k]).tolerance(1e-12).base(SUN.0, SUN.1, tau[k], toy).unwrap().value;
+        assert!((lnp[k] - b.lnp).abs() < 1e-7, "depth {k} (tau {}): {} vs {}", tau[k], lnp[k], b.lnp);
+        assert_eq!(lnt[k], b.lnt);
+    }
+    eprintln!("profile of 40 depths: {} opacity calls in {} steps", stats.evaluations, stats.steps);
+    // Depths must ascend.
+    let mut back = tau.clone();
+    back.swap(3, 4);
+    let e = t.atmosphere().profile(SUN.0, SUN.1, &back, &mut lnp, &mut lnt, toy).unwrap_err();
+    assert!(matches!(e, Error::InvalidArgument { name: "tau", .. }), "{e:?}");
+}
+
+#[test]
+fn every_error_of_the_atmosphere() {
+    let grid = grid();
+    let t = grid.ttau(Relation::Grid);
+    let (teff, log_g) = SUN;
+    // The callback's own error, with where it was called.
+    let e = t.atmosphere().base(teff, log_g, 1.0, |lnp, _| if lnp > 5.0 { Err(7) } else { toy(lnp, 8.0) }).unwrap_err();
+    assert_eq!(e.code(), -6);
+    let m = e.to_string();
+    assert!(matches!(e, Error::Opacity { ierr: 7, lnp, .. } if lnp > 5.0) && m.contains("ierr = 7") && m.contains("ln P = "), "{m}");
+    for (bad, what) in [(f64::NAN, "NaN"), (-1.0, "-1"), (0.0, "0"), (f64::INFINITY, "inf")] {
+        let e = t.atmosphere().base(teff, log_g, 1.0, |_, _| Ok(Opacity { kappa: bad, dlnkap_dlnp: 0.0, dlnkap_dlnt: 0.0 })).unwrap_err();
+        assert_eq!(e.code(), -6, "kappa = {bad}");
+        assert!(e.to_string().contains(&format!("kappa = {what}")), "{e}");
+    }
+    let e = t.atmosphere().base(teff, log_g, 1.0, |_, _| Ok(Opacity { kappa: 1.0, dlnkap_dlnp: f64::NAN, dlnkap_dlnt: 0.0 })).unwrap_err();
+    assert!(e.code() == -6 && e.to_string().contains("dlnkap_dlnp = NaN"), "{e}");
+    // Bad arguments.
+    for tau_b in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = t.atmosphere().base(teff, log_g, tau_b, toy).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument { name: "tau_base", .. }), "{e:?}");
+    }
+    assert_eq!(t.atmosphere().base(f64::NAN, log_g, 1.0, toy).unwrap_err().code(), -1);
+    assert_eq!(t.atmosphere().tolerance(0.0).base(teff, log_g, 1.0, toy).unwrap_err().code(), -1);
+    // Outside the grid: values from the hull, flagged.
+    let out = t.atmosphere().base(9000.0, 4.0, 1.0, toy).unwrap();
+    assert!(!out.is_inside() && out.value.lnp.is_finite() && out.value.dlnp_dlng.is_finite());
+    // No q(tau) table with the grid relation; the analytic ones need none.
+    let embedded = Grid::embedded();
+    assert_eq!(embedded.ttau(Relation::Grid).atmosphere().base(teff, log_g, 1.0, toy).unwrap_err().code(), -2);
+    assert!(embedded.ttau(Relation::Eddington).atmosphere().base(teff, log_g, 1.0, toy).is_ok());
+    // An integration that cannot reach the base: too few steps.
+    let e = t.atmosphere().max_steps(2).base(teff, log_g, 100.0, toy).unwrap_err();
+    assert_eq!(e.code(), -3);
+    assert!(matches!(e, Error::Integration { tau_reached, .. } if tau_reached < 100.0) && e.to_string().contains("stopped at tau = "), "{e}");
+    // An opacity that grows faster than P: no atmosphere from P = 0.
+    let e = t.atmosphere().base(teff, log_g, 1.0, power_law(1e-3, -1.5, 0.0)).unwrap_err();
+    assert_eq!(e.code(), -3, "{e}");
+}

@@ -1,0 +1,149 @@
+/* The outer boundary condition through the C ABI: TTAU_ATMOSPHERE and
+ * TTAU_ATMOSPHERE_PROFILE with C opacity routines, on the SYNTHETIC curved
+ * grid loaded through TRAMPEDACH_DATA (synthetic numbers, not the paper's).
+ * Closed forms: constant kappa gives P = g tau / kappa; kappa = k0 P^a gives
+ * P^(1+a) = (1+a) g tau / k0. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "trampedach.h"
+
+static int npass, nfail;
+
+static void check(int ok, const char *name) {
+    if (ok) {
+        npass++;
+    } else {
+        nfail++;
+        printf("FAIL: %s\n", name);
+    }
+}
+
+/* What the opacity routines get through KDATA. */
+struct kdata {
+    long magic;  /* must arrive untouched */
+    double k0, a;
+    int calls;
+    trampedach_int fail_ierr; /* set this ierr once ln P exceeds fail_lnp */
+    double fail_lnp;
+    double bad_kappa; /* return this kappa when not 0 */
+};
+
+static void power_law(const double *lnp, const double *lnt, void *kdata, double *kappa, double *dlnkap_dlnp,
+                      double *dlnkap_dlnt, trampedach_int *ierr) {
+    struct kdata *d = kdata;
+    (void)lnt;
+    d->calls++;
+    *ierr = d->magic == 0x7e57 ? 0 : 99;
+    *kappa = d->bad_kappa != 0.0 ? d->bad_kappa : d->k0 * exp(d->a * *lnp);
+    *dlnkap_dlnp = d->a;
+    *dlnkap_dlnt = 0.0;
+    if (d->fail_ierr != 0 && *lnp > d->fail_lnp) *ierr = d->fail_ierr;
+}
+
+/* An opacity routine that calls the library itself (re-entrancy). */
+static void reentrant(const double *lnp, const double *lnt, void *kdata, double *kappa, double *dlnkap_dlnp,
+                      double *dlnkap_dlnt, trampedach_int *ierr) {
+    double teff = 5774.0, logg = 4.438, alpha;
+    trampedach_int e;
+    alpha_interp_(&teff, &logg, &alpha, &e);
+    power_law(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr);
+    if (e != 0 || alpha != 1.764) *ierr = 5;
+}
+
+static const char *message(void) {
+    static char buf[512];
+    trampedach_errmsg(buf, sizeof buf);
+    return buf;
+}
+
+int main(void) {
+    double teff = 5400.0, logg = 4.1, g = pow(10.0, 4.1);
+    double lnp, lnt, dp_dteff, dp_dg, dp_dkap, dt_dteff, dt_dg;
+    trampedach_int ierr;
+    struct kdata d = {0x7e57, 0.37, 0.0, 0, 0, 0.0, 0.0};
+
+    /* Constant kappa: P = g tau / kappa exactly, with exact partials. */
+    double taus[4] = {2.0 / 3.0, 1.0, 10.0, 100.0};
+    int k;
+    for (k = 0; k < 4; k++) {
+        ttau_atmosphere_(&teff, &logg, &taus[k], power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+        check(ierr == 0 && fabs(exp(lnp) / (g * taus[k] / 0.37) - 1.0) < 1e-10, "constant kappa: P = g tau / kappa");
+        check(fabs(dp_dteff) < 1e-9 && fabs(dp_dg - 1.0) < 1e-9 && fabs(dp_dkap + 1.0) < 1e-9, "constant kappa: exact partials");
+        double t, dtdtau;
+        trampedach_int e;
+        t_of_tau_(&teff, &logg, &taus[k], &t, &dtdtau, &e);
+        check(e == 0 && fabs(lnt - log(t)) < 1e-14, "ln T at the base is T_OF_TAU's");
+    }
+    check(d.calls > 10 && d.magic == 0x7e57, "KDATA passed back untouched");
+
+    /* kappa = k0 P^a. */
+    d.k0 = 1e-3;
+    d.a = 0.5;
+    double tb = 2.0 / 3.0;
+    trampedach_atmosphere(&teff, &logg, &tb, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    double exact = log(1.5 * g * tb / 1e-3) / 1.5;
+    check(ierr == 0 && fabs(lnp - exact) < 1e-9, "kappa ~ P^0.5 closed form (prefixed name)");
+    check(fabs(dp_dg - 1.0 / 1.5) < 1e-9 && fabs(dp_dkap + 1.0 / 1.5) < 1e-9, "kappa ~ P^0.5 partials");
+
+    /* The opacity routine's ierr stops it: -6, NaN, and where it was. */
+    d.fail_ierr = 7;
+    d.fail_lnp = 5.0;
+    ttau_atmosphere_(&teff, &logg, &tb, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == TRAMPEDACH_IERR_OPACITY && isnan(lnp) && isnan(lnt) && isnan(dp_dteff) && isnan(dt_dg), "KAP ierr: -6 and NaN");
+    check(strstr(message(), "ierr = 7") != NULL && strstr(message(), "ln P = ") != NULL, "message names KAP's ierr and ln P");
+    d.fail_ierr = 0;
+    double bad[3] = {NAN, -1.0, INFINITY};
+    for (k = 0; k < 3; k++) {
+        d.bad_kappa = bad[k];
+        ttau_atmosphere_(&teff, &logg, &tb, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+        check(ierr == TRAMPEDACH_IERR_OPACITY && isnan(lnp) && strstr(message(), "kappa = ") != NULL, "bad kappa: -6");
+    }
+    d.bad_kappa = 0.0;
+
+    /* Bad arguments: -1. */
+    double zero = 0.0, nan_ = NAN;
+    ttau_atmosphere_(&teff, &logg, &zero, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == -1 && isnan(lnp) && strstr(message(), "tau_base") != NULL, "tau_base = 0: -1");
+    ttau_atmosphere_(&teff, &logg, &nan_, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == -1, "tau_base = NaN: -1");
+    ttau_atmosphere_(&teff, &logg, &tb, NULL, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == -1 && isnan(lnp) && strstr(message(), "kap") != NULL, "null KAP: -1");
+
+    /* Outside the grid: 1 and finite values. */
+    double hot = 9000.0;
+    ttau_atmosphere_(&hot, &logg, &tb, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == TRAMPEDACH_IERR_OUTSIDE && isfinite(lnp) && isfinite(dt_dteff), "outside: 1, finite");
+
+    /* An opacity routine may call the library. */
+    d.calls = 0;
+    ttau_atmosphere_(&teff, &logg, &tb, reentrant, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == 0 && fabs(lnp - exact) < 1e-9 && d.calls > 10, "re-entrant opacity routine");
+
+    /* The profile: ascending depths, the base's values at each. */
+    double tau[6] = {1e-3, 0.01, 0.1, 2.0 / 3.0, 3.0, 30.0}, plnp[6], plnt[6];
+    trampedach_int n = 6;
+    ttau_atmosphere_profile_(&teff, &logg, &n, tau, power_law, &d, plnp, plnt, &ierr);
+    check(ierr == 0, "profile: IERR 0");
+    for (k = 0; k < 6; k++) {
+        check(fabs(plnp[k] - log(1.5 * g * tau[k] / 1e-3) / 1.5) < 1e-7, "profile: closed form at every depth");
+        double t, dtdtau;
+        trampedach_int e;
+        t_of_tau_(&teff, &logg, &tau[k], &t, &dtdtau, &e);
+        check(fabs(plnt[k] - log(t)) < 1e-14, "profile: ln T");
+    }
+    double back[3] = {1.0, 0.5, 2.0};
+    n = 3;
+    ttau_atmosphere_profile_(&teff, &logg, &n, back, power_law, &d, plnp, plnt, &ierr);
+    check(ierr == -1 && isnan(plnp[0]) && isnan(plnt[2]), "profile: depths not ascending give -1 and NaN");
+    n = -2;
+    ttau_atmosphere_profile_(&teff, &logg, &n, tau, power_law, &d, plnp, plnt, &ierr);
+    check(ierr == -1, "profile: N < 0 gives -1");
+    n = 0;
+    ttau_atmosphere_profile_(&teff, &logg, &n, NULL, power_law, &d, NULL, NULL, &ierr);
+    check(ierr == 0, "profile: N = 0 is fine");
+
+    printf("%d passed, %d failed\n", npass, nfail);
+    return nfail != 0 || npass < 40;
+}
