@@ -16,7 +16,7 @@
 //! load, grid or error, is kept for the life of the process. The T(tau)
 //! relation is fixed likewise, by `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
 
-use std::cell::{Cell, RefCell};
+use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void};
 use std::fmt::{self, Write as _};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -105,35 +105,59 @@ static LOADS: AtomicI32 = AtomicI32::new(0);
 thread_local! {
     /// This thread's last non-zero IERR, for TTAU_ERRMSG.
     static LAST_ERROR: RefCell<Option<Error>> = const { RefCell::new(None) };
-    /// True while this thread runs the body of an export, so that the panic
-    /// hook stays quiet for panics the boundary turns into IERR = -5.
-    static IN_BOUNDARY: Cell<bool> = const { Cell::new(false) };
 }
 
-/// Nothing is printed behind the caller's back: a panic inside an export is
-/// reported through IERR and TTAU_ERRMSG, not by the default hook on stderr
-/// (unless TRAMPEDACH_VERBOSE=1). Panics elsewhere in a Rust program that
-/// links the static library still reach the previous hook.
+/// Nothing is printed behind the caller's back: a panic inside the library
+/// is reported through IERR and TTAU_ERRMSG, not by the default hook on
+/// stderr (unless TRAMPEDACH_VERBOSE=1). The hook knows a panic as the
+/// library's by where it happened, one of this crate's source files or a
+/// dependency's, so that no export pays for a thread-local flag; panics
+/// elsewhere in a Rust program that links the library still reach the
+/// previous hook.
 fn install_quiet_panic_hook() {
     static INSTALLED: OnceCell<()> = OnceCell::new();
     INSTALLED.get_or_init(|| {
         let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            if verbose() || !IN_BOUNDARY.with(Cell::get) {
+            if verbose() || !info.location().is_some_and(|l| is_ours(l.file())) {
                 previous(info);
             }
         }));
     });
 }
 
-/// `catch_unwind` with IN_BOUNDARY set.
+/// This crate's source files (a test keeps the list complete) and its
+/// dependencies', as the panic location names them: relative when this
+/// crate is built itself, absolute when it is someone's dependency.
+const SOURCE_FILES: [&str; 14] = [
+    "atmosphere.rs",
+    "data.rs",
+    "error.rs",
+    "fastlog.rs",
+    "ffi.rs",
+    "grid.rs",
+    "hermite.rs",
+    "hopf.rs",
+    "lib.rs",
+    "ode.rs",
+    "relation.rs",
+    "triangulation.rs",
+    "ttau.rs",
+    "cells.rs",
+];
+
+fn is_ours(file: &str) -> bool {
+    const DEPENDENCIES: [&str; 3] = ["/spade-", "/once_cell-", "/libc-"];
+    let in_src = |name: &str| {
+        file.strip_suffix(name).and_then(|f| f.strip_suffix("src/")).is_some_and(|f| f.is_empty() || f.ends_with('/'))
+    };
+    SOURCE_FILES.iter().any(|name| in_src(name)) || DEPENDENCIES.iter().any(|d| file.contains(d))
+}
+
+/// `catch_unwind`: the hook above keeps the library's panics quiet.
+#[inline(always)]
 fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
-    IN_BOUNDARY.with(|b| {
-        let outer = b.replace(true);
-        let r = catch_unwind(AssertUnwindSafe(f));
-        b.set(outer);
-        r
-    })
+    catch_unwind(AssertUnwindSafe(f))
 }
 
 fn load(path: Option<String>) -> Loaded {
@@ -340,6 +364,50 @@ unsafe fn scalar<const N: usize>(ierr: *mut FInt, outs: [*mut f64; N], body: imp
     }
     // SAFETY: null or valid for a write (caller contract).
     unsafe { put(ierr, code) };
+}
+
+/// The fast path of a numeric routine: when the grid (and, for q, the
+/// relation) is already loaded, no pointer is null, and `f` answers (a
+/// point clear inside a triangle, valid arguments), write its values and
+/// IERR = 0 and return true. Otherwise, or if `f` panics, false: the caller
+/// takes the general path, which gives every other answer and error.
+///
+/// # Safety
+/// Every pointer must be null or valid (reads for `inputs`, writes for
+/// `outs` and `ierr`).
+#[inline(always)]
+unsafe fn fast<const M: usize, const N: usize>(
+    inputs: [*const f64; M],
+    outs: [*mut f64; N],
+    ierr: *mut FInt,
+    f: impl FnOnce(&'static Grid, [f64; M]) -> Option<[f64; N]>,
+) -> bool {
+    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+        return false;
+    };
+    if ierr.is_null() || inputs.iter().any(|p| p.is_null()) || outs.iter().any(|p| p.is_null()) {
+        return false;
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    let x = inputs.map(|p| unsafe { *p });
+    match guarded(|| f(grid, x)) {
+        Ok(Some(values)) => {
+            for (p, v) in outs.into_iter().zip(values) {
+                // SAFETY: non-null (checked) and valid for writes (caller contract).
+                unsafe { *p = v };
+            }
+            // SAFETY: as above.
+            unsafe { *ierr = IERR_OK as FInt };
+            true
+        }
+        _ => false,
+    }
+}
+
+/// The process's relation when it is already fixed as the grid.
+#[inline(always)]
+fn grid_relation_fixed() -> bool {
+    matches!(RELATION.get(), Some(Ok(Relation::Grid)))
 }
 
 /// A routine with array outputs: IERR from the body's outcome; on a
@@ -557,6 +625,9 @@ export! {
     fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
+            if fast([teff, logg], [alpha], ierr, |g, [t, l]| Some([g.plane_value(t, l, 0)?])) {
+                return;
+            }
             scalar(ierr, [alpha], || {
                 let a = grid()?.alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
                 Ok(([a.value], a.location))
@@ -577,6 +648,9 @@ export! {
     fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
+            if fast([teff, logg], [sigma], ierr, |g, [t, l]| Some([g.plane_value(t, l, 1)?])) {
+                return;
+            }
             scalar(ierr, [sigma], || {
                 let s = grid()?.sigma_alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
                 Ok(([s.value], s.location))
@@ -631,6 +705,10 @@ export! {
             let grid = grid()?;
             let mut first: Option<Error> = None;
             for k in 0..len {
+                if let Some(a) = grid.plane_value(teff[k], logg[k], 0) {
+                    (alpha[k], ierr[k]) = (a, IERR_OK as FInt);
+                    continue;
+                }
                 let (value, code) = match grid.alpha(teff[k], logg[k]) {
                     Ok(a) => match a.location {
                         Location::Inside => (a.value, IERR_OK as FInt),
@@ -680,6 +758,14 @@ export! {
     fn hopf_q_(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
+            if grid_relation_fixed()
+                && fast([teff, logg, tau], [q, dqdtau], ierr, |g, [t, l, x]| {
+                    let h = g.ttau(Relation::Grid).hopf_q_clear(t, l, x)?;
+                    Some([h.q, h.dq_dtau])
+                })
+            {
+                return;
+            }
             scalar(ierr, [q, dqdtau], || {
                 let h = ttau()?.hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
                 Ok(([h.value.q, h.value.dq_dtau], h.location))
@@ -753,6 +839,14 @@ export! {
     fn t_of_tau_(teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
+            if grid_relation_fixed()
+                && fast([teff, logg, tau], [t, dtdtau], ierr, |g, [te, l, x]| {
+                    let v = g.ttau(Relation::Grid).t_of_tau_clear(te, l, x)?;
+                    Some([v.t, v.dt_dtau])
+                })
+            {
+                return;
+            }
             scalar(ierr, [t, dtdtau], || {
                 let r = ttau()?.t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
                 Ok(([r.value.t, r.value.dt_dtau], r.location))
@@ -1209,6 +1303,24 @@ mod tests {
         assert_eq!(ierr, crate::error::IERR_INTERNAL as FInt);
         assert!(out.is_nan());
         assert!(last_error().unwrap().to_string().contains("boom"));
+    }
+
+    #[test]
+    fn the_panic_hook_knows_every_source_file_of_the_crate() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+        let mut files: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.ends_with(".rs"))
+            .collect();
+        files.sort();
+        let mut listed: Vec<String> = SOURCE_FILES.iter().map(|s| s.to_string()).collect();
+        listed.sort();
+        assert_eq!(files, listed);
+        assert!(is_ours(file!()), "{}", file!());
+        assert!(is_ours("/home/x/trampedach/src/grid.rs"));
+        assert!(is_ours("/root/.cargo/registry/src/index.crates.io-1/spade-2.15.0/src/delaunay_core/dcel.rs"));
+        assert!(!is_ours("tests/no_alloc.rs") && !is_ours("src/main.rs") && !is_ours("xsrc/grid.rs"));
     }
 
     /// The longest message of each kind, with the widest numbers a double

@@ -85,12 +85,31 @@ impl<T> Interp<T> {
     }
 }
 
+/// A linear function on a triangle: f = f0 + du (u - u0) + dv (v - v0).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Plane {
+    pub origin: (f64, f64),
+    pub f0: f64,
+    pub du: f64,
+    pub dv: f64,
+}
+
+impl Plane {
+    #[inline(always)]
+    fn at(&self, u: f64, v: f64) -> f64 {
+        self.f0 + self.du * (u - self.origin.0) + self.dv * (v - self.origin.1)
+    }
+}
+
 /// A triangulated grid of simulations with alpha, sigma_alpha and, when
 /// loaded from a data file, q(tau).
 pub struct Grid {
     nodes: Vec<Node>,
-    hopf: Option<HopfTable>,
-    tri: Triangulation,
+    pub(crate) hopf: Option<HopfTable>,
+    pub(crate) tri: Triangulation,
+    /// Per triangle, alpha and sigma_alpha as planes in (u, v): the fast path
+    /// of a point in a single-triangle cell.
+    planes: Vec<[Plane; 2]>,
     source: Source,
     /// `source` as text, for messages made without allocating.
     source_text: Arc<str>,
@@ -156,7 +175,10 @@ impl Grid {
     fn assemble(nodes: Vec<Node>, hopf: Option<HopfTable>, tri: Triangulation, source: Source) -> Grid {
         let source_text = source.to_string().into();
         let sun = nodes.iter().position(|n| n.sim == Some(30));
-        Grid { nodes, hopf, tri, source, source_text, sun, title: None }
+        let planes = (0..tri.triangles().len() as u32)
+            .map(|t| [tri.plane(t, |i| nodes[i].alpha), tri.plane(t, |i| nodes[i].sigma_alpha)])
+            .collect();
+        Grid { nodes, hopf, tri, planes, source, source_text, sun, title: None }
     }
 
     /// The title line of the data file (None for the embedded table): a
@@ -206,16 +228,34 @@ impl Grid {
     #[inline(always)]
     pub(crate) fn weights(&self, teff: f64, log_g: f64) -> Result<(Weights, Location), Error> {
         let (teff, log_g) = error::check_point(teff, log_g)?;
-        let w = self.tri.locate(teff.log10(), log_g);
+        let w = self.tri.locate(crate::fastlog::log10(teff), log_g);
         let location = match w.outside {
             None => Location::Inside,
-            Some((u, v)) => Location::Outside(Outside { teff, log_g, nearest_teff: 10f64.powf(u), nearest_log_g: v }),
+            Some((u, v)) => Location::Outside(Outside { teff, log_g, nearest_teff: (u * std::f64::consts::LN_10).exp(), nearest_log_g: v }),
         };
         Ok((w, location))
     }
 
+    /// alpha (plane 0) or sigma (plane 1) at a point clear of every edge,
+    /// from its cell alone: the path of most calls. None for any other
+    /// point, NaN, Inf and Teff <= 0 included (they take the full path).
     #[inline(always)]
-    fn node_value(&self, teff: f64, log_g: f64, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
+    pub(crate) fn plane_value(&self, teff: f64, log_g: f64, plane: usize) -> Option<f64> {
+        let u = crate::fastlog::log10_fast(teff)?;
+        let t = self.tri.clear_triangle(u, log_g)?;
+        Some(self.planes[t as usize][plane].at(u, log_g))
+    }
+
+    #[inline(always)]
+    fn node_value(&self, teff: f64, log_g: f64, plane: usize, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
+        match self.plane_value(teff, log_g, plane) {
+            Some(value) => Ok(Interp { value, location: Location::Inside }),
+            None => self.node_value_located(teff, log_g, f),
+        }
+    }
+
+    #[inline(never)]
+    fn node_value_located(&self, teff: f64, log_g: f64, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
         let (w, location) = self.weights(teff, log_g)?;
         // At a node the weights are exactly (1, 0, 0): the tabulated value.
         let value = (0..3).map(|k| w.w[k] * f(&self.nodes[w.nodes[k]])).sum();
@@ -225,12 +265,12 @@ impl Grid {
     /// Mixing-length parameter alpha at (Teff in K, log g in cgs dex).
     #[inline(always)]
     pub fn alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
-        self.node_value(teff, log_g, |n| n.alpha)
+        self.node_value(teff, log_g, 0, |n| n.alpha)
     }
 
     /// Standard deviation of alpha at (Teff in K, log g in cgs dex).
     pub fn sigma_alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
-        self.node_value(teff, log_g, |n| n.sigma_alpha)
+        self.node_value(teff, log_g, 1, |n| n.sigma_alpha)
     }
 
     pub(crate) fn hopf_table(&self) -> Result<&HopfTable, Error> {
@@ -295,7 +335,8 @@ impl Grid {
     pub fn alpha_d(&self, teff: f64, log_g: f64) -> Result<Interp<AlphaD>, Error> {
         let (w, location) = self.weights(teff, log_g)?;
         let g = self.tri.gradient(&w);
-        let alpha = (0..3).map(|k| w.w[k] * self.nodes[w.nodes[k]].alpha).sum();
+        // The value ALPHA_INTERP gives, to the last bit.
+        let alpha = self.plane_value(teff, log_g, 0).unwrap_or_else(|| (0..3).map(|k| w.w[k] * self.nodes[w.nodes[k]].alpha).sum());
         let du: f64 = (0..3).map(|k| g.du[k] * self.nodes[g.nodes[k]].alpha).sum();
         let dv: f64 = (0..3).map(|k| g.dv[k] * self.nodes[g.nodes[k]].alpha).sum();
         Ok(Interp { value: AlphaD { alpha, dalpha_dln_teff: du / LN_10, dalpha_dlog_g: dv }, location })
@@ -321,7 +362,8 @@ pub struct AlphaD {
 
 /// (log10 Teff, log10 g) of each node: the paper's triangulation coordinates, unscaled.
 fn coordinates(nodes: &[Node]) -> Vec<(f64, f64)> {
-    nodes.iter().map(|n| (n.teff.log10(), n.log_g)).collect()
+    // The same log10 as every query, so that a node is found exactly.
+    nodes.iter().map(|n| (crate::fastlog::log10(n.teff), n.log_g)).collect()
 }
 
 /// Attach Table 1 simulation numbers to file nodes at the same (Teff, log g).
@@ -350,6 +392,36 @@ fn triangulation_error(file: &Arc<str>, teff_line: usize, e: TriangulationError)
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The planes of the fast path give the barycentric interpolant's values
+    /// (the general path's) to rounding, and only for points clear inside.
+    #[test]
+    fn planes_equal_the_barycentric_interpolant() {
+        let grid = Grid::embedded();
+        let mut state = 0x0DDB_1A5E_5BAD_5EEDu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut worst, mut fast) = (0.0f64, 0);
+        for _ in 0..200_000 {
+            let teff = 10f64.powf(3.6 + 0.26 * next());
+            let log_g = 2.1 + 2.8 * next();
+            let (w, location) = grid.weights(teff, log_g).unwrap();
+            for (plane, f) in [(0, (|n: &Node| n.alpha) as fn(&Node) -> f64), (1, |n: &Node| n.sigma_alpha)] {
+                let general: f64 = (0..3).map(|k| w.w[k] * f(&grid.nodes[w.nodes[k]])).sum();
+                if let Some(v) = grid.plane_value(teff, log_g, plane) {
+                    assert_eq!(location, Location::Inside);
+                    worst = worst.max((v - general).abs());
+                    fast += 1;
+                }
+            }
+        }
+        eprintln!("planes vs barycentric: worst {worst:e} over {fast} values");
+        assert!(worst < 1e-14 && fast > 100_000, "{worst} {fast}");
+    }
 
     /// The paper triangulates log10 Teff and log10 g as they are. Rescaling
     /// the axes first gives other triangles and other interpolated alphas:

@@ -64,12 +64,53 @@ pub(crate) struct HopfTable {
     /// Node-major |jump| of d2q/dx2 at each tabulated depth (where the
     /// cubic is only C1); at the two ends |dq/dx| (q is held constant beyond).
     kinks: Vec<f64>,
-    /// (x0, 1/dx) when the log10 tau grid is uniform (to 1e-9 of a step):
-    /// the interval is then found by arithmetic, not by search.
-    uniform: Option<(f64, f64)>,
+    /// The interval of x, found by arithmetic on a uniform grid or not:
+    /// bins no wider than the smallest interval, each with the interval at
+    /// its start (None for a table that would need too many bins).
+    index: Option<IntervalIndex>,
     /// tau + q(tau) increases with tau for every node, so it does for any
     /// convex combination of nodes and tau_of_t has exactly one root.
     monotone: bool,
+}
+
+/// Bins over the log10 tau range, each the width of the smallest interval
+/// or less, holding the interval at the bin's start: the interval of any x
+/// is that or the next one.
+#[derive(Clone, Debug)]
+struct IntervalIndex {
+    x0: f64,
+    inv_width: f64,
+    first: Vec<u16>,
+}
+
+/// At most this many bins (8 KB): a table whose smallest interval is finer
+/// than its range / MAX_BINS is searched instead.
+const MAX_BINS: usize = 4096;
+
+impl IntervalIndex {
+    fn new(x: &[f64]) -> Option<IntervalIndex> {
+        let n = x.len();
+        let smallest = x.windows(2).map(|p| p[1] - p[0]).fold(f64::INFINITY, f64::min);
+        let range = x[n - 1] - x[0];
+        let bins = (range / smallest).ceil() as usize + 1;
+        if !(bins <= MAX_BINS && n <= u16::MAX as usize) {
+            return None;
+        }
+        let inv_width = bins as f64 / range;
+        let first = (0..=bins)
+            .map(|b| {
+                let start = x[0] + b as f64 / inv_width;
+                (x.partition_point(|&v| v <= start).max(1) - 1).min(n - 2) as u16
+            })
+            .collect();
+        Some(IntervalIndex { x0: x[0], inv_width, first })
+    }
+
+    #[inline(always)]
+    fn start(&self, x: f64) -> usize {
+        let b = (((x - self.x0) * self.inv_width) as usize).min(self.first.len() - 1);
+        self.first[b] as usize
+    }
 }
 
 /// Why a table was refused: (column, row) and what is wrong.
@@ -103,8 +144,7 @@ impl HopfTable {
             q.extend_from_slice(col);
             qm.extend(col.iter().zip(&m).map(|(&a, &b)| [a, b]));
         }
-        let dx = (x[n - 1] - x[0]) / (n - 1) as f64;
-        let uniform = x.iter().enumerate().all(|(i, &v)| (v - (x[0] + i as f64 * dx)).abs() <= 1e-9 * dx).then_some((x[0], 1.0 / dx));
+        let index = IntervalIndex::new(x);
         let inv_h = x.windows(2).map(|p| 1.0 / (p[1] - p[0])).collect();
         let ln_tau = x.iter().map(|v| v * LN_10).collect();
         let mut kinks = Vec::with_capacity(qm.len());
@@ -118,7 +158,7 @@ impl HopfTable {
                 });
             }
         }
-        Ok(HopfTable { log_tau: x.clone(), tau, n, qm, q, inv_h, ln_tau, kinks, uniform, monotone })
+        Ok(HopfTable { log_tau: x.clone(), tau, n, qm, q, inv_h, ln_tau, kinks, index, monotone })
     }
 
     /// The tabulated log10 tau.
@@ -154,24 +194,24 @@ impl HopfTable {
         Cubic { x0: self.log_tau[i], h, inv_h: self.inv_h[i], y0: c[0], m0: c[1], y1: c[2], m1: c[3] }
     }
 
-    /// The interval i with x[i] <= x <= x[i+1], for x inside the table.
-    #[inline]
+    /// The interval i with x[i] <= x < x[i+1] (the last, for x at the end),
+    /// for x inside the table.
+    #[inline(always)]
     fn interval(&self, x: f64) -> usize {
         let last = self.n - 2;
-        match self.uniform {
-            Some((x0, inv_dx)) => {
-                let mut i = (((x - x0) * inv_dx) as usize).min(last);
-                // The tabulated x are decimal numbers, not exact multiples:
-                // settle the last ulp against the table itself.
-                if i > 0 && x < self.log_tau[i] {
-                    i -= 1;
-                } else if i < last && x > self.log_tau[i + 1] {
-                    i += 1;
-                }
-                i
-            }
-            None => (self.log_tau.partition_point(|&v| v <= x) - 1).min(last),
+        let Some(index) = &self.index else {
+            return (self.log_tau.partition_point(|&v| v <= x) - 1).min(last);
+        };
+        let mut i = index.start(x);
+        // A bin holds at most one tabulated depth; rounding of the bin may
+        // be off by one the other way.
+        while i < last && x >= self.log_tau[i + 1] {
+            i += 1;
         }
+        while i > 0 && x < self.log_tau[i] {
+            i -= 1;
+        }
+        i
     }
 
     /// q and dq/dtau at tau > 0 for the weighted nodes.
@@ -319,12 +359,7 @@ pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(
     tau
 }
 
-/// log10 by the natural logarithm, which is faster than `log10` in glibc;
-/// at most an ulp or two different, which only the tau interpolant sees.
-#[inline(always)]
-fn log10(x: f64) -> f64 {
-    x.ln() * std::f64::consts::LOG10_E
-}
+use crate::fastlog::log10;
 
 /// First i in 0..n for which `below(i)` is false, for `below` true then false.
 fn partition(n: usize, below: impl Fn(usize) -> bool) -> usize {
@@ -361,17 +396,20 @@ mod tests {
     #[test]
     fn interval_by_arithmetic_equals_interval_by_search() {
         let uniform = table((-50..=30).map(|i| i as f64 / 10.0).collect());
-        assert!(uniform.uniform.is_some());
         let irregular = table(vec![-5.0, -4.0, -2.5, -1.0, 0.0, 0.3, 2.0]);
-        assert!(irregular.uniform.is_none());
-        for t in [&uniform, &irregular] {
+        let mut too_fine: Vec<f64> = (-50..=30).map(|i| i as f64 / 10.0).collect();
+        too_fine.insert(52, 0.1 + 1e-6);
+        let too_fine = table(too_fine);
+        assert!(uniform.index.is_some() && irregular.index.is_some() && too_fine.index.is_none());
+        for t in [&uniform, &irregular, &too_fine] {
             let x = &t.log_tau;
             let mut probes: Vec<f64> = x.clone();
             probes.extend(x.iter().map(|v| v.next_up()).chain(x.iter().map(|v| v.next_down())));
             probes.extend((0..=8000).map(|k| -5.0 + k as f64 * 1e-3));
             for p in probes.into_iter().filter(|p| *p >= x[0] && *p <= x[x.len() - 1]) {
                 let i = t.interval(p);
-                assert!(x[i] <= p && p <= x[i + 1], "x = {p}: interval {i} is [{}, {}]", x[i], x[i + 1]);
+                let search = (x.partition_point(|&v| v <= p) - 1).min(x.len() - 2);
+                assert_eq!(i, search, "x = {p}");
             }
         }
     }

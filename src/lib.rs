@@ -26,7 +26,9 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod atmosphere;
+mod cells;
 mod data;
+mod fastlog;
 pub mod error;
 #[allow(unsafe_code)]
 pub mod ffi;

@@ -140,7 +140,7 @@ impl Analytic {
             Analytic::Eddington => Hopf { q: 2.0 / 3.0, dq_dtau: 0.0 },
             Analytic::TwoExp(f) => f.at(tau).first(),
             Analytic::BallSolar => {
-                let x = tau.log10();
+                let x = crate::fastlog::log10(tau);
                 if x < BALL_X_MIN { Hopf { q: ball_q(BALL_X_MIN), dq_dtau: 0.0 } } else { Hopf { q: ball_q(x), dq_dtau: ball_dq_dx(x) / (tau * LN_10) } }
             }
         }
@@ -152,7 +152,7 @@ impl Analytic {
             Analytic::Eddington => Hopf2 { q: 2.0 / 3.0, dq_dtau: 0.0, d2q_dtau2: 0.0 },
             Analytic::TwoExp(f) => f.at(tau),
             Analytic::BallSolar => {
-                let x = tau.log10();
+                let x = crate::fastlog::log10(tau);
                 if x < BALL_X_MIN {
                     Hopf2 { q: ball_q(BALL_X_MIN), dq_dtau: 0.0, d2q_dtau2: 0.0 }
                 } else {

@@ -8,8 +8,7 @@
 //! rare cases that floating-point barycentrics cannot: points within rounding
 //! of the convex hull.
 
-use std::cell::Cell;
-
+use crate::cells::{Cells, Geometry, Lookup};
 use spade::handles::FixedFaceHandle;
 use spade::{DelaunayTriangulation, HasPosition, Point2, PositionInTriangulation, Triangulation as _};
 
@@ -91,10 +90,13 @@ impl HasPosition for Vertex {
     }
 }
 
-thread_local! {
-    /// (bucket, triangle) of this thread's last point inside the grid. Only
-    /// a starting point for the next: the result never depends on it.
-    static LAST: Cell<(u32, u32)> = const { Cell::new((u32::MAX, 0)) };
+/// Hull edge k, from hull vertex k to k + 1: its start, direction and
+/// 1/|direction|^2, for the nearest point on it.
+#[derive(Clone, Debug)]
+struct HullEdge {
+    a: (f64, f64),
+    d: (f64, f64),
+    inv_len2: f64,
 }
 
 /// A triangulated grid of points (u, v) = (log10 Teff, log10 g).
@@ -105,11 +107,13 @@ pub(crate) struct Triangulation {
     incident: Vec<Vec<u32>>,
     /// Hull vertices in counter-clockwise order.
     hull: Vec<usize>,
+    hull_edges: Vec<HullEdge>,
     /// spade face index -> our triangle index.
     face_to_tri: Vec<u32>,
     /// (u, v, index) of the points, sorted by u, for exact node lookup.
     by_u: Vec<(f64, f64, usize)>,
-    buckets: Buckets,
+    /// Where a point is, cell by cell (None for a grid too large to encode).
+    cells: Option<Cells>,
     /// Bounding box of the points.
     lo: (f64, f64),
     hi: (f64, f64),
@@ -184,19 +188,30 @@ impl Triangulation {
         by_u.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
         let lo = points.iter().fold((f64::INFINITY, f64::INFINITY), |a, p| (a.0.min(p.0), a.1.min(p.1)));
         let hi = points.iter().fold((f64::NEG_INFINITY, f64::NEG_INFINITY), |a, p| (a.0.max(p.0), a.1.max(p.1)));
+        let hull_edges = (0..hull.len())
+            .map(|k| {
+                let (a, b) = (points[hull[k]], points[hull[(k + 1) % hull.len()]]);
+                let d = (b.0 - a.0, b.1 - a.1);
+                HullEdge { a, d, inv_len2: 1.0 / (d.0 * d.0 + d.1 * d.1) }
+            })
+            .collect();
         let mut tri = Triangulation {
             points: points.to_vec(),
             tris,
             incident,
             hull,
+            hull_edges,
             face_to_tri,
             by_u,
-            buckets: Buckets { origin: lo, scale: (0.0, 0.0), start: Vec::new() },
+            cells: None,
             lo,
             hi,
             delaunay,
         };
-        tri.buckets = Buckets::new(&tri);
+        let corners: Vec<[(f64, f64); 3]> = tri.tris.iter().map(|t| t.v.map(|i| points[i as usize])).collect();
+        let hull: Vec<(f64, f64)> = tri.hull.iter().map(|&i| points[i]).collect();
+        let geometry = Geometry { triangles: &corners, hull: &hull, lo, hi };
+        tri.cells = Cells::new(&geometry);
         Ok(tri)
     }
 
@@ -210,46 +225,90 @@ impl Triangulation {
         &self.hull
     }
 
-    /// Weights for interpolating at (u, v). The result depends on the point
-    /// only, never on which triangle this thread used last.
+    /// Weights for interpolating at (u, v): the cell of the point says where
+    /// it is, or where to start looking.
     #[inline(always)]
     pub(crate) fn locate(&self, u: f64, v: f64) -> Weights {
-        // Beyond the bounding box is beyond the hull; this also keeps the
-        // barycentric arithmetic below free of overflow.
-        if !(u >= self.lo.0 && u <= self.hi.0 && v >= self.lo.1 && v <= self.hi.1) {
-            return self.outside(u, v);
-        }
-        // Start from the triangle at the centre of the point's bucket, or,
-        // when the point is in the same bucket as this thread's last one,
-        // from the triangle that held that point: consecutive calls of a
-        // stellar code are close together.
-        let bucket = self.buckets.index(u, v);
-        let (last_bucket, last_tri) = LAST.with(Cell::get);
-        // The hint may come from another grid of this thread: check its range.
-        let start = if bucket == last_bucket && (last_tri as usize) < self.tris.len() {
-            last_tri
-        } else {
-            self.buckets.start[bucket as usize]
+        let Some(cells) = &self.cells else {
+            return self.beyond(u, v);
         };
-        let tri = &self.tris[start as usize];
-        let l = tri.barycentric(u, v);
-        if l[0] >= NEAR_EDGE && l[1] >= NEAR_EDGE && l[2] >= NEAR_EDGE {
-            if bucket != last_bucket {
-                LAST.with(|c| c.set((bucket, start)));
+        match cells.lookup(u, v) {
+            Lookup::Single(t) => {
+                let tri = &self.tris[t as usize];
+                Weights { nodes: tri.v.map(|i| i as usize), w: tri.barycentric(u, v), outside: None, tri: t }
             }
-            return Weights { nodes: tri.v.map(|i| i as usize), w: l, outside: None, tri: start };
+            Lookup::Mixed(candidates) => match self.clear_among(candidates, u, v) {
+                // A point clear of the edges is in exactly one triangle;
+                // others take the careful path.
+                Some((t, l)) => Weights { nodes: self.tris[t as usize].v.map(|i| i as usize), w: l, outside: None, tri: t },
+                None => self.locate_from(candidates[0] as u32, u, v),
+            },
+            Lookup::Outside(edges) => self.nearest_on_hull(u, v, edges.iter().map(|&k| k as usize)),
+            Lookup::Beyond => self.beyond(u, v),
         }
-        self.locate_from(start, bucket, u, v)
+    }
+
+    /// The triangle of a point that is inside one with a margin from its
+    /// edges, found from its cell alone (else None: near an edge, outside,
+    /// or in no cell), for the callers that interpolate by planes.
+    #[inline(always)]
+    pub(crate) fn clear_triangle(&self, u: f64, v: f64) -> Option<u32> {
+        match self.cells.as_ref()?.lookup(u, v) {
+            Lookup::Single(t) => Some(t),
+            Lookup::Mixed(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| t),
+            _ => None,
+        }
+    }
+
+    /// The nodes and barycentric weights of a point clear of every edge,
+    /// from its cell alone (else None), for the q(tau) fast path.
+    #[inline(always)]
+    pub(crate) fn clear_weights(&self, u: f64, v: f64) -> Option<([usize; 3], [f64; 3])> {
+        let (t, l) = match self.cells.as_ref()?.lookup(u, v) {
+            Lookup::Single(t) => (t, self.tris[t as usize].barycentric(u, v)),
+            Lookup::Mixed(candidates) => self.clear_among(candidates, u, v)?,
+            _ => return None,
+        };
+        Some((self.tris[t as usize].v.map(|i| i as usize), l))
+    }
+
+    /// The first of `candidates` that holds (u, v) clear of its edges: a
+    /// walk would end there too.
+    #[inline(always)]
+    fn clear_among(&self, candidates: &[u16], u: f64, v: f64) -> Option<(u32, [f64; 3])> {
+        for &t in candidates {
+            let l = self.tris[t as usize].barycentric(u, v);
+            if l[0] >= NEAR_EDGE && l[1] >= NEAR_EDGE && l[2] >= NEAR_EDGE {
+                return Some((t as u32, l));
+            }
+        }
+        None
+    }
+
+    /// The linear interpolant on triangle t of the values f(node).
+    pub(crate) fn plane(&self, t: u32, f: impl Fn(usize) -> f64) -> crate::grid::Plane {
+        let tri = &self.tris[t as usize];
+        let [f0, f1, f2] = tri.v.map(|i| f(i as usize));
+        let i = tri.inv;
+        crate::grid::Plane { origin: tri.origin, f0, du: (f1 - f0) * i[0] + (f2 - f0) * i[2], dv: (f1 - f0) * i[1] + (f2 - f0) * i[3] }
+    }
+
+    /// Not in a cell: beyond the bounding box (outside the hull), on its
+    /// upper edges, NaN, or a grid without cells.
+    #[cold]
+    fn beyond(&self, u: f64, v: f64) -> Weights {
+        if u >= self.lo.0 && u <= self.hi.0 && v >= self.lo.1 && v <= self.hi.1 {
+            self.locate_from(0, u, v)
+        } else {
+            self.outside(u, v)
+        }
     }
 
     #[inline(never)]
-    fn locate_from(&self, start: u32, bucket: u32, u: f64, v: f64) -> Weights {
+    fn locate_from(&self, start: u32, u: f64, v: f64) -> Weights {
         match self.walk(start, u, v) {
-            Walk::Inside(t, l) => {
-                LAST.with(|c| c.set((bucket, t)));
-                self.inside(t, l, u, v)
-            }
-            Walk::Outside(_, k, l) => {
+            Walk::Inside(t, l) => self.inside(t, l, u, v),
+            Walk::Outside(k, l) => {
                 // Beyond hull edge k by more than rounding: outside.
                 // Within rounding, let spade's exact predicates decide.
                 if l[k] > -NEAR_EDGE { self.robust(u, v) } else { self.outside(u, v) }
@@ -275,7 +334,7 @@ impl Triangulation {
                 return Walk::Inside(t, l);
             }
             if tri.nb[k] == HULL {
-                return Walk::Outside(t, k, l);
+                return Walk::Outside(k, l);
             }
             t = tri.nb[k];
         }
@@ -370,22 +429,28 @@ impl Triangulation {
         let (du, dv) = (u - centre.0, v - centre.1);
         let far = du.abs().max(dv.abs());
         let (u, v) = if far > 1e6 { (centre.0 + du * (1e6 / far), centre.1 + dv * (1e6 / far)) } else { (u, v) };
-        let n = self.hull.len();
+        self.nearest_on_hull(u, v, 0..self.hull.len())
+    }
+
+    /// The nearest point to (u, v) on the hull edges `edges` (edge k from
+    /// hull vertex k to k + 1, in hull order): the first of equals wins.
+    #[inline]
+    fn nearest_on_hull(&self, u: f64, v: f64, edges: impl Iterator<Item = usize>) -> Weights {
         let mut best = (f64::INFINITY, 0, 0.0);
-        for k in 0..n {
-            let (a, b) = (self.points[self.hull[k]], self.points[self.hull[(k + 1) % n]]);
-            let (eu, ev) = (b.0 - a.0, b.1 - a.1);
-            let s = (((u - a.0) * eu + (v - a.1) * ev) / (eu * eu + ev * ev)).clamp(0.0, 1.0);
-            let (pu, pv) = (a.0 + s * eu, a.1 + s * ev);
+        for k in edges {
+            let e = &self.hull_edges[k];
+            let s = (((u - e.a.0) * e.d.0 + (v - e.a.1) * e.d.1) * e.inv_len2).clamp(0.0, 1.0);
+            let (pu, pv) = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
             let d2 = (u - pu) * (u - pu) + (v - pv) * (v - pv);
             if d2 < best.0 {
                 best = (d2, k, s);
             }
         }
         let (_, k, s) = best;
+        let n = self.hull.len();
         let (i, j) = (self.hull[k], self.hull[(k + 1) % n]);
-        let (a, b) = (self.points[i], self.points[j]);
-        let nearest = (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1));
+        let e = &self.hull_edges[k];
+        let nearest = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
         Weights { nodes: [i, j, j], w: [1.0 - s, s, 0.0], outside: Some(nearest), tri: HULL }
     }
 
@@ -421,57 +486,10 @@ impl Triangulation {
     }
 }
 
-/// A uniform grid of buckets over the points' bounding box, each with the
-/// triangle nearest its centre: a walk from there takes a step or two.
-#[derive(Clone, Debug)]
-struct Buckets {
-    origin: (f64, f64),
-    /// Buckets per unit of u and of v.
-    scale: (f64, f64),
-    start: Vec<u32>,
-}
-
-const BUCKETS: usize = 128;
-
-impl Buckets {
-    /// Buckets for `tri` (whose own buckets are not used): each centre is
-    /// found by a walk from its neighbour's triangle, a step or two each.
-    fn new(tri: &Triangulation) -> Buckets {
-        let (lo, hi) = (tri.lo, tri.hi);
-        let n = BUCKETS as f64;
-        // A zero extent cannot occur for a triangulated set, but keep it finite.
-        let scale = (n / (hi.0 - lo.0).max(f64::MIN_POSITIVE), n / (hi.1 - lo.1).max(f64::MIN_POSITIVE));
-        let mut start = Vec::with_capacity(BUCKETS * BUCKETS);
-        let mut prev = 0;
-        for j in 0..BUCKETS {
-            for i in 0..BUCKETS {
-                let c = (lo.0 + (i as f64 + 0.5) / scale.0, lo.1 + (j as f64 + 0.5) / scale.1);
-                // The containing triangle, or for a centre outside the hull
-                // the one at the hull edge where the walk stopped.
-                prev = match tri.walk(prev, c.0, c.1) {
-                    Walk::Inside(t, _) | Walk::Outside(t, _, _) => t,
-                    Walk::Lost => prev,
-                };
-                start.push(prev);
-            }
-            prev = start[j * BUCKETS];
-        }
-        Buckets { origin: lo, scale, start }
-    }
-
-    #[inline(always)]
-    fn index(&self, u: f64, v: f64) -> u32 {
-        // `as usize` saturates (NaN -> 0), and min() clamps: any point maps to a bucket.
-        let i = (((u - self.origin.0) * self.scale.0).max(0.0) as usize).min(BUCKETS - 1);
-        let j = (((v - self.origin.1) * self.scale.1).max(0.0) as usize).min(BUCKETS - 1);
-        (j * BUCKETS + i) as u32
-    }
-}
-
 enum Walk {
     Inside(u32, [f64; 3]),
     /// Crossing edge k of the triangle would leave the hull.
-    Outside(u32, usize, [f64; 3]),
+    Outside(usize, [f64; 3]),
     Lost,
 }
 
@@ -539,32 +557,14 @@ mod tests {
     }
 
     #[test]
-    fn a_hint_from_a_larger_grid_is_not_an_index_here() {
-        // Found by the fuzzer: one thread, two grids; the last triangle of the
-        // first was used as an index into the second.
-        let mut pts: Vec<(f64, f64)> = (0..40).map(|k| ((k % 7) as f64 + 0.01 * k as f64, (k / 7) as f64)).collect();
-        pts.push((3.3, 2.7));
-        let big = Triangulation::new(&pts).unwrap();
-        let small = Triangulation::new(&[(0.0, 0.0), (6.5, 0.0), (0.0, 5.7), (6.5, 5.7)]).unwrap();
-        assert!(big.tris.len() > 40 && small.tris.len() == 2);
-        for k in 0..big.tris.len() as u32 {
-            LAST.with(|c| c.set((small.buckets.index(3.0, 2.0), k)));
-            assert!(small.locate(3.0, 2.0).outside.is_none());
-        }
-    }
-
-    #[test]
-    fn far_points_are_outside_whatever_the_last_triangle() {
+    fn far_points_are_outside() {
         // Found by the fuzzer: a walk with coordinates like 1e307 overflowed
-        // its barycentric arithmetic. Far points never reach the walk now.
+        // its barycentric arithmetic. Far points never reach the walk.
         let t = square();
-        for start in 0..t.tris.len() as u32 {
-            for &(u, v) in &[(5.86, 4.27e307), (-1e300, 0.5), (0.5, f64::MAX), (f64::MIN, f64::MIN)] {
-                LAST.with(|c| c.set((t.buckets.index(0.5, 0.5), start)));
-                let w = t.locate(u, v);
-                let (pu, pv) = w.outside.expect("far points are outside");
-                assert!(pu.is_finite() && pv.is_finite() && w.w.iter().all(|x| x.is_finite()), "({u}, {v}): {w:?}");
-            }
+        for &(u, v) in &[(5.86, 4.27e307), (-1e300, 0.5), (0.5, f64::MAX), (f64::MIN, f64::MIN)] {
+            let w = t.locate(u, v);
+            let (pu, pv) = w.outside.expect("far points are outside");
+            assert!(pu.is_finite() && pv.is_finite() && w.w.iter().all(|x| x.is_finite()), "({u}, {v}): {w:?}");
         }
     }
 
@@ -579,8 +579,83 @@ mod tests {
                     _ => t.robust(u, v),
                 };
                 assert_eq!(w, reference, "point ({u}, {v}) from triangle {start}");
-                LAST.with(|c| c.set((t.buckets.index(u, v), start)));
-                assert_eq!(t.locate(u, v), reference, "point ({u}, {v}) after triangle {start}");
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod cell_tests {
+    use super::*;
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The answer without the cell table: spade's exact location inside
+    /// (then the canonical triangle), the scan of every hull edge outside.
+    fn reference(t: &Triangulation, u: f64, v: f64) -> Weights {
+        t.robust(u, v)
+    }
+
+    #[test]
+    fn the_cell_table_gives_the_exact_answer_everywhere() {
+        let grid = crate::Grid::embedded();
+        let t = &grid.tri;
+        let cells = t.cells.as_ref().expect("the real grid has a cell table");
+        let (single, mixed, outside) = cells.census();
+        eprintln!(
+            "cells: {:.1} % single, {:.1} % mixed, {:.1} % outside; {} bytes",
+            100.0 * single,
+            100.0 * mixed,
+            100.0 * outside,
+            cells.memory()
+        );
+        assert!(single > 0.4 && outside > 0.2, "{single} {outside}");
+        let mut rng = Rng(0x1234_5678_9ABC_DEF1);
+        let (w, h) = (t.hi.0 - t.lo.0, t.hi.1 - t.lo.1);
+        let (mut inside, mut out) = (0, 0);
+        for _ in 0..200_000 {
+            // The bounding box and a margin around it.
+            let (u, v) = (t.lo.0 - 0.1 * w + 1.2 * w * rng.next(), t.lo.1 - 0.1 * h + 1.2 * h * rng.next());
+            let got = t.locate(u, v);
+            let want = reference(t, u, v);
+            assert_eq!(got.outside.is_some(), want.outside.is_some(), "inside or outside at ({u}, {v})");
+            let value = |x: &Weights| (0..3).map(|k| x.w[k] * t.points[x.nodes[k]].0 + 7.0 * x.w[k] * t.points[x.nodes[k]].1).sum::<f64>();
+            assert!((value(&got) - value(&want)).abs() < 1e-13, "({u}, {v}): {got:?} vs {want:?}");
+            if got.outside.is_some() {
+                out += 1;
+                assert_eq!(got.outside, want.outside, "nearest hull point of ({u}, {v})");
+            } else {
+                inside += 1;
+            }
+        }
+        assert!(inside > 50_000 && out > 50_000, "{inside} {out}");
+    }
+
+    #[test]
+    fn points_on_cell_borders_and_at_nodes() {
+        let grid = crate::Grid::embedded();
+        let t = &grid.tri;
+        // Nodes are exact; cell borders (where the cell index may round
+        // either way) give the exact answer too.
+        for (i, &(u, v)) in t.points.iter().enumerate() {
+            assert_eq!(t.locate(u, v), t.node(i), "node {i}");
+        }
+        let n = crate::cells::CELLS;
+        for k in 0..=n {
+            for j in [0, n / 3, n / 2, n - 1] {
+                let u = t.lo.0 + (t.hi.0 - t.lo.0) * k as f64 / n as f64;
+                let v = t.lo.1 + (t.hi.1 - t.lo.1) * j as f64 / n as f64;
+                let (got, want) = (t.locate(u, v), reference(t, u, v));
+                assert_eq!(got.outside.is_some(), want.outside.is_some(), "({u}, {v})");
+                assert!(got.w.iter().zip(want.w).all(|(a, b)| (a - b).abs() < 1e-12) || got.nodes != want.nodes, "({u}, {v})");
             }
         }
     }

@@ -169,9 +169,25 @@ impl<'a> Ttau<'a> {
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0.
     #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
+        if let Some(h) = self.hopf_q_clear(teff, log_g, tau) {
+            return Ok(Interp { value: h, location: Location::Inside });
+        }
         let tau = error::positive("tau", tau)?;
         let l = self.local(teff, log_g, false)?;
         Ok(Interp { value: l.hopf(tau), location: l.location })
+    }
+
+    /// The grid's q at a point clear of every edge, found from its cell
+    /// alone: the path of most calls (None for any other call, bad
+    /// arguments included, which take the full path).
+    #[inline(always)]
+    pub(crate) fn hopf_q_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
+        if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
+            return None;
+        }
+        let table = self.grid.hopf.as_ref()?;
+        let (nodes, w) = self.grid.tri.clear_weights(crate::fastlog::log10_fast(teff)?, log_g)?;
+        Some(table.eval(&nodes, &w, tau))
     }
 
     /// q(tau), dq/dtau and d2q/dtau2 at (Teff in K, log g in cgs dex) and
@@ -201,6 +217,15 @@ impl<'a> Ttau<'a> {
             dq_dtau[k] = h.dq_dtau;
         }
         Ok(l.location)
+    }
+
+    /// [`Ttau::t_of_tau`] on the fast path of [`Ttau::hopf_q`] (None for
+    /// any call that needs the full path).
+    #[inline(always)]
+    pub(crate) fn t_of_tau_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Temperature> {
+        let h = self.hopf_q_clear(teff, log_g, tau)?;
+        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
+        (t.is_finite() && dt_dtau.is_finite()).then_some(Temperature { t, dt_dtau })
     }
 
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
