@@ -240,15 +240,7 @@ mod tests {
         yf.abs_diff(r) as f64 / (1u128 << shift) as f64
     }
 
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::TestRng as Rng;
 
     #[test]
     fn the_reference_knows_its_logarithms() {

@@ -398,13 +398,8 @@ mod tests {
     #[test]
     fn planes_equal_the_barycentric_interpolant() {
         let grid = Grid::embedded();
-        let mut state = 0x0DDB_1A5E_5BAD_5EEDu64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::TestRng(0x0DDB_1A5E_5BAD_5EED);
+        let mut next = || rng.next();
         let (mut worst, mut fast) = (0.0f64, 0);
         for _ in 0..200_000 {
             let teff = 10f64.powf(3.6 + 0.26 * next());

@@ -47,3 +47,18 @@ pub use grid::{AlphaD, Grid, Interp, Location, Outside, Source, same_simulation}
 pub use hopf::{Hopf, Hopf2};
 pub use relation::{Relation, hyp2f1_1c};
 pub use ttau::{Temperature, TemperatureD, Ttau};
+
+/// A small deterministic generator (xorshift) for the unit tests.
+#[cfg(test)]
+pub(crate) struct TestRng(pub u64);
+
+#[cfg(test)]
+impl TestRng {
+    /// Uniform in [0, 1).
+    pub(crate) fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

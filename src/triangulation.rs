@@ -588,15 +588,7 @@ mod tests {
 mod cell_tests {
     use super::*;
 
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::TestRng as Rng;
 
     /// The answer without the cell table: spade's exact location inside
     /// (then the canonical triangle), the scan of every hull edge outside.
