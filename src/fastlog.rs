@@ -1,6 +1,7 @@
 //! log10 for the hot paths (log10 Teff of every point, log10 tau of every
-//! depth): a table of 257 entries and a short polynomial, about a third of
-//! libm's cost, accurate to 0.51 ulp wherever it is used (the tests measure
+//! depth): a table of 257 entries and a short polynomial, faster than
+//! libm's (7 against 11 ns a call in a loop, measured on the development
+//! machine) and accurate to 0.51 ulp wherever it is used (the tests measure
 //! it against a reference computed in 100-bit fixed point).
 //!
 //! x = 2^e m with m in [1, 2); j = the nearest of m_j = 1 + j/256, so that

@@ -629,7 +629,7 @@ export! {
                 return;
             }
             scalar(ierr, [alpha], || {
-                let a = grid()?.alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+                let a = grid()?.node_value_located(arg(teff, "teff")?, arg(logg, "log_g")?, 0)?;
                 Ok(([a.value], a.location))
             })
         }
@@ -652,7 +652,7 @@ export! {
                 return;
             }
             scalar(ierr, [sigma], || {
-                let s = grid()?.sigma_alpha(arg(teff, "teff")?, arg(logg, "log_g")?)?;
+                let s = grid()?.node_value_located(arg(teff, "teff")?, arg(logg, "log_g")?, 1)?;
                 Ok(([s.value], s.location))
             })
         }
@@ -709,7 +709,7 @@ export! {
                     (alpha[k], ierr[k]) = (a, IERR_OK as FInt);
                     continue;
                 }
-                let (value, code) = match grid.alpha(teff[k], logg[k]) {
+                let (value, code) = match grid.node_value_located(teff[k], logg[k], 0) {
                     Ok(a) => match a.location {
                         Location::Inside => (a.value, IERR_OK as FInt),
                         Location::Outside(o) => {
@@ -767,7 +767,7 @@ export! {
                 return;
             }
             scalar(ierr, [q, dqdtau], || {
-                let h = ttau()?.hopf_q(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                let h = ttau()?.hopf_q_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
                 Ok(([h.value.q, h.value.dq_dtau], h.location))
             })
         }
@@ -848,7 +848,7 @@ export! {
                 return;
             }
             scalar(ierr, [t, dtdtau], || {
-                let r = ttau()?.t_of_tau(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+                let r = ttau()?.t_of_tau_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
                 Ok(([r.value.t, r.value.dt_dtau], r.location))
             })
         }

@@ -247,30 +247,51 @@ impl Grid {
     }
 
     #[inline(always)]
-    fn node_value(&self, teff: f64, log_g: f64, plane: usize, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
+    fn node_value(&self, teff: f64, log_g: f64, plane: usize) -> Result<Interp<f64>, Error> {
         match self.plane_value(teff, log_g, plane) {
             Some(value) => Ok(Interp { value, location: Location::Inside }),
-            None => self.node_value_located(teff, log_g, f),
+            None => self.node_value_located(teff, log_g, plane),
         }
     }
 
+    /// alpha (plane 0) or sigma (plane 1) by the general path, for a point
+    /// [`Grid::plane_value`] did not answer (the C boundary calls this after
+    /// its own fast path, so that the cell is not looked up twice more).
     #[inline(never)]
-    fn node_value_located(&self, teff: f64, log_g: f64, f: impl Fn(&Node) -> f64) -> Result<Interp<f64>, Error> {
+    pub(crate) fn node_value_located(&self, teff: f64, log_g: f64, plane: usize) -> Result<Interp<f64>, Error> {
         let (w, location) = self.weights(teff, log_g)?;
-        // At a node the weights are exactly (1, 0, 0): the tabulated value.
-        let value = (0..3).map(|k| w.w[k] * f(&self.nodes[w.nodes[k]])).sum();
-        Ok(Interp { value, location })
+        Ok(Interp { value: self.value_at(&w, teff, log_g, plane), location })
+    }
+
+    /// The plane of triangle t at (Teff, log g), off the general path's way.
+    #[cold]
+    #[inline(never)]
+    fn plane_at(&self, t: u32, teff: f64, log_g: f64, plane: usize) -> f64 {
+        self.planes[t as usize][plane].at(crate::fastlog::log10(teff), log_g)
+    }
+
+    /// alpha (plane 0) or sigma (plane 1) with the weights of a point: from
+    /// the plane of its triangle when it is clear inside one, as on the fast
+    /// path (so that every path gives the same bits), else barycentric (at a
+    /// node the weights are exactly (1, 0, 0): the tabulated value).
+    #[inline(always)]
+    fn value_at(&self, w: &Weights, teff: f64, log_g: f64, plane: usize) -> f64 {
+        if let Some(t) = w.clear_triangle() {
+            return self.plane_at(t, teff, log_g, plane);
+        }
+        let f = |n: &Node| if plane == 0 { n.alpha } else { n.sigma_alpha };
+        (0..3).map(|k| w.w[k] * f(&self.nodes[w.nodes[k]])).sum()
     }
 
     /// Mixing-length parameter alpha at (Teff in K, log g in cgs dex).
     #[inline(always)]
     pub fn alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
-        self.node_value(teff, log_g, 0, |n| n.alpha)
+        self.node_value(teff, log_g, 0)
     }
 
     /// Standard deviation of alpha at (Teff in K, log g in cgs dex).
     pub fn sigma_alpha(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
-        self.node_value(teff, log_g, 1, |n| n.sigma_alpha)
+        self.node_value(teff, log_g, 1)
     }
 
     pub(crate) fn hopf_table(&self) -> Result<&HopfTable, Error> {
@@ -336,7 +357,7 @@ impl Grid {
         let (w, location) = self.weights(teff, log_g)?;
         let g = self.tri.gradient(&w);
         // The value ALPHA_INTERP gives, to the last bit.
-        let alpha = self.plane_value(teff, log_g, 0).unwrap_or_else(|| (0..3).map(|k| w.w[k] * self.nodes[w.nodes[k]].alpha).sum());
+        let alpha = self.value_at(&w, teff, log_g, 0);
         let du: f64 = (0..3).map(|k| g.du[k] * self.nodes[g.nodes[k]].alpha).sum();
         let dv: f64 = (0..3).map(|k| g.dv[k] * self.nodes[g.nodes[k]].alpha).sum();
         Ok(Interp { value: AlphaD { alpha, dalpha_dln_teff: du / LN_10, dalpha_dlog_g: dv }, location })

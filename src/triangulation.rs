@@ -46,6 +46,16 @@ pub(crate) struct Weights {
     pub tri: u32,
 }
 
+impl Weights {
+    /// The triangle, when the point is inside it clear of its edges (by
+    /// NEAR_EDGE in every barycentric coordinate): the points whose values
+    /// come from the triangle's planes on every path.
+    #[inline(always)]
+    pub(crate) fn clear_triangle(&self) -> Option<u32> {
+        (self.outside.is_none() && self.tri != HULL && self.w.iter().all(|&l| l >= NEAR_EDGE)).then_some(self.tri)
+    }
+}
+
 /// Derivatives of the weights of a point with respect to u and v: f(u, v) =
 /// sum f(nodes[k]) w[k] has df/du = sum f(nodes[k]) du[k].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -647,7 +657,10 @@ mod cell_tests {
                 let v = t.lo.1 + (t.hi.1 - t.lo.1) * j as f64 / n as f64;
                 let (got, want) = (t.locate(u, v), reference(t, u, v));
                 assert_eq!(got.outside.is_some(), want.outside.is_some(), "({u}, {v})");
-                assert!(got.w.iter().zip(want.w).all(|(a, b)| (a - b).abs() < 1e-12) || got.nodes != want.nodes, "({u}, {v})");
+                // On an edge two triangles may hold the point: compare what
+                // they interpolate (a linear function), not their weights.
+                let value = |x: &Weights| (0..3).map(|k| x.w[k] * (t.points[x.nodes[k]].0 + 7.0 * t.points[x.nodes[k]].1)).sum::<f64>();
+                assert!((value(&got) - value(&want)).abs() < 1e-12, "({u}, {v}): {got:?} vs {want:?}");
             }
         }
     }

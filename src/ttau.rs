@@ -169,9 +169,16 @@ impl<'a> Ttau<'a> {
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0.
     #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
-        if let Some(h) = self.hopf_q_clear(teff, log_g, tau) {
-            return Ok(Interp { value: h, location: Location::Inside });
+        match self.hopf_q_clear(teff, log_g, tau) {
+            Some(h) => Ok(Interp { value: h, location: Location::Inside }),
+            None => self.hopf_q_located(teff, log_g, tau),
         }
+    }
+
+    /// [`Ttau::hopf_q`] by the general path (the C boundary calls this after
+    /// its own fast path).
+    #[inline(never)]
+    pub(crate) fn hopf_q_located(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
         let tau = error::positive("tau", tau)?;
         let l = self.local(teff, log_g, false)?;
         Ok(Interp { value: l.hopf(tau), location: l.location })
@@ -231,7 +238,16 @@ impl<'a> Ttau<'a> {
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
     #[inline]
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
-        let h = self.hopf_q(teff, log_g, tau)?;
+        match self.t_of_tau_clear(teff, log_g, tau) {
+            Some(t) => Ok(Interp { value: t, location: Location::Inside }),
+            None => self.t_of_tau_located(teff, log_g, tau),
+        }
+    }
+
+    /// [`Ttau::t_of_tau`] by the general path (the C boundary calls this
+    /// after its own fast path).
+    pub(crate) fn t_of_tau_located(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
+        let h = self.hopf_q_located(teff, log_g, tau)?;
         let (t, dt_dtau) = hopf::temperature(teff, tau, h.value);
         check_temperature(tau, t, dt_dtau)?;
         Ok(Interp { value: Temperature { t, dt_dtau }, location: h.location })

@@ -9,16 +9,7 @@
 
 #include "trampedach.h"
 
-static int npass, nfail;
-
-static void check(int ok, const char *name) {
-    if (ok) {
-        npass++;
-    } else {
-        nfail++;
-        printf("FAIL: %s\n", name);
-    }
-}
+#include "check.h"
 
 /* What the opacity routines get through KDATA. */
 struct kdata {
@@ -144,6 +135,5 @@ int main(void) {
     ttau_atmosphere_profile_(&teff, &logg, &n, NULL, power_law, &d, NULL, NULL, &ierr);
     check(ierr == 0, "profile: N = 0 is fine");
 
-    printf("%d passed, %d failed\n", npass, nfail);
-    return nfail != 0 || npass < 40;
+    return summary(40);
 }

@@ -7,16 +7,7 @@
 
 #include "trampedach.h"
 
-static int npass, nfail;
-
-static void check(int ok, const char *name) {
-    if (ok) {
-        npass++;
-    } else {
-        nfail++;
-        printf("FAIL: %s\n", name);
-    }
-}
+#include "check.h"
 
 /* Message of the last error, as a C string. */
 static const char *message(void) {
@@ -143,6 +134,5 @@ int main(void) {
     check(e1 == TRAMPEDACH_IERR_NO_SOLUTION && isnan(x1), "T below T(0) gives -3");
     check(strstr(message(), "no solution") != NULL, "no-solution message");
 
-    printf("%d passed, %d failed\n", npass, nfail);
-    return nfail != 0;
+    return summary(37);
 }
