@@ -12,14 +12,23 @@
 
 use std::collections::HashMap;
 
-/// Cells per side of the table (a power of two).
-pub(crate) const CELLS: usize = 128;
+/// Rows of cells, uniform in v (a power of two).
+pub(crate) const ROWS: usize = 128;
+
+/// At most this many columns. Columns are uniform in the bits of 10^u
+/// (Teff): column c holds 10^u in [x_c, x_c+1) with x_c the double whose
+/// bits are (base + c) << shift. A point's column is then a shift and a
+/// subtraction of the bits of its Teff, which needs no log10 (the log10,
+/// needed for the value, runs beside the table lookups, not before them),
+/// and is exact. The columns are equal in Teff within each octave.
+pub(crate) const MAX_COLUMNS: usize = 128;
 
 /// Barycentric margin of a single-triangle cell: twice the walk's NEAR_EDGE,
 /// so that a point in such a cell is located as the walk would locate it.
 const SINGLE_MARGIN: f64 = 2e-9;
 
-/// Cells are enlarged by this fraction of their size on every side.
+/// Cells are enlarged by this fraction of their size (of the widest
+/// column, for u) on every side.
 const ENLARGE: f64 = 1e-6;
 
 /// Blocks of BLOCK x BLOCK cells share their outside lists.
@@ -28,11 +37,6 @@ const BLOCK: usize = 8;
 /// At most this many triangles are kept per cell (a cell that meets more
 /// tries these, then walks: slower, never wrong).
 const KEEP: usize = 6;
-
-/// Entries: a triangle index, or one of two tags and a payload.
-const MIXED: u16 = 0x8000;
-const OUTSIDE: u16 = 0xC000;
-const PAYLOAD: u16 = 0x3FFF;
 
 /// What the cell of a point holds.
 pub(crate) enum Lookup<'a> {
@@ -48,12 +52,131 @@ pub(crate) enum Lookup<'a> {
     Beyond,
 }
 
+/// What a cell holds, read by the fast path without a branch on its kind:
+/// l = a + b u + c v picks `pair[0]` (l >= 0) or `pair[1]`, and the
+/// triangle is clear of every edge when |l| >= margin. A single-triangle
+/// cell has l = 1 and margin 0; a split cell (two triangles and the edge
+/// between them, clear of their other edges) has l the first triangle's
+/// barycentric coordinate across that edge; a mixed or outside cell has an
+/// infinite margin (never clear: the general path reads `kind`).
+#[derive(Clone, Copy, Debug)]
+#[repr(C)]
+pub(crate) struct Record {
+    a: f64,
+    b: f64,
+    c: f64,
+    margin: f64,
+    pair: [u16; 2],
+    kind: Kind,
+    /// Index into `triangles` (mixed) or `lists` (outside).
+    list: u16,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(u16)]
+enum Kind {
+    Single,
+    Split,
+    Mixed,
+    Outside,
+}
+
+impl Record {
+    /// The triangle of (u, v) when the record places it clear inside one.
+    #[inline(always)]
+    pub(crate) fn clear(&self, u: f64, v: f64) -> Option<u32> {
+        let l = self.a + self.b * u + self.c * v;
+        let t = if l >= 0.0 { self.pair[0] } else { self.pair[1] };
+        (l.abs() >= self.margin).then_some(t as u32)
+    }
+
+    fn of_kind(kind: Kind, list: u16) -> Record {
+        Record { a: 1.0, b: 0.0, c: 0.0, margin: f64::INFINITY, pair: [0; 2], kind, list }
+    }
+}
+
+/// The columns of the table: see [`MAX_COLUMNS`].
+#[derive(Clone, Debug)]
+struct Columns {
+    shift: u32,
+    base: u64,
+    /// u at the column boundaries (count + 1 of them, increasing).
+    bounds: Vec<f64>,
+    /// For the build: bins of u of width `bin` (no wider than the
+    /// narrowest column) from bounds[0], each with the number of bounds
+    /// below its start, so that counting the bounds below any u takes a
+    /// step or two instead of a binary search.
+    bin: f64,
+    below: Vec<usize>,
+}
+
+impl Columns {
+    /// Columns over u in [lo, hi], as fine as MAX_COLUMNS allows, or None
+    /// when 10^u is not a positive normal double there.
+    fn new(lo: f64, hi: f64) -> Option<Columns> {
+        // A little beyond the box: the columns need not end on it.
+        let (x_lo, x_hi) = (10f64.powf(lo) * (1.0 - 1e-9), 10f64.powf(hi) * (1.0 + 1e-9));
+        if !(x_lo.is_normal() && x_hi.is_normal() && x_lo > 0.0 && x_hi > x_lo) {
+            return None;
+        }
+        let (b_lo, b_hi) = (x_lo.to_bits(), x_hi.to_bits());
+        let shift = (40..63).find(|&s| ((b_hi >> s) - (b_lo >> s) + 1) as usize <= MAX_COLUMNS)?;
+        let base = b_lo >> shift;
+        let count = ((b_hi >> shift) - base + 1) as usize;
+        let bounds: Vec<f64> = (0..=count as u64).map(|c| f64::from_bits((base + c) << shift).log10()).collect();
+        let narrowest = bounds.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
+        let bins = ((bounds[count] - bounds[0]) / narrowest).ceil() as usize + 1;
+        let below = (0..=bins).map(|k| bounds.partition_point(|&b| b < bounds[0] + k as f64 * narrowest)).collect();
+        Some(Columns { shift, base, bounds, bin: narrowest, below })
+    }
+
+    /// How many bounds b have b < y (or b <= y when `or_equal`).
+    fn count_below(&self, y: f64, or_equal: bool) -> usize {
+        let b = &self.bounds;
+        // `as` truncates (and takes NaN and negatives to 0): a floor here
+        // without the libm call that f64::floor is on baseline x86-64. One
+        // bin back: the bin's start is rounded.
+        let k = ((y - b[0]) / self.bin) as usize;
+        let mut c = self.below[k.saturating_sub(1).min(self.below.len() - 1)];
+        while c < b.len() && (b[c] < y || (or_equal && b[c] == y)) {
+            c += 1;
+        }
+        c
+    }
+
+    fn count(&self) -> usize {
+        self.bounds.len() - 1
+    }
+
+    /// The column of a point with 10^u = x (may be past the last: checked
+    /// by the caller). Exact: x's bits say it.
+    #[inline(always)]
+    fn of_x(&self, x: f64) -> usize {
+        ((x.to_bits() >> self.shift).wrapping_sub(self.base)) as usize
+    }
+
+    /// The column of u, from the boundaries (for callers without 10^u; a
+    /// point within rounding of a boundary may get either column, and both
+    /// hold it: cells are enlarged).
+    #[cfg(test)]
+    fn of_u(&self, u: f64) -> usize {
+        match self.bounds.partition_point(|&b| b <= u) {
+            0 => usize::MAX,
+            k => k - 1,
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub(crate) struct Cells {
-    origin: (f64, f64),
-    /// Cells per unit of u and of v.
-    scale: (f64, f64),
+    columns: Columns,
+    /// v at the lower edge of row 0, and rows per unit of v.
+    v0: f64,
+    v_scale: f64,
+    /// Per cell, column-major (cell (c, j) at c ROWS + j), the index of its record.
     cell: Vec<u16>,
+    /// Records 0..triangles are the single-triangle ones, by triangle.
+    records: Vec<Record>,
     /// Triangles that meet each mixed cell, deduplicated.
     triangles: Vec<Vec<u16>>,
     /// Candidate hull edges of outside cells, deduplicated.
@@ -83,94 +206,168 @@ impl Cells {
     /// The table, or None for a grid too large to encode (then every point
     /// takes the general path).
     pub(crate) fn new(g: &Geometry) -> Option<Cells> {
-        if g.triangles.len() > PAYLOAD as usize || g.hull.len() > u8::MAX as usize + 1 {
+        if g.triangles.len() > u16::MAX as usize / 2 || g.hull.len() > u8::MAX as usize + 1 {
             return None;
         }
-        let n = CELLS as f64;
-        let size = ((g.hi.0 - g.lo.0) / n, (g.hi.1 - g.lo.1) / n);
-        if !(size.0 > 0.0 && size.1 > 0.0) {
+        let size_v = (g.hi.1 - g.lo.1) / ROWS as f64;
+        if !(size_v > 0.0) {
             return None;
         }
-        let grid = Raster { lo: g.lo, size };
-        let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; CELLS * CELLS];
-        for (t, tri) in g.triangles.iter().enumerate() {
-            grid.scan(tri, |j, outer, inner| {
-                let row = &mut scratch[j * CELLS..(j + 1) * CELLS];
-                for s in &mut row[outer.0..=outer.1] {
+        let columns = Columns::new(g.lo.0, g.hi.0)?;
+        let ncols = columns.count();
+        let widest = columns.bounds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        let grid = Raster { columns: &columns, enlarge_u: ENLARGE * widest, lo_v: g.lo.1, size_v };
+        let spans: Vec<(usize, usize)> = g.triangles.iter().map(|t| grid.rows(t)).collect();
+        let rows: Vec<[Line; 3]> = g.triangles.iter().map(barycentric_rows).collect();
+        let singles = (0..g.triangles.len() as u16).map(|t| Record { a: 1.0, b: 0.0, c: 0.0, margin: 0.0, pair: [t, t], kind: Kind::Single, list: 0 });
+        let mut cells = Cells {
+            columns: columns.clone(),
+            v0: g.lo.1,
+            v_scale: 1.0 / size_v,
+            cell: vec![0; ncols * ROWS],
+            records: singles.collect(),
+            triangles: Vec::new(),
+            lists: Vec::new(),
+        };
+        let mut seen_mixed: HashMap<([u16; KEEP], u8), u16, Cheap> = HashMap::default();
+        let mut seen_split: HashMap<[u16; 2], u16, Cheap> = HashMap::default();
+        let blocks = (ncols.div_ceil(BLOCK), ROWS / BLOCK);
+        let mut block_record: Vec<Option<u16>> = vec![None; blocks.0 * blocks.1];
+        // Row by row: what meets each cell of the row, then what each holds.
+        let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; ncols];
+        for j in 0..ROWS {
+            scratch.fill(Scratch { meets: [0; KEEP], count: 0, single: None });
+            for (t, tri) in g.triangles.iter().enumerate() {
+                if j < spans[t].0 || j > spans[t].1 {
+                    continue;
+                }
+                let Some((outer, inner)) = grid.scan_row(tri, &rows[t], j) else {
+                    continue;
+                };
+                for s in &mut scratch[outer.0..=outer.1] {
                     if (s.count as usize) < KEEP {
                         s.meets[s.count as usize] = t as u16;
                     }
                     s.count = s.count.saturating_add(1);
                 }
                 if let Some((a, b)) = inner {
-                    for s in &mut row[a..=b] {
+                    for s in &mut scratch[a..=b] {
                         s.single = Some(t as u16);
                     }
                 }
-            });
-        }
-        let mut cells = Cells { origin: g.lo, scale: (1.0 / size.0, 1.0 / size.1), cell: Vec::with_capacity(CELLS * CELLS), triangles: Vec::new(), lists: Vec::new() };
-        let mut seen_triangles: HashMap<([u16; KEEP], u8), u16> = HashMap::new();
-        let mut seen_lists: HashMap<Vec<u8>, usize> = HashMap::new();
-        let blocks = CELLS / BLOCK;
-        let mut block_list: Vec<Option<u16>> = vec![None; blocks * blocks];
-        for (k, s) in scratch.iter().enumerate() {
-            let (i, j) = (k % CELLS, k / CELLS);
-            let entry = match (s.single, s.count) {
-                (Some(t), _) => t,
-                (None, 0) => {
-                    // No triangle meets the enlarged cell: outside the hull.
-                    let b = (i / BLOCK, j / BLOCK);
-                    match block_list[b.1 * blocks + b.0] {
-                        Some(tag) => tag,
-                        None => {
-                            let list = outside_candidates(g.hull, &grid.rectangle((b.0 * BLOCK, b.1 * BLOCK), BLOCK));
-                            let tag = OUTSIDE | intern(&mut cells.lists, &mut seen_lists, list)?;
-                            block_list[b.1 * blocks + b.0] = Some(tag);
-                            tag
+            }
+            for (i, s) in scratch.iter().enumerate() {
+                let count = (s.count as usize).min(KEEP);
+                let entry = match (s.single, count) {
+                    (Some(t), _) => t,
+                    (None, 0) => {
+                        // No triangle meets the enlarged cell: outside the hull.
+                        let b = (i / BLOCK, j / BLOCK);
+                        match block_record[b.1 * blocks.0 + b.0] {
+                            Some(r) => r,
+                            None => {
+                                let list = outside_candidates(g.hull, &grid.rectangle((b.0 * BLOCK, b.1 * BLOCK), BLOCK));
+                                cells.lists.push(list);
+                                let r = cells.push(Record::of_kind(Kind::Outside, u16::try_from(cells.lists.len() - 1).ok()?))?;
+                                block_record[b.1 * blocks.0 + b.0] = Some(r);
+                                r
+                            }
                         }
                     }
-                }
-                (None, c) => {
-                    let count = (c as usize).min(KEEP);
-                    let key = (s.meets, count as u8);
-                    let k = match seen_triangles.get(&key) {
-                        Some(&k) => k,
-                        None => {
-                            let k = u16::try_from(cells.triangles.len()).ok().filter(|&k| k <= PAYLOAD)?;
-                            cells.triangles.push(s.meets[..count].to_vec());
-                            seen_triangles.insert(key, k);
-                            k
-                        }
-                    };
-                    MIXED | k
-                }
-            };
-            cells.cell.push(entry);
+                    (None, _) => match split_of(g, &rows, &grid.rectangle((i, j), 1), &s.meets[..count]) {
+                        Some(record) => match seen_split.get(&record.pair) {
+                            Some(&r) => r,
+                            None => {
+                                let r = cells.push(record)?;
+                                seen_split.insert(record.pair, r);
+                                r
+                            }
+                        },
+                        None => match seen_mixed.get(&(s.meets, count as u8)) {
+                            Some(&r) => r,
+                            None => {
+                                cells.triangles.push(s.meets[..count].to_vec());
+                                let r = cells.push(Record::of_kind(Kind::Mixed, u16::try_from(cells.triangles.len() - 1).ok()?))?;
+                                seen_mixed.insert((s.meets, count as u8), r);
+                                r
+                            }
+                        },
+                    },
+                };
+                cells.cell[i * ROWS + j] = entry;
+            }
         }
         Some(cells)
     }
 
+    /// Add a record; its index, or None past what a cell can hold.
+    fn push(&mut self, record: Record) -> Option<u16> {
+        let r = u16::try_from(self.records.len()).ok()?;
+        self.records.push(record);
+        Some(r)
+    }
+
+    /// The column of a point whose u is log10 x: from the bits of x.
+    #[inline(always)]
+    pub(crate) fn column_of_x(&self, x: f64) -> usize {
+        self.columns.of_x(x)
+    }
+
+    /// The column of a point from its u alone.
+    #[cfg(test)]
+    pub(crate) fn column_of_u(&self, u: f64) -> usize {
+        self.columns.of_u(u)
+    }
+
+    /// The record of the cell in `column` at v, or None beyond the table
+    /// (or NaN).
+    #[inline(always)]
+    pub(crate) fn record(&self, column: usize, v: f64) -> Option<&Record> {
+        let y = (v - self.v0) * self.v_scale;
+        if !((y >= 0.0) & (y < ROWS as f64)) {
+            return None;
+        }
+        // floor by rounding y - 1/2 to an integer, adding 1.5 2^52 (whose
+        // last place is 1, so the low bits are the integer): ties go to
+        // even, so a point on a row border may go to either row, and both
+        // hold it with their margin.
+        let row = (((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (ROWS - 1);
+        // get, not indexing: the fast path has no panic to unwind from
+        // (and a column past the last is beyond the table).
+        let r = *self.cell.get(column.checked_mul(ROWS)? | row)?;
+        self.records.get(r as usize)
+    }
+
     /// The cell of (u, v).
     #[inline(always)]
-    pub(crate) fn lookup(&self, u: f64, v: f64) -> Lookup<'_> {
-        let x = (u - self.origin.0) * self.scale.0;
-        let y = (v - self.origin.1) * self.scale.1;
-        let n = CELLS as f64;
-        if !((x >= 0.0) & (x < n) & (y >= 0.0) & (y < n)) {
-            return Lookup::Beyond;
+    pub(crate) fn lookup(&self, column: usize, v: f64) -> Lookup<'_> {
+        match self.record(column, v) {
+            Some(r) => self.kind(r),
+            None => Lookup::Beyond,
         }
-        // floor by rounding z - 1/2 to an integer, adding 1.5 2^52 (whose
-        // last place is 1, so the low bits are the integer): ties go to
-        // even, so a point on a cell border may go to either cell, and both
-        // hold it with their margin.
-        let floor = |z: f64| (((z - 0.5) + 6755399441055744.0).to_bits() as usize) & (CELLS - 1);
-        let e = self.cell[(floor(y) << CELLS.trailing_zeros()) | floor(x)];
-        match e & OUTSIDE {
-            0 | 0x4000 => Lookup::Single(e as u32),
-            MIXED => Lookup::Mixed(&self.triangles[(e & PAYLOAD) as usize]),
-            _ => Lookup::Outside(&self.lists[(e & PAYLOAD) as usize]),
+    }
+
+    /// What a record holds.
+    #[inline(always)]
+    pub(crate) fn kind<'a>(&'a self, r: &'a Record) -> Lookup<'a> {
+        // get, not indexing (a list is always there): the fast paths have
+        // no panic to unwind from, so their catch_unwind costs nothing.
+        match r.kind {
+            Kind::Single => Lookup::Single(r.pair[0] as u32),
+            Kind::Split => Lookup::Mixed(&r.pair),
+            Kind::Mixed => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l)),
+            Kind::Outside => self.lists.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
         }
+    }
+
+    /// 10^u where each column starts (and where the last ends), and v at
+    /// the row borders.
+    #[cfg(test)]
+    pub(crate) fn borders(&self) -> (Vec<f64>, Vec<f64>) {
+        let c = &self.columns;
+        let starts = (0..=c.count() as u64).map(|k| f64::from_bits((c.base + k) << c.shift)).collect();
+        let rows = (0..=ROWS).map(|j| self.v0 + j as f64 / self.v_scale).collect();
+        (starts, rows)
     }
 
     /// Bytes the table takes.
@@ -178,114 +375,196 @@ impl Cells {
     pub(crate) fn memory(&self) -> usize {
         let vec = std::mem::size_of::<Vec<u8>>();
         self.cell.len() * 2
+            + self.records.len() * std::mem::size_of::<Record>()
             + self.triangles.iter().map(|l| 2 * l.len() + vec).sum::<usize>()
             + self.lists.iter().map(|l| l.len() + vec).sum::<usize>()
     }
 
-    /// Fractions of single-triangle, mixed and outside cells.
+    /// Fractions of single-triangle, split, mixed and outside cells.
     #[cfg(test)]
-    pub(crate) fn census(&self) -> (f64, f64, f64) {
+    pub(crate) fn census(&self) -> [f64; 4] {
         let n = self.cell.len() as f64;
-        let count = |tag: u16| self.cell.iter().filter(|&&e| e & OUTSIDE == tag).count() as f64 / n;
-        (1.0 - count(MIXED) - count(OUTSIDE), count(MIXED), count(OUTSIDE))
+        let count = |kind: Kind| self.cell.iter().filter(|&&r| self.records[r as usize].kind == kind).count() as f64 / n;
+        [Kind::Single, Kind::Split, Kind::Mixed, Kind::Outside].map(count)
     }
 }
 
-/// The index of `list` in `lists`, added if new; None past the payload.
-fn intern<T: Clone + Eq + std::hash::Hash>(lists: &mut Vec<Vec<T>>, seen: &mut HashMap<Vec<T>, usize>, list: Vec<T>) -> Option<u16> {
-    let k = *seen.entry(list).or_insert_with_key(|l| {
-        lists.push(l.clone());
-        lists.len() - 1
-    });
-    (k <= PAYLOAD as usize).then_some(k as u16)
+/// A multiplicative hash for the build's small integer keys (SipHash, the
+/// default, costs more than the rest of a lookup).
+#[derive(Default)]
+struct Cheap;
+
+impl std::hash::BuildHasher for Cheap {
+    type Hasher = CheapHasher;
+    fn build_hasher(&self) -> CheapHasher {
+        CheapHasher(0)
+    }
+}
+
+struct CheapHasher(u64);
+
+impl std::hash::Hasher for CheapHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0.rotate_left(5) ^ b as u64).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+        }
+    }
+}
+
+/// l = a + b u + c v.
+type Line = (f64, f64, f64);
+
+/// Columns first..=last of a row.
+type Run = (usize, usize);
+
+fn at(l: &Line, p: (f64, f64)) -> f64 {
+    l.0 + l.1 * p.0 + l.2 * p.1
+}
+
+/// The barycentric coordinates of a counter-clockwise triangle as affine
+/// functions of (u, v): l_k = cross(t[k+1], t[k+2], p) / area.
+fn barycentric_rows(t: &[(f64, f64); 3]) -> [Line; 3] {
+    let area = (t[1].0 - t[0].0) * (t[2].1 - t[0].1) - (t[1].1 - t[0].1) * (t[2].0 - t[0].0);
+    std::array::from_fn(|k| {
+        let (a, b) = (t[(k + 1) % 3], t[(k + 2) % 3]);
+        (((b.1 - a.1) * a.0 - (b.0 - a.0) * a.1) / area, -(b.1 - a.1) / area, (b.0 - a.0) / area)
+    })
+}
+
+/// The split record of a cell (enlarged, corners `corners`) that lies in
+/// two of the triangles that meet it, p and q, sharing an edge, clear by
+/// the margin of every other edge of both: l is p's coordinate across the
+/// shared edge, and the margin on |l| is such that a point with l <= -margin
+/// has q's coordinate across it >= the margin (the two are proportional,
+/// by the ratio of the areas).
+fn split_of(g: &Geometry, rows: &[[Line; 3]], corners: &[(f64, f64); 4], meets: &[u16]) -> Option<Record> {
+    if meets.len() > 3 {
+        return None;
+    }
+    for (x, &p) in meets.iter().enumerate() {
+        for &q in &meets[x + 1..] {
+            let (tp, tq) = (&g.triangles[p as usize], &g.triangles[q as usize]);
+            // The corner of each triangle across the shared edge.
+            let (Some(kp), Some(kq)) = ((0..3).find(|&k| !tq.contains(&tp[k])), (0..3).find(|&k| !tp.contains(&tq[k]))) else {
+                continue;
+            };
+            if (0..3).filter(|&k| tq.contains(&tp[k])).count() != 2 {
+                continue;
+            }
+            let (rp, rq) = (&rows[p as usize], &rows[q as usize]);
+            let inside = corners.iter().all(|&c| (0..3).all(|k| (k == kp || at(&rp[k], c) >= SINGLE_MARGIN) && (k == kq || at(&rq[k], c) >= SINGLE_MARGIN)));
+            if !inside {
+                continue;
+            }
+            let area = |t: &[(f64, f64); 3]| (t[1].0 - t[0].0) * (t[2].1 - t[0].1) - (t[1].1 - t[0].1) * (t[2].0 - t[0].0);
+            let l = rp[kp];
+            return Some(Record { a: l.0, b: l.1, c: l.2, margin: SINGLE_MARGIN * (area(tq) / area(tp)).max(1.0), pair: [p, q], kind: Kind::Split, list: 0 });
+        }
+    }
+    None
 }
 
 /// The cell grid's geometry.
-struct Raster {
-    lo: (f64, f64),
-    size: (f64, f64),
+struct Raster<'a> {
+    columns: &'a Columns,
+    /// Cells are enlarged by this in u.
+    enlarge_u: f64,
+    lo_v: f64,
+    size_v: f64,
 }
 
-impl Raster {
-    /// The enlarged rectangle of `count` x `count` cells from cell (i, j),
-    /// as its corners counter-clockwise from the lower left.
+impl Raster<'_> {
+    /// The enlarged rectangle of `count` x `count` cells from cell (i, j)
+    /// (fewer columns at the last), as its corners counter-clockwise from
+    /// the lower left.
     fn rectangle(&self, (i, j): (usize, usize), count: usize) -> [(f64, f64); 4] {
-        let (eu, ev) = (ENLARGE * self.size.0, ENLARGE * self.size.1);
-        let (u0, v0) = (self.lo.0 + i as f64 * self.size.0 - eu, self.lo.1 + j as f64 * self.size.1 - ev);
-        let (u1, v1) = (self.lo.0 + (i + count) as f64 * self.size.0 + eu, self.lo.1 + (j + count) as f64 * self.size.1 + ev);
+        let b = &self.columns.bounds;
+        let (eu, ev) = (self.enlarge_u, ENLARGE * self.size_v);
+        let (u0, v0) = (b[i] - eu, self.lo_v + j as f64 * self.size_v - ev);
+        let (u1, v1) = (b[(i + count).min(b.len() - 1)] + eu, self.lo_v + (j + count) as f64 * self.size_v + ev);
         [(u0, v0), (u1, v0), (u1, v1), (u0, v1)]
     }
 
-    /// For each row j of cells that the triangle meets: the cells the
-    /// triangle meets (enlarged cells, so a superset), and the cells inside
-    /// it with the margin, if any (a run, checked at its two ends: the
-    /// barycentric coordinates are affine, so their least value over the
-    /// run is at its corners).
-    fn scan(&self, t: &[(f64, f64); 3], mut row: impl FnMut(usize, (usize, usize), Option<(usize, usize)>)) {
-        let last = CELLS - 1;
+    /// The rows of cells the triangle can meet.
+    fn rows(&self, t: &[(f64, f64); 3]) -> (usize, usize) {
         let (vmin, vmax) = (t[0].1.min(t[1].1).min(t[2].1), t[0].1.max(t[1].1).max(t[2].1));
-        let cell_of = |z: f64, lo: f64, size: f64| ((z - lo) / size).floor().clamp(0.0, last as f64) as usize;
-        let (j0, j1) = (cell_of(vmin - ENLARGE * self.size.1, self.lo.1, self.size.1), cell_of(vmax + ENLARGE * self.size.1, self.lo.1, self.size.1));
-        for j in j0..=j1 {
-            let r = self.rectangle((0, j), 1);
-            let (vb, vt) = (r[0].1, r[3].1);
-            // u-range of the triangle within the strip [vb, vt].
-            let mut umin = f64::INFINITY;
-            let mut umax = f64::NEG_INFINITY;
-            for p in t {
-                if p.1 >= vb && p.1 <= vt {
-                    umin = umin.min(p.0);
-                    umax = umax.max(p.0);
-                }
+        // `as` truncates toward zero and saturates: a floor for z >= lo_v, 0 below.
+        let row_of = |z: f64| (((z - self.lo_v) / self.size_v) as usize).min(ROWS - 1);
+        let ev = ENLARGE * self.size_v;
+        (row_of(vmin - ev), row_of(vmax + ev))
+    }
+
+    /// In row j, if the triangle meets it: the cells the triangle meets
+    /// (enlarged cells, so a superset), and the cells inside it with the
+    /// margin, if any (a run, checked at its two ends: the barycentric
+    /// coordinates are affine, so their least value over the run is at its
+    /// corners).
+    fn scan_row(&self, t: &[(f64, f64); 3], l: &[Line; 3], j: usize) -> Option<(Run, Option<Run>)> {
+        let ncols = self.columns.count();
+        let column_of = |u: f64| self.columns.count_below(u, true).saturating_sub(1).min(ncols - 1);
+        let r = self.rectangle((0, j), 1);
+        let (vb, vt) = (r[0].1, r[3].1);
+        // u-range of the triangle within the strip [vb, vt].
+        let mut umin = f64::INFINITY;
+        let mut umax = f64::NEG_INFINITY;
+        for p in t {
+            if p.1 >= vb && p.1 <= vt {
+                umin = umin.min(p.0);
+                umax = umax.max(p.0);
             }
-            let bottom = section(t, vb);
-            let top = section(t, vt);
-            for (a, b) in [bottom, top].into_iter().flatten() {
-                umin = umin.min(a);
-                umax = umax.max(b);
-            }
-            if umin > umax {
-                continue;
-            }
-            let eu = ENLARGE * self.size.0;
-            let outer = (cell_of(umin - eu, self.lo.0, self.size.0), cell_of(umax + eu, self.lo.0, self.size.0));
-            // Cells whose enlarged extent lies within both sections.
-            let inner = match (bottom, top) {
-                (Some(b), Some(t)) => {
-                    let (a, z) = (b.0.max(t.0), b.1.min(t.1));
-                    let first = ((a + eu - self.lo.0) / self.size.0).ceil();
-                    let end = ((z - eu - self.lo.0) / self.size.0).floor();
-                    (first >= 0.0 && end - 1.0 >= first && end <= CELLS as f64).then(|| (first as usize, end as usize - 1))
-                }
-                _ => None,
-            };
-            let inner = inner.and_then(|(mut a, mut b)| {
-                // Shrink from either end until the run's corners pass.
-                while a <= b {
-                    let ok_a = self.clear(t, (a, j));
-                    let ok_b = self.clear(t, (b, j));
-                    if ok_a && ok_b {
-                        return Some((a, b));
-                    }
-                    if !ok_a {
-                        a += 1;
-                    }
-                    if !ok_b && b > 0 {
-                        b -= 1;
-                    } else if !ok_b {
-                        return None;
-                    }
-                }
-                None
-            });
-            row(j, outer, inner);
         }
+        let bottom = section(t, vb);
+        let top = section(t, vt);
+        for (a, b) in [bottom, top].into_iter().flatten() {
+            umin = umin.min(a);
+            umax = umax.max(b);
+        }
+        if umin > umax {
+            return None;
+        }
+        let eu = self.enlarge_u;
+        let outer = (column_of(umin - eu), column_of(umax + eu));
+        // Cells whose enlarged extent lies within both sections.
+        let inner = match (bottom, top) {
+            (Some(bs), Some(ts)) => {
+                let (a, z) = (bs.0.max(ts.0), bs.1.min(ts.1));
+                // The first column whose left side is past a, and the
+                // last whose right side is before z.
+                let first = self.columns.count_below(a + eu, false);
+                let ends = self.columns.count_below(z - eu, true);
+                (ends >= 2 && first + 2 <= ends && ends - 2 < ncols).then(|| (first, ends - 2))
+            }
+            _ => None,
+        };
+        let inner = inner.and_then(|(mut a, mut b)| {
+            // Shrink from either end until the run's corners pass.
+            while a <= b {
+                let ok_a = self.clear(l, (a, j));
+                let ok_b = self.clear(l, (b, j));
+                if ok_a && ok_b {
+                    return Some((a, b));
+                }
+                if !ok_a {
+                    a += 1;
+                }
+                if !ok_b && b > 0 {
+                    b -= 1;
+                } else if !ok_b {
+                    return None;
+                }
+            }
+            None
+        });
+        Some((outer, inner))
     }
 
     /// Whether the enlarged cell (i, j) lies inside the triangle with the
     /// barycentric margin at all four corners.
-    fn clear(&self, t: &[(f64, f64); 3], cell: (usize, usize)) -> bool {
-        self.rectangle(cell, 1).iter().all(|&p| barycentric(t, p).iter().all(|&l| l >= SINGLE_MARGIN))
+    fn clear(&self, l: &[Line; 3], cell: (usize, usize)) -> bool {
+        self.rectangle(cell, 1).iter().all(|&p| l.iter().all(|l| at(l, p) >= SINGLE_MARGIN))
     }
 }
 
@@ -303,13 +582,6 @@ fn section(t: &[(f64, f64); 3], c: f64) -> Option<(f64, f64)> {
         }
     }
     (lo <= hi).then_some((lo, hi))
-}
-
-/// Barycentric coordinates of p in a counter-clockwise triangle.
-fn barycentric(t: &[(f64, f64); 3], p: (f64, f64)) -> [f64; 3] {
-    let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
-    let area = cross(t[0], t[1], t[2]);
-    [cross(t[1], t[2], p) / area, cross(t[2], t[0], p) / area, cross(t[0], t[1], p) / area]
 }
 
 /// The hull edges that can hold the nearest hull point of any point of the

@@ -27,7 +27,7 @@ use once_cell::sync::OnceCell;
 
 use crate::atmosphere::Opacity;
 use crate::error::{self, Error, IERR_OK, IERR_OUTSIDE};
-use crate::grid::{Grid, Location};
+use crate::grid::{Grid, Location, Outside};
 use crate::relation::Relation;
 
 /// A Fortran default INTEGER as the library reads and writes it: a C `int`
@@ -102,9 +102,16 @@ static LOADED: OnceCell<Loaded> = OnceCell::new();
 /// thread tests count it).
 static LOADS: AtomicI32 = AtomicI32::new(0);
 
+/// This thread's last non-zero IERR, for TTAU_ERRMSG: an error, or a point
+/// outside the grid kept as the fast path found it (its message, with the
+/// nearest hull point's Teff, is made only if asked for).
+enum Last {
+    Error(Error),
+    Outside { teff: f64, log_g: f64, nearest: (f64, f64) },
+}
+
 thread_local! {
-    /// This thread's last non-zero IERR, for TTAU_ERRMSG.
-    static LAST_ERROR: RefCell<Option<Error>> = const { RefCell::new(None) };
+    static LAST_ERROR: RefCell<Option<Last>> = const { RefCell::new(None) };
 }
 
 /// Nothing is printed behind the caller's back: a panic inside the library
@@ -270,8 +277,19 @@ fn record(e: Error) -> FInt {
     if verbose() {
         eprintln!("trampedach: IERR = {code}: {}", AbiMessage(&e));
     }
-    LAST_ERROR.with(|l| *l.borrow_mut() = Some(e));
+    LAST_ERROR.with(|l| *l.borrow_mut() = Some(Last::Error(e)));
     code as FInt
+}
+
+/// [`record`] for a point outside the grid (nearest hull point in
+/// (log10 Teff, log g)), without making its message: IERR 1.
+#[inline(never)]
+fn record_outside(teff: f64, log_g: f64, nearest: (f64, f64)) -> FInt {
+    if verbose() {
+        return record(Outside::new(teff, log_g, nearest).into());
+    }
+    LAST_ERROR.with(|l| *l.borrow_mut() = Some(Last::Outside { teff, log_g, nearest }));
+    IERR_OUTSIDE as FInt
 }
 
 /// The IERR of a successful evaluation (1 outside the grid, with its message).
@@ -289,7 +307,11 @@ fn status(location: Location) -> FInt {
 
 /// This thread's last error, if any (a cheap clone: strings are shared).
 fn last_error() -> Option<Error> {
-    LAST_ERROR.with(|l| l.borrow().clone())
+    LAST_ERROR.with(|l| match &*l.borrow() {
+        None => None,
+        Some(Last::Error(e)) => Some(e.clone()),
+        Some(Last::Outside { teff, log_g, nearest }) => Some(Outside::new(*teff, *log_g, *nearest).into()),
+    })
 }
 
 // ---------------------------------------------------------------------------
@@ -367,10 +389,12 @@ unsafe fn scalar<const N: usize>(ierr: *mut FInt, outs: [*mut f64; N], body: imp
 }
 
 /// The fast path of a numeric routine: when the grid (and, for q, the
-/// relation) is already loaded, no pointer is null, and `f` answers (a
-/// point clear inside a triangle, valid arguments), write its values and
-/// IERR = 0 and return true. Otherwise, or if `f` panics, false: the caller
-/// takes the general path, which gives every other answer and error.
+/// relation) is already loaded, no pointer is null, and `f` answers (valid
+/// arguments, a point clear inside a triangle, or for alpha outside the
+/// hull, when `f` gives the nearest hull point as well), write its values
+/// and IERR (0, or 1 with the message kept) and return true. Otherwise, or
+/// if `f` panics, false: the caller takes the general path, which gives
+/// every other answer and error. Inputs 0 and 1 are Teff and log g.
 ///
 /// # Safety
 /// Every pointer must be null or valid (reads for `inputs`, writes for
@@ -380,7 +404,7 @@ unsafe fn fast<const M: usize, const N: usize>(
     inputs: [*const f64; M],
     outs: [*mut f64; N],
     ierr: *mut FInt,
-    f: impl FnOnce(&'static Grid, [f64; M]) -> Option<[f64; N]>,
+    f: impl FnOnce(&'static Grid, [f64; M]) -> Option<([f64; N], Option<(f64, f64)>)>,
 ) -> bool {
     let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
         return false;
@@ -391,16 +415,91 @@ unsafe fn fast<const M: usize, const N: usize>(
     // SAFETY: non-null (checked) and valid for reads (caller contract).
     let x = inputs.map(|p| unsafe { *p });
     match guarded(|| f(grid, x)) {
-        Ok(Some(values)) => {
+        Ok(Some((values, outside))) => {
             for (p, v) in outs.into_iter().zip(values) {
                 // SAFETY: non-null (checked) and valid for writes (caller contract).
                 unsafe { *p = v };
             }
+            let code = match outside {
+                None => IERR_OK as FInt,
+                Some(nearest) => record_outside(x[0], x[1], nearest),
+            };
             // SAFETY: as above.
-            unsafe { *ierr = IERR_OK as FInt };
+            unsafe { *ierr = code };
             true
         }
         _ => false,
+    }
+}
+
+// The general paths of the routines with a fast path, out of line: the
+// exported function then keeps only the fast path's few registers and no
+// stack frame, and jumps here for every other answer and error.
+
+/// ALPHA_INTERP (plane 0) or ALPHA_SIGMA (plane 1) where the short path
+/// did not answer: the cell table's answers for mixed cells and outside
+/// the hull, then the general path.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(never)]
+unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, plane: usize) {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
+        if fast([teff, logg], [out], ierr, |g, [t, l]| g.value_fast(t, l, plane).map(|(a, o)| ([a], o))) {
+            return;
+        }
+        scalar(ierr, [out], || {
+            let a = grid()?.node_value_located(arg(teff, "teff")?, arg(logg, "log_g")?, plane)?;
+            Ok(([a.value], a.location))
+        })
+    }
+}
+
+/// HOPF_Q where the short path did not answer: the cell table's answers
+/// for mixed cells and outside the hull, then the general path.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(never)]
+unsafe fn hopf_q_general(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
+        if grid_relation_fixed()
+            && fast([teff, logg, tau], [q, dqdtau], ierr, |g, [t, l, x]| {
+                let (h, outside) = g.ttau(Relation::Grid).hopf_q_fast(t, l, x)?;
+                Some(([h.q, h.dq_dtau], outside))
+            })
+        {
+            return;
+        }
+        scalar(ierr, [q, dqdtau], || {
+            let h = ttau()?.hopf_q_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            Ok(([h.value.q, h.value.dq_dtau], h.location))
+        })
+    }
+}
+
+/// T_OF_TAU where the short path did not answer, as [`hopf_q_general`].
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(never)]
+unsafe fn t_of_tau_general(teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
+        if grid_relation_fixed()
+            && fast([teff, logg, tau], [t, dtdtau], ierr, |g, [te, l, x]| {
+                let (v, outside) = g.ttau(Relation::Grid).t_of_tau_fast(te, l, x)?;
+                Some(([v.t, v.dt_dtau], outside))
+            })
+        {
+            return;
+        }
+        scalar(ierr, [t, dtdtau], || {
+            let r = ttau()?.t_of_tau_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
+            Ok(([r.value.t, r.value.dt_dtau], r.location))
+        })
     }
 }
 
@@ -625,13 +724,10 @@ export! {
     fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
-            if fast([teff, logg], [alpha], ierr, |g, [t, l]| Some([g.plane_value(t, l, 0)?])) {
+            if fast([teff, logg], [alpha], ierr, |g, [t, l]| Some(([g.plane_value(t, l, 0)?], None))) {
                 return;
             }
-            scalar(ierr, [alpha], || {
-                let a = grid()?.node_value_located(arg(teff, "teff")?, arg(logg, "log_g")?, 0)?;
-                Ok(([a.value], a.location))
-            })
+            alpha_general(teff, logg, alpha, ierr, 0)
         }
     }
 }
@@ -648,13 +744,10 @@ export! {
     fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
-            if fast([teff, logg], [sigma], ierr, |g, [t, l]| Some([g.plane_value(t, l, 1)?])) {
+            if fast([teff, logg], [sigma], ierr, |g, [t, l]| Some(([g.plane_value(t, l, 1)?], None))) {
                 return;
             }
-            scalar(ierr, [sigma], || {
-                let s = grid()?.node_value_located(arg(teff, "teff")?, arg(logg, "log_g")?, 1)?;
-                Ok(([s.value], s.location))
-            })
+            alpha_general(teff, logg, sigma, ierr, 1)
         }
     }
 }
@@ -705,8 +798,17 @@ export! {
             let grid = grid()?;
             let mut first: Option<Error> = None;
             for k in 0..len {
-                if let Some(a) = grid.plane_value(teff[k], logg[k], 0) {
-                    (alpha[k], ierr[k]) = (a, IERR_OK as FInt);
+                if let Some((a, outside)) = grid.value_fast(teff[k], logg[k], 0) {
+                    alpha[k] = a;
+                    ierr[k] = match outside {
+                        None => IERR_OK as FInt,
+                        Some(nearest) => {
+                            if first.is_none() {
+                                first = Some(Outside::new(teff[k], logg[k], nearest).into());
+                            }
+                            IERR_OUTSIDE as FInt
+                        }
+                    };
                     continue;
                 }
                 let (value, code) = match grid.node_value_located(teff[k], logg[k], 0) {
@@ -761,15 +863,12 @@ export! {
             if grid_relation_fixed()
                 && fast([teff, logg, tau], [q, dqdtau], ierr, |g, [t, l, x]| {
                     let h = g.ttau(Relation::Grid).hopf_q_clear(t, l, x)?;
-                    Some([h.q, h.dq_dtau])
+                    Some(([h.q, h.dq_dtau], None))
                 })
             {
                 return;
             }
-            scalar(ierr, [q, dqdtau], || {
-                let h = ttau()?.hopf_q_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-                Ok(([h.value.q, h.value.dq_dtau], h.location))
-            })
+            hopf_q_general(teff, logg, tau, q, dqdtau, ierr)
         }
     }
 }
@@ -842,15 +941,12 @@ export! {
             if grid_relation_fixed()
                 && fast([teff, logg, tau], [t, dtdtau], ierr, |g, [te, l, x]| {
                     let v = g.ttau(Relation::Grid).t_of_tau_clear(te, l, x)?;
-                    Some([v.t, v.dt_dtau])
+                    Some(([v.t, v.dt_dtau], None))
                 })
             {
                 return;
             }
-            scalar(ierr, [t, dtdtau], || {
-                let r = ttau()?.t_of_tau_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-                Ok(([r.value.t, r.value.dt_dtau], r.location))
-            })
+            t_of_tau_general(teff, logg, tau, t, dtdtau, ierr)
         }
     }
 }
@@ -900,8 +996,16 @@ export! {
     fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
+            if grid_relation_fixed()
+                && fast([teff, logg, t], [tau], ierr, |g, [te, l, x]| {
+                    let (tau, outside) = g.ttau(Relation::Grid).tau_of_t_fast(te, l, x)?;
+                    Some(([tau], outside))
+                })
+            {
+                return;
+            }
             scalar(ierr, [tau], || {
-                let r = ttau()?.tau_of_t(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
+                let r = ttau()?.tau_of_t_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(t, "t")?)?;
                 Ok(([r.value], r.location))
             })
         }
@@ -1291,6 +1395,29 @@ mod tests {
         // A two-byte character is not cut in half.
         unsafe { write_fortran_str(buf.as_mut_ptr().cast(), 2, &"aé") };
         assert_eq!(&buf[..2], b"a ");
+    }
+
+    /// Outside the grid, the exports' fast path keeps the point and makes
+    /// the message only when asked: it is the general path's message, and
+    /// the value and IERR are the general path's.
+    #[test]
+    fn outside_messages_of_the_fast_path_are_the_general_paths() {
+        let grid = grid().expect("the embedded grid loads");
+        let mut checked = 0;
+        // In the bounding box, beyond it, and far away.
+        for (teff, log_g) in [(7200.0, 4.3), (4400.0, 4.9), (6500.0, 2.4), (3000.0, 4.4), (9000.0, 1.0), (40000.0, 8.0), (2000.0, -1.0)] {
+            let (mut alpha, mut ierr) = (0.0, 0);
+            // SAFETY: every pointer is to a local variable.
+            unsafe { alpha_interp_(&teff, &log_g, &mut alpha, &mut ierr) };
+            let general = grid.node_value_located(teff, log_g, 0).expect("a valid point");
+            let Location::Outside(o) = general.location else { panic!("({teff}, {log_g}) is outside") };
+            assert_eq!((ierr, alpha.to_bits()), (IERR_OUTSIDE as FInt, general.value.to_bits()), "({teff}, {log_g})");
+            let message = AbiMessage(&last_error().expect("IERR 1 has a message")).to_string();
+            assert_eq!(message, AbiMessage(&Error::from(o)).to_string());
+            assert!(message.contains("nearest hull point"), "{message}");
+            checked += 1;
+        }
+        assert_eq!(checked, 7);
     }
 
     #[test]

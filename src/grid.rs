@@ -47,6 +47,14 @@ pub struct Outside {
     pub nearest_log_g: f64,
 }
 
+impl Outside {
+    /// The point (Teff in K, log g) and its nearest hull point `nearest` in
+    /// (log10 Teff, log g).
+    pub(crate) fn new(teff: f64, log_g: f64, nearest: (f64, f64)) -> Outside {
+        Outside { teff, log_g, nearest_teff: (nearest.0 * std::f64::consts::LN_10).exp(), nearest_log_g: nearest.1 }
+    }
+}
+
 /// Whether a value was interpolated inside the grid or taken at the hull.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Location {
@@ -228,34 +236,50 @@ impl Grid {
     #[inline(always)]
     pub(crate) fn weights(&self, teff: f64, log_g: f64) -> Result<(Weights, Location), Error> {
         let (teff, log_g) = error::check_point(teff, log_g)?;
-        let w = self.tri.locate(crate::fastlog::log10(teff), log_g);
+        let w = self.tri.locate_teff(teff, crate::fastlog::log10(teff), log_g);
         let location = match w.outside {
             None => Location::Inside,
-            Some((u, v)) => Location::Outside(Outside { teff, log_g, nearest_teff: (u * std::f64::consts::LN_10).exp(), nearest_log_g: v }),
+            Some(nearest) => Location::Outside(Outside::new(teff, log_g, nearest)),
         };
         Ok((w, location))
     }
 
-    /// alpha (plane 0) or sigma (plane 1) at a point clear of every edge,
-    /// from its cell alone: the path of most calls. None for any other
-    /// point, NaN, Inf and Teff <= 0 included (they take the full path).
+    /// alpha (plane 0) or sigma (plane 1) at a point clear inside a
+    /// triangle by its cell's record alone: the path of most calls, kept
+    /// short. None for any other point, NaN, Inf and Teff <= 0 included.
     #[inline(always)]
     pub(crate) fn plane_value(&self, teff: f64, log_g: f64, plane: usize) -> Option<f64> {
         let u = crate::fastlog::log10_fast(teff)?;
-        let t = self.tri.clear_triangle(u, log_g)?;
-        Some(self.planes[t as usize][plane].at(u, log_g))
+        let t = self.tri.clear_triangle(teff, u, log_g)?;
+        Some(self.planes.get(t as usize)?.get(plane)?.at(u, log_g))
+    }
+
+    /// alpha (plane 0) or sigma (plane 1) where the cell table answers
+    /// alone: clear inside a triangle (from its plane), or outside the hull
+    /// (at the nearest hull point, which is returned as (log10 Teff, log g)).
+    /// The values are those of [`Grid::node_value_located`], bit for bit.
+    /// None for every other point, NaN, Inf and Teff <= 0 included.
+    #[inline(always)]
+    pub(crate) fn value_fast(&self, teff: f64, log_g: f64, plane: usize) -> Option<(f64, Option<(f64, f64)>)> {
+        let u = crate::fastlog::log10_fast(teff)?;
+        match self.tri.locate_fast(teff, u, log_g)? {
+            Ok(t) => Some((self.planes.get(t as usize)?.get(plane)?.at(u, log_g), None)),
+            // Outside (never clear inside a triangle): value_at's sum.
+            Err(w) => Some((self.weighted(&w, plane)?, w.outside)),
+        }
     }
 
     #[inline(always)]
     fn node_value(&self, teff: f64, log_g: f64, plane: usize) -> Result<Interp<f64>, Error> {
-        match self.plane_value(teff, log_g, plane) {
-            Some(value) => Ok(Interp { value, location: Location::Inside }),
+        match self.value_fast(teff, log_g, plane) {
+            Some((value, None)) => Ok(Interp { value, location: Location::Inside }),
+            Some((value, Some(nearest))) => Ok(Interp { value, location: Location::Outside(Outside::new(teff, log_g, nearest)) }),
             None => self.node_value_located(teff, log_g, plane),
         }
     }
 
     /// alpha (plane 0) or sigma (plane 1) by the general path, for a point
-    /// [`Grid::plane_value`] did not answer (the C boundary calls this after
+    /// [`Grid::value_fast`] did not answer (the C boundary calls this after
     /// its own fast path, so that the cell is not looked up twice more).
     #[inline(never)]
     pub(crate) fn node_value_located(&self, teff: f64, log_g: f64, plane: usize) -> Result<Interp<f64>, Error> {
@@ -279,8 +303,22 @@ impl Grid {
         if let Some(t) = w.clear_triangle() {
             return self.plane_at(t, teff, log_g, plane);
         }
+        match self.weighted(w, plane) {
+            Some(value) => value,
+            None => panic!("a node of the weights is not in the grid"),
+        }
+    }
+
+    /// The weighted sum of the nodes' alpha (plane 0) or sigma (plane 1),
+    /// without a panic (None for a node not in the grid: never).
+    #[inline(always)]
+    fn weighted(&self, w: &Weights, plane: usize) -> Option<f64> {
         let f = |n: &Node| if plane == 0 { n.alpha } else { n.sigma_alpha };
-        (0..3).map(|k| w.w[k] * f(&self.nodes[w.nodes[k]])).sum()
+        let mut terms = [0.0; 3];
+        for (term, (&weight, &node)) in terms.iter_mut().zip(w.w.iter().zip(&w.nodes)) {
+            *term = weight * f(self.nodes.get(node)?);
+        }
+        Some(terms.into_iter().sum())
     }
 
     /// Mixing-length parameter alpha at (Teff in K, log g in cgs dex).
@@ -415,28 +453,38 @@ mod tests {
     use super::*;
 
     /// The planes of the fast path give the barycentric interpolant's values
-    /// (the general path's) to rounding, and only for points clear inside.
+    /// (the general path's) to rounding, and only for points clear inside;
+    /// outside, the fast path gives the general path's value and location.
     #[test]
     fn planes_equal_the_barycentric_interpolant() {
         let grid = Grid::embedded();
         let mut rng = crate::TestRng(0x0DDB_1A5E_5BAD_5EED);
         let mut next = || rng.next();
-        let (mut worst, mut fast) = (0.0f64, 0);
+        let (mut worst, mut fast, mut outside) = (0.0f64, 0, 0);
         for _ in 0..200_000 {
             let teff = 10f64.powf(3.6 + 0.26 * next());
             let log_g = 2.1 + 2.8 * next();
             let (w, location) = grid.weights(teff, log_g).unwrap();
             for (plane, f) in [(0, (|n: &Node| n.alpha) as fn(&Node) -> f64), (1, |n: &Node| n.sigma_alpha)] {
                 let general: f64 = (0..3).map(|k| w.w[k] * f(&grid.nodes[w.nodes[k]])).sum();
-                if let Some(v) = grid.plane_value(teff, log_g, plane) {
-                    assert_eq!(location, Location::Inside);
-                    worst = worst.max((v - general).abs());
-                    fast += 1;
+                match grid.value_fast(teff, log_g, plane) {
+                    Some((v, None)) => {
+                        assert_eq!(location, Location::Inside);
+                        worst = worst.max((v - general).abs());
+                        fast += 1;
+                    }
+                    // Outside: the same weights, the same sum.
+                    Some((v, Some(nearest))) => {
+                        assert_eq!(location, Location::Outside(Outside::new(teff, log_g, nearest)));
+                        assert_eq!(v.to_bits(), general.to_bits(), "({teff}, {log_g})");
+                        outside += 1;
+                    }
+                    None => {}
                 }
             }
         }
         eprintln!("planes vs barycentric: worst {worst:e} over {fast} values");
-        assert!(worst < 1e-14 && fast > 100_000, "{worst} {fast}");
+        assert!(worst < 1e-14 && fast > 100_000 && outside > 10_000, "{worst} {fast} {outside}");
     }
 
     /// The paper triangulates log10 Teff and log10 g as they are. Rescaling

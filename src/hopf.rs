@@ -108,8 +108,10 @@ impl IntervalIndex {
 
     #[inline(always)]
     fn start(&self, x: f64) -> usize {
-        let b = (((x - self.x0) * self.inv_width) as usize).min(self.first.len() - 1);
-        self.first[b] as usize
+        // (0 for a bin past the end, which cannot happen: the callers' walk
+        // from there is still right, and there is no panic on the fast path.)
+        let b = ((x - self.x0) * self.inv_width) as usize;
+        self.first.get(b).map_or(0, |&i| i as usize)
     }
 }
 
@@ -174,24 +176,45 @@ impl HopfTable {
     /// Weighted q at table row i.
     #[inline]
     fn q_row(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> f64 {
-        w[0] * self.qm[nodes[0] * self.n + i][0] + w[1] * self.qm[nodes[1] * self.n + i][0] + w[2] * self.qm[nodes[2] * self.n + i][0]
+        match self.q_row_get(nodes, w, i) {
+            Some(q) => q,
+            None => panic!("depth {i} or a node is not in the q(tau) table"),
+        }
+    }
+
+    /// [`HopfTable::q_row`] without a panic.
+    #[inline(always)]
+    fn q_row_get(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Option<f64> {
+        let q = |k: usize| self.qm.get(nodes[k] * self.n + i).map(|m| m[0]);
+        Some(w[0] * q(0)? + w[1] * q(1)? + w[2] * q(2)?)
     }
 
     /// The weighted cubic on interval i: q is linear in the nodes' data, so
     /// the three nodes' end values and slopes are combined first.
     #[inline(always)]
     fn cubic(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Cubic {
+        match self.cubic_get(nodes, w, i) {
+            Some(c) => c,
+            None => panic!("interval {i} or a node is not in the q(tau) table"),
+        }
+    }
+
+    /// [`HopfTable::cubic`], None for an interval or node not in the table
+    /// (never, for the intervals and nodes the callers pass): the fast path
+    /// has no panic to unwind from.
+    #[inline(always)]
+    fn cubic_get(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Option<Cubic> {
         let mut c = [0.0; 4];
         for k in 0..3 {
             let j = nodes[k] * self.n + i;
-            let ([q0, m0], [q1, m1]) = (self.qm[j], self.qm[j + 1]);
+            let ([q0, m0], [q1, m1]) = (*self.qm.get(j)?, *self.qm.get(j + 1)?);
             c[0] += w[k] * q0;
             c[1] += w[k] * m0;
             c[2] += w[k] * q1;
             c[3] += w[k] * m1;
         }
-        let h = self.log_tau[i + 1] - self.log_tau[i];
-        Cubic { x0: self.log_tau[i], h, inv_h: self.inv_h[i], y0: c[0], m0: c[1], y1: c[2], m1: c[3] }
+        let (x0, x1) = (*self.log_tau.get(i)?, *self.log_tau.get(i + 1)?);
+        Some(Cubic { x0, h: x1 - x0, inv_h: *self.inv_h.get(i)?, y0: c[0], m0: c[1], y1: c[2], m1: c[3] })
     }
 
     /// The interval i with x[i] <= x < x[i+1] (the last, for x at the end),
@@ -204,11 +227,12 @@ impl HopfTable {
         };
         let mut i = index.start(x);
         // A bin holds at most one tabulated depth; rounding of the bin may
-        // be off by one the other way.
-        while i < last && x >= self.log_tau[i + 1] {
+        // be off by one the other way. (get, not indexing, and no panic:
+        // i + 1 <= last + 1 is always in the table.)
+        while i < last && self.log_tau.get(i + 1).is_some_and(|&b| x >= b) {
             i += 1;
         }
-        while i > 0 && x < self.log_tau[i] {
+        while i > 0 && self.log_tau.get(i).is_some_and(|&b| x < b) {
             i -= 1;
         }
         i
@@ -217,16 +241,24 @@ impl HopfTable {
     /// q and dq/dtau at tau > 0 for the weighted nodes.
     #[inline]
     pub(crate) fn eval(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64) -> Hopf {
-        let x = log10(tau);
-        let last = self.n - 1;
-        if !(x >= self.log_tau[0]) {
-            return Hopf { q: self.q_row(nodes, w, 0), dq_dtau: 0.0 };
+        match self.eval_get(nodes, w, tau, log10(tau)) {
+            Some(h) => h,
+            None => panic!("a node is not in the q(tau) table"),
         }
-        if x > self.log_tau[last] {
-            return Hopf { q: self.q_row(nodes, w, last), dq_dtau: 0.0 };
+    }
+
+    /// [`HopfTable::eval`] at x = log10 tau, inline and without a panic,
+    /// for the fast path (None for a node not in the table: never).
+    #[inline(always)]
+    pub(crate) fn eval_get(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64, x: f64) -> Option<Hopf> {
+        let (first, last) = (*self.log_tau.first()?, *self.log_tau.last()?);
+        if !(x >= first) || x > last {
+            // Beyond the table q is held at its end value.
+            let row = if x > last { self.n - 1 } else { 0 };
+            return Some(Hopf { q: self.q_row_get(nodes, w, row)?, dq_dtau: 0.0 });
         }
-        let (q, dq_dx) = self.cubic(nodes, w, self.interval(x)).eval(x);
-        Hopf { q, dq_dtau: dq_dx / (tau * LN_10) }
+        let (q, dq_dx) = self.cubic_get(nodes, w, self.interval(x))?.eval(x);
+        Some(Hopf { q, dq_dtau: dq_dx / (tau * LN_10) })
     }
 
     /// q and its first two derivatives in tau, for the weighted nodes.
@@ -325,17 +357,22 @@ impl HopfTable {
         let (ga, gb) = (a + cubic.y0 - r, b + cubic.y1 - r);
         let start = a + (b - a) * (-ga / (gb - ga));
         safeguarded_newton(a, b, start, |tau| {
+            // g and dg/dtau both times s = tau ln 10 > 0 (same sign, same
+            // Newton step): one division per step instead of two.
             let (q, dq_dx) = cubic.eval(log10(tau));
-            (tau + q - r, 1.0 + dq_dx / (tau * LN_10))
+            let s = tau * LN_10;
+            ((tau + q - r) * s, s + dq_dx)
         })
     }
 }
 
 /// The root of g in [a, b], where g(a) < 0 < g(b): Newton steps from
 /// `start`, bisection whenever a step would leave the shrinking bracket,
-/// to the resolution of a double. `g` returns (g, dg/dtau).
+/// to the resolution of a double. `g` returns (g, dg/dtau), or both times
+/// the same positive factor.
 pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(f64) -> (f64, f64)) -> f64 {
     let mut tau = start;
+    let (mut previous, mut newton_before) = (f64::INFINITY, false);
     for _ in 0..200 {
         let (value, slope) = g(tau);
         if value == 0.0 {
@@ -346,15 +383,21 @@ pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(
         } else {
             b = tau;
         }
-        let mut next = tau - value / slope;
-        if !(next > a && next < b) {
-            next = a + 0.5 * (b - a);
-        }
+        let newton = tau - value / slope;
+        let next = if newton > a && newton < b { newton } else { a + 0.5 * (b - a) };
         let step = (next - tau).abs();
         tau = next;
         if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
             break;
         }
+        // Two Newton steps in a row, converging quadratically (each the
+        // square of the last, in ratio), predict the error after this one,
+        // step (step / previous)^2: when that is below the resolution of a
+        // double, one evaluation of g is saved.
+        if next == newton && newton_before && step * step * step <= 1e-17 * tau * previous * previous {
+            break;
+        }
+        (previous, newton_before) = (step, next == newton);
     }
     tau
 }

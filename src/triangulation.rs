@@ -236,13 +236,29 @@ impl Triangulation {
     }
 
     /// Weights for interpolating at (u, v): the cell of the point says where
-    /// it is, or where to start looking.
-    #[inline(always)]
+    /// it is, or where to start looking. (The library's callers have Teff
+    /// and use [`Triangulation::locate_teff`].)
+    #[cfg(test)]
     pub(crate) fn locate(&self, u: f64, v: f64) -> Weights {
-        let Some(cells) = &self.cells else {
-            return self.beyond(u, v);
-        };
-        match cells.lookup(u, v) {
+        match &self.cells {
+            Some(cells) => self.locate_in(cells, cells.column_of_u(u), u, v),
+            None => self.beyond(u, v),
+        }
+    }
+
+    /// [`Triangulation::locate`] for a point whose u is log10 teff, its
+    /// cell column found from the bits of teff.
+    #[inline(always)]
+    pub(crate) fn locate_teff(&self, teff: f64, u: f64, v: f64) -> Weights {
+        match &self.cells {
+            Some(cells) => self.locate_in(cells, cells.column_of_x(teff), u, v),
+            None => self.beyond(u, v),
+        }
+    }
+
+    #[inline(always)]
+    fn locate_in(&self, cells: &Cells, column: usize, u: f64, v: f64) -> Weights {
+        match cells.lookup(column, v) {
             Lookup::Single(t) => {
                 let tri = &self.tris[t as usize];
                 Weights { nodes: tri.v.map(|i| i as usize), w: tri.barycentric(u, v), outside: None, tri: t }
@@ -259,27 +275,88 @@ impl Triangulation {
     }
 
     /// The triangle of a point that is inside one with a margin from its
-    /// edges, found from its cell alone (else None: near an edge, outside,
-    /// or in no cell), for the callers that interpolate by planes.
+    /// edges, found from its cell's record alone (else None: near an edge,
+    /// outside, in a cell of several triangles, or in no cell), for the
+    /// callers that interpolate by planes. Without a branch on what the
+    /// cell holds, and without a call; u is log10 teff, and the cell is
+    /// found from teff's bits, not from u, so that the lookup does not
+    /// wait for the logarithm.
     #[inline(always)]
-    pub(crate) fn clear_triangle(&self, u: f64, v: f64) -> Option<u32> {
-        match self.cells.as_ref()?.lookup(u, v) {
-            Lookup::Single(t) => Some(t),
+    pub(crate) fn clear_triangle(&self, teff: f64, u: f64, v: f64) -> Option<u32> {
+        let cells = self.cells.as_ref()?;
+        cells.record(cells.column_of_x(teff), v)?.clear(u, v)
+    }
+
+    /// What the cell table alone says of a point (u = log10 teff): the
+    /// triangle it is clear inside (`Ok`), or, outside the hull, the
+    /// weights of its nearest hull point (`Err`), exactly as
+    /// [`Triangulation::locate_teff`] would give them. None for every other
+    /// point (near an edge or a node, NaN v): the general path's.
+    #[inline(always)]
+    pub(crate) fn locate_fast(&self, teff: f64, u: f64, v: f64) -> Option<Result<u32, Weights>> {
+        let cells = self.cells.as_ref()?;
+        let Some(record) = cells.record(cells.column_of_x(teff), v) else {
+            return self.far(u, v).map(Err);
+        };
+        match record.clear(u, v) {
+            Some(t) => Some(Ok(t)),
+            None => self.not_clear(cells, record, u, v),
+        }
+    }
+
+    /// [`Triangulation::locate_fast`] beyond the table: outside the
+    /// bounding box (so outside the hull), unless v is NaN.
+    #[inline(never)]
+    fn far(&self, u: f64, v: f64) -> Option<Weights> {
+        let in_box = u >= self.lo.0 && u <= self.hi.0 && v >= self.lo.1 && v <= self.hi.1;
+        (!in_box && v.is_finite() && u.is_finite()).then(|| self.outside(u, v))
+    }
+
+    /// [`Triangulation::locate_fast`] in a cell that is not one clear triangle.
+    #[inline(never)]
+    fn not_clear(&self, cells: &Cells, record: &crate::cells::Record, u: f64, v: f64) -> Option<Result<u32, Weights>> {
+        match cells.kind(record) {
+            Lookup::Mixed(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
+            Lookup::Outside(edges) => Some(Err(self.nearest_on_hull(u, v, edges.iter().map(|&k| k as usize)))),
+            _ => None,
+        }
+    }
+
+    /// The weights of a point clear inside a triangle, by its cell's record
+    /// or, in a mixed cell, its candidates (else None).
+    #[inline(always)]
+    pub(crate) fn clear_weights(&self, teff: f64, u: f64, v: f64) -> Option<([usize; 3], [f64; 3])> {
+        let cells = self.cells.as_ref()?;
+        let record = cells.record(cells.column_of_x(teff), v)?;
+        let t = match record.clear(u, v) {
+            Some(t) => t,
+            None => self.clear_in_mixed(cells, record, u, v)?,
+        };
+        let tri = self.tris.get(t as usize)?;
+        Some((tri.v.map(|i| i as usize), tri.barycentric(u, v)))
+    }
+
+    /// The triangle of a mixed cell's candidates that (u, v) is clear inside.
+    #[inline(never)]
+    fn clear_in_mixed(&self, cells: &Cells, record: &crate::cells::Record, u: f64, v: f64) -> Option<u32> {
+        match cells.kind(record) {
             Lookup::Mixed(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| t),
             _ => None,
         }
     }
 
-    /// The nodes and barycentric weights of a point clear of every edge,
-    /// from its cell alone (else None), for the q(tau) fast path.
+    /// The weights of a point where the cell table answers alone (see
+    /// [`Triangulation::locate_fast`]): clear inside a triangle, or outside
+    /// the hull; the general path's weights, bit for bit.
     #[inline(always)]
-    pub(crate) fn clear_weights(&self, u: f64, v: f64) -> Option<([usize; 3], [f64; 3])> {
-        let (t, l) = match self.cells.as_ref()?.lookup(u, v) {
-            Lookup::Single(t) => (t, self.tris[t as usize].barycentric(u, v)),
-            Lookup::Mixed(candidates) => self.clear_among(candidates, u, v)?,
-            _ => return None,
-        };
-        Some((self.tris[t as usize].v.map(|i| i as usize), l))
+    pub(crate) fn weights_fast(&self, teff: f64, u: f64, v: f64) -> Option<Weights> {
+        match self.locate_fast(teff, u, v)? {
+            Ok(t) => {
+                let tri = self.tris.get(t as usize)?;
+                Some(Weights { nodes: tri.v.map(|i| i as usize), w: tri.barycentric(u, v), outside: None, tri: t })
+            }
+            Err(w) => Some(w),
+        }
     }
 
     /// The first of `candidates` that holds (u, v) clear of its edges: a
@@ -287,7 +364,7 @@ impl Triangulation {
     #[inline(always)]
     fn clear_among(&self, candidates: &[u16], u: f64, v: f64) -> Option<(u32, [f64; 3])> {
         for &t in candidates {
-            let l = self.tris[t as usize].barycentric(u, v);
+            let l = self.tris.get(t as usize)?.barycentric(u, v);
             if l[0] >= NEAR_EDGE && l[1] >= NEAR_EDGE && l[2] >= NEAR_EDGE {
                 return Some((t as u32, l));
             }
@@ -446,21 +523,26 @@ impl Triangulation {
     /// hull vertex k to k + 1, in hull order): the first of equals wins.
     #[inline]
     fn nearest_on_hull(&self, u: f64, v: f64, edges: impl Iterator<Item = usize>) -> Weights {
+        // get, not indexing (every k is a hull edge): no panic, as on the
+        // fast paths that call this.
         let mut best = (f64::INFINITY, 0, 0.0);
         for k in edges {
-            let e = &self.hull_edges[k];
+            let Some(e) = self.hull_edges.get(k) else { continue };
             let s = (((u - e.a.0) * e.d.0 + (v - e.a.1) * e.d.1) * e.inv_len2).clamp(0.0, 1.0);
             let (pu, pv) = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
             let d2 = (u - pu) * (u - pu) + (v - pv) * (v - pv);
-            if d2 < best.0 {
-                best = (d2, k, s);
-            }
+            // A select, not a branch: which edge is nearest is not predictable.
+            let nearer = d2 < best.0;
+            best = (if nearer { d2 } else { best.0 }, if nearer { k } else { best.1 }, if nearer { s } else { best.2 });
         }
         let (_, k, s) = best;
         let n = self.hull.len();
-        let (i, j) = (self.hull[k], self.hull[(k + 1) % n]);
-        let e = &self.hull_edges[k];
-        let nearest = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
+        let at = |k: usize| self.hull.get(k.checked_rem(n).unwrap_or(0)).copied().unwrap_or(0);
+        let (i, j) = (at(k), at(k + 1));
+        let nearest = match self.hull_edges.get(k) {
+            Some(e) => (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1),
+            None => (f64::NAN, f64::NAN),
+        };
         Weights { nodes: [i, j, j], w: [1.0 - s, s, 0.0], outside: Some(nearest), tri: HULL }
     }
 
@@ -606,15 +688,40 @@ mod cell_tests {
         t.robust(u, v)
     }
 
+    /// What the fast path says of a point, against the reference: a
+    /// triangle the point is clear inside, or outside, the general path's
+    /// weights (its nearest hull point). Whether it answered.
+    fn fast_path_agrees(t: &Triangulation, teff: f64, u: f64, v: f64, want: &Weights) -> bool {
+        if let Some(k) = t.clear_triangle(teff, u, v) {
+            assert_eq!(want.outside, None, "({u}, {v})");
+            let w = t.tris[k as usize].barycentric(u, v);
+            assert!(w.iter().all(|&l| l >= NEAR_EDGE), "({u}, {v}) in {k}: {w:?}");
+        }
+        match t.locate_fast(teff, u, v) {
+            Some(Ok(k)) => {
+                assert_eq!(want.outside, None, "({u}, {v})");
+                assert!(t.tris[k as usize].barycentric(u, v).iter().all(|&l| l >= NEAR_EDGE), "({u}, {v}) in {k}");
+                true
+            }
+            Some(Err(w)) => {
+                assert_eq!(w.outside, want.outside, "({u}, {v})");
+                assert_eq!(w, t.locate_teff(teff, u, v), "({u}, {v})");
+                true
+            }
+            None => false,
+        }
+    }
+
     #[test]
     fn the_cell_table_gives_the_exact_answer_everywhere() {
         let grid = crate::Grid::embedded();
         let t = &grid.tri;
         let cells = t.cells.as_ref().expect("the real grid has a cell table");
-        let (single, mixed, outside) = cells.census();
+        let [single, split, mixed, outside] = cells.census();
         eprintln!(
-            "cells: {:.1} % single, {:.1} % mixed, {:.1} % outside; {} bytes",
+            "cells: {:.1} % single, {:.1} % split, {:.1} % mixed, {:.1} % outside; {} bytes",
             100.0 * single,
+            100.0 * split,
             100.0 * mixed,
             100.0 * outside,
             cells.memory()
@@ -622,12 +729,17 @@ mod cell_tests {
         assert!(single > 0.4 && outside > 0.2, "{single} {outside}");
         let mut rng = Rng(0x1234_5678_9ABC_DEF1);
         let (w, h) = (t.hi.0 - t.lo.0, t.hi.1 - t.lo.1);
-        let (mut inside, mut out) = (0, 0);
+        let (mut inside, mut out, mut answered) = (0, 0, 0);
         for _ in 0..200_000 {
             // The bounding box and a margin around it.
             let (u, v) = (t.lo.0 - 0.1 * w + 1.2 * w * rng.next(), t.lo.1 - 0.1 * h + 1.2 * h * rng.next());
-            let got = t.locate(u, v);
+            // The point as a caller with Teff has it.
+            let teff = 10f64.powf(u);
+            let u = teff.log10();
+            let got = t.locate_teff(teff, u, v);
+            assert_eq!(got, t.locate(u, v), "({u}, {v})");
             let want = reference(t, u, v);
+            answered += fast_path_agrees(t, teff, u, v, &want) as usize;
             assert_eq!(got.outside.is_some(), want.outside.is_some(), "inside or outside at ({u}, {v})");
             let value = |x: &Weights| (0..3).map(|k| x.w[k] * t.points[x.nodes[k]].0 + 7.0 * x.w[k] * t.points[x.nodes[k]].1).sum::<f64>();
             assert!((value(&got) - value(&want)).abs() < 1e-13, "({u}, {v}): {got:?} vs {want:?}");
@@ -638,7 +750,8 @@ mod cell_tests {
                 inside += 1;
             }
         }
-        assert!(inside > 50_000 && out > 50_000, "{inside} {out}");
+        eprintln!("fast path answered {answered} of 200000");
+        assert!(inside > 50_000 && out > 50_000 && answered > 180_000, "{inside} {out} {answered}");
     }
 
     #[test]
@@ -650,18 +763,27 @@ mod cell_tests {
         for (i, &(u, v)) in t.points.iter().enumerate() {
             assert_eq!(t.locate(u, v), t.node(i), "node {i}");
         }
-        let n = crate::cells::CELLS;
-        for k in 0..=n {
-            for j in [0, n / 3, n / 2, n - 1] {
-                let u = t.lo.0 + (t.hi.0 - t.lo.0) * k as f64 / n as f64;
-                let v = t.lo.1 + (t.hi.1 - t.lo.1) * j as f64 / n as f64;
-                let (got, want) = (t.locate(u, v), reference(t, u, v));
-                assert_eq!(got.outside.is_some(), want.outside.is_some(), "({u}, {v})");
+        // Column borders: the Teff where a column starts and the double
+        // below it (the column before), whose log10 may round to the same
+        // u; row borders at every column border, and between.
+        let (starts, rows) = t.cells.as_ref().expect("cells").borders();
+        let teffs: Vec<f64> = starts.iter().flat_map(|&x| [x, f64::from_bits(x.to_bits() - 1)]).collect();
+        let mut checked = 0;
+        for &teff in &teffs {
+            for &v in rows.iter().step_by(7).chain([rows[0], rows[rows.len() - 1]].iter()) {
+                let u = teff.log10();
+                let want = reference(t, u, v);
                 // On an edge two triangles may hold the point: compare what
                 // they interpolate (a linear function), not their weights.
                 let value = |x: &Weights| (0..3).map(|k| x.w[k] * (t.points[x.nodes[k]].0 + 7.0 * t.points[x.nodes[k]].1)).sum::<f64>();
-                assert!((value(&got) - value(&want)).abs() < 1e-12, "({u}, {v}): {got:?} vs {want:?}");
+                for got in [t.locate(u, v), t.locate_teff(teff, u, v)] {
+                    assert_eq!(got.outside.is_some(), want.outside.is_some(), "({u}, {v})");
+                    assert!((value(&got) - value(&want)).abs() < 1e-12, "({u}, {v}): {got:?} vs {want:?}");
+                }
+                fast_path_agrees(t, teff, u, v, &want);
+                checked += 1;
             }
         }
+        assert!(checked > 2000, "{checked}");
     }
 }

@@ -167,10 +167,11 @@ impl<'a> Ttau<'a> {
     }
 
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0.
+    /// Inside the grid, or IERR 1 outside it with the nearest hull point.
     #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
-        match self.hopf_q_clear(teff, log_g, tau) {
-            Some(h) => Ok(Interp { value: h, location: Location::Inside }),
+        match self.hopf_q_fast(teff, log_g, tau) {
+            Some((value, outside)) => Ok(Interp { value, location: located(teff, log_g, outside) }),
             None => self.hopf_q_located(teff, log_g, tau),
         }
     }
@@ -184,17 +185,31 @@ impl<'a> Ttau<'a> {
         Ok(Interp { value: l.hopf(tau), location: l.location })
     }
 
-    /// The grid's q at a point clear of every edge, found from its cell
-    /// alone: the path of most calls (None for any other call, bad
-    /// arguments included, which take the full path).
+    /// [`Ttau::hopf_q_fast`] for a point clear inside a triangle by its
+    /// cell's record alone, the shortest path (None for any other call).
     #[inline(always)]
     pub(crate) fn hopf_q_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
         if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
             return None;
         }
         let table = self.grid.hopf.as_ref()?;
-        let (nodes, w) = self.grid.tri.clear_weights(crate::fastlog::log10_fast(teff)?, log_g)?;
-        Some(table.eval(&nodes, &w, tau))
+        let (nodes, w) = self.grid.tri.clear_weights(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        table.eval_get(&nodes, &w, tau, crate::fastlog::log10(tau))
+    }
+
+    /// The grid's q where the cell table answers alone (clear inside a
+    /// triangle, or outside the hull, when the nearest hull point in
+    /// (log10 Teff, log g) comes with it) and tau is within the table: the
+    /// path of most calls, the general path's values bit for bit (None for
+    /// any other call, bad arguments included, which take the full path).
+    #[inline(always)]
+    pub(crate) fn hopf_q_fast(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
+        if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
+            return None;
+        }
+        let table = self.grid.hopf.as_ref()?;
+        let w = self.grid.tri.weights_fast(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        Some((table.eval_get(&w.nodes, &w.w, tau, crate::fastlog::log10(tau))?, w.outside))
     }
 
     /// q(tau), dq/dtau and d2q/dtau2 at (Teff in K, log g in cgs dex) and
@@ -235,11 +250,20 @@ impl<'a> Ttau<'a> {
         (t.is_finite() && dt_dtau.is_finite()).then_some(Temperature { t, dt_dtau })
     }
 
+    /// [`Ttau::t_of_tau`] on [`Ttau::hopf_q_fast`] (None for any call that
+    /// needs the full path).
+    #[inline(always)]
+    pub(crate) fn t_of_tau_fast(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Temperature, Option<(f64, f64)>)> {
+        let (h, outside) = self.hopf_q_fast(teff, log_g, tau)?;
+        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
+        (t.is_finite() && dt_dtau.is_finite()).then_some((Temperature { t, dt_dtau }, outside))
+    }
+
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
     #[inline]
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
-        match self.t_of_tau_clear(teff, log_g, tau) {
-            Some(t) => Ok(Interp { value: t, location: Location::Inside }),
+        match self.t_of_tau_fast(teff, log_g, tau) {
+            Some((value, outside)) => Ok(Interp { value, location: located(teff, log_g, outside) }),
             None => self.t_of_tau_located(teff, log_g, tau),
         }
     }
@@ -291,10 +315,41 @@ impl<'a> Ttau<'a> {
     /// The Rosseland optical depth at which the relation gives T (K).
     /// [`Error::NoSolution`] for T at or below T(tau -> 0).
     pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
+        match self.tau_of_t_fast(teff, log_g, t) {
+            Some((tau, outside)) => Ok(Interp { value: tau, location: located(teff, log_g, outside) }),
+            None => self.tau_of_t_located(teff, log_g, t),
+        }
+    }
+
+    /// (4/3) (T/Teff)^4: tau + q(tau) at the root.
+    #[inline(always)]
+    fn tau_plus_q(teff: f64, t: f64) -> f64 {
+        let ratio = t / teff;
+        4.0 / 3.0 * (ratio * ratio) * (ratio * ratio)
+    }
+
+    /// [`Ttau::tau_of_t`] for the grid where the cell table answers alone
+    /// (see [`Ttau::hopf_q_fast`]) and there is a root: the general path's
+    /// tau bit for bit; None for any other call.
+    #[inline]
+    pub(crate) fn tau_of_t_fast(&self, teff: f64, log_g: f64, t: f64) -> Option<(f64, Option<(f64, f64)>)> {
+        if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
+            return None;
+        }
+        let table = self.grid.hopf.as_ref()?;
+        let w = self.grid.tri.weights_fast(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        let r = Self::tau_plus_q(teff, t);
+        if !r.is_finite() {
+            return None;
+        }
+        Some((table.solve(&w.nodes, &w.w, r).ok()?, w.outside))
+    }
+
+    /// [`Ttau::tau_of_t`] by the general path.
+    pub(crate) fn tau_of_t_located(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
         let t = error::positive("t", t)?;
         let l = self.local(teff, log_g, false)?;
-        let ratio = t / teff;
-        let r = 4.0 / 3.0 * (ratio * ratio) * (ratio * ratio);
+        let r = Self::tau_plus_q(teff, t);
         if !r.is_finite() {
             // tau would be about r: beyond the range of a double.
             return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
@@ -340,4 +395,13 @@ fn solve_analytic(relation: Analytic, r: f64) -> Result<f64, f64> {
         (tau + h.q - r, 1.0 + h.dq_dtau)
     });
     Ok(tau)
+}
+
+/// Where a fast-path answer was found: inside, or outside with its nearest
+/// hull point in (log10 Teff, log g).
+fn located(teff: f64, log_g: f64, outside: Option<(f64, f64)>) -> Location {
+    match outside {
+        None => Location::Inside,
+        Some(nearest) => Location::Outside(crate::grid::Outside::new(teff, log_g, nearest)),
+    }
 }
