@@ -284,7 +284,11 @@ impl Triangulation {
     #[inline(always)]
     pub(crate) fn clear_triangle(&self, teff: f64, u: f64, v: f64) -> Option<u32> {
         let cells = self.cells.as_ref()?;
-        cells.record(cells.column_of_x(teff), v)?.clear(u, v)
+        let record = cells.record(cells.column_of_x(teff), v)?;
+        match record.clear(u, v) {
+            Some(t) => Some(t),
+            None => self.clear_in_mixed(cells, record, u, v),
+        }
     }
 
     /// What the cell table alone says of a point (u = log10 teff): the
@@ -326,13 +330,7 @@ impl Triangulation {
     /// or, in a mixed cell, its candidates (else None).
     #[inline(always)]
     pub(crate) fn clear_weights(&self, teff: f64, u: f64, v: f64) -> Option<([usize; 3], [f64; 3])> {
-        let cells = self.cells.as_ref()?;
-        let record = cells.record(cells.column_of_x(teff), v)?;
-        let t = match record.clear(u, v) {
-            Some(t) => t,
-            None => self.clear_in_mixed(cells, record, u, v)?,
-        };
-        let tri = self.tris.get(t as usize)?;
+        let tri = self.tris.get(self.clear_triangle(teff, u, v)? as usize)?;
         Some((tri.v.map(|i| i as usize), tri.barycentric(u, v)))
     }
 
