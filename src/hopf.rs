@@ -292,8 +292,14 @@ impl HopfTable {
         match row {
             Some(i) => nodes.map(|k| self.qm[k * self.n + i][0]),
             None => {
+                // Each node's own cubic (not the weighted one with weights
+                // (1, 0, 0): a third of the work, the same value).
                 let i = self.interval(x);
-                nodes.map(|k| self.cubic(&[k, k, k], &[1.0, 0.0, 0.0], i).value(x))
+                let (x0, h, inv_h) = (self.log_tau[i], self.log_tau[i + 1] - self.log_tau[i], self.inv_h[i]);
+                nodes.map(|k| {
+                    let ([y0, m0], [y1, m1]) = (self.qm[k * self.n + i], self.qm[k * self.n + i + 1]);
+                    Cubic { x0, h, inv_h, y0, m0, y1, m1 }.value(x)
+                })
             }
         }
     }
