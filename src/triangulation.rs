@@ -534,8 +534,8 @@ impl Triangulation {
             best = (if nearer { d2 } else { best.0 }, if nearer { k } else { best.1 }, if nearer { s } else { best.2 });
         }
         let (_, k, s) = best;
-        let n = self.hull.len();
-        let at = |k: usize| self.hull.get(k.checked_rem(n).unwrap_or(0)).copied().unwrap_or(0);
+        // Hull vertices k and k + 1 (0 after the last; no integer division).
+        let at = |k: usize| self.hull.get(k).or(self.hull.first()).copied().unwrap_or(0);
         let (i, j) = (at(k), at(k + 1));
         let nearest = match self.hull_edges.get(k) {
             Some(e) => (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1),
