@@ -31,8 +31,8 @@ const SINGLE_MARGIN: f64 = 2e-9;
 /// column, for u) on every side.
 const ENLARGE: f64 = 1e-6;
 
-/// Blocks of BLOCK x BLOCK cells share their outside lists.
-const BLOCK: usize = 8;
+/// Blocks of BLOCK.0 columns x BLOCK.1 rows share their outside lists.
+const BLOCK: (usize, usize) = (8, 16);
 
 /// At most this many triangles are kept per cell (a cell that meets more
 /// tries these, then walks: slower, never wrong).
@@ -106,7 +106,7 @@ struct Columns {
     /// narrowest column) from bounds[0], each with the number of bounds
     /// below its start, so that counting the bounds below any u takes a
     /// step or two instead of a binary search.
-    bin: f64,
+    inv_bin: f64,
     below: Vec<usize>,
 }
 
@@ -127,7 +127,7 @@ impl Columns {
         let narrowest = bounds.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
         let bins = ((bounds[count] - bounds[0]) / narrowest).ceil() as usize + 1;
         let below = (0..=bins).map(|k| bounds.partition_point(|&b| b < bounds[0] + k as f64 * narrowest)).collect();
-        Some(Columns { shift, base, bounds, bin: narrowest, below })
+        Some(Columns { shift, base, bounds, inv_bin: 1.0 / narrowest, below })
     }
 
     /// How many bounds b have b < y (or b <= y when `or_equal`).
@@ -136,7 +136,7 @@ impl Columns {
         // `as` truncates (and takes NaN and negatives to 0): a floor here
         // without the libm call that f64::floor is on baseline x86-64. One
         // bin back: the bin's start is rounded.
-        let k = ((y - b[0]) / self.bin) as usize;
+        let k = ((y - b[0]) * self.inv_bin) as usize;
         let mut c = self.below[k.saturating_sub(1).min(self.below.len() - 1)];
         while c < b.len() && (b[c] < y || (or_equal && b[c] == y)) {
             c += 1;
@@ -173,7 +173,8 @@ pub(crate) struct Cells {
     /// v at the lower edge of row 0, and rows per unit of v.
     v0: f64,
     v_scale: f64,
-    /// Per cell, column-major (cell (c, j) at c ROWS + j), the index of its record.
+    /// Per cell, row by row (cell (c, j) at j MAX_COLUMNS + c; columns past
+    /// the last are never read), the index of its record.
     cell: Vec<u16>,
     /// Records 0..triangles are the single-triangle ones, by triangle.
     records: Vec<Record>,
@@ -219,19 +220,20 @@ impl Cells {
         let grid = Raster { columns: &columns, enlarge_u: ENLARGE * widest, lo_v: g.lo.1, size_v };
         let spans: Vec<(usize, usize)> = g.triangles.iter().map(|t| grid.rows(t)).collect();
         let rows: Vec<[Line; 3]> = g.triangles.iter().map(barycentric_rows).collect();
+        let edge_slopes: Vec<[f64; 3]> = g.triangles.iter().map(slopes).collect();
         let singles = (0..g.triangles.len() as u16).map(|t| Record { a: 1.0, b: 0.0, c: 0.0, margin: 0.0, pair: [t, t], kind: Kind::Single, list: 0 });
         let mut cells = Cells {
             columns: columns.clone(),
             v0: g.lo.1,
             v_scale: 1.0 / size_v,
-            cell: vec![0; ncols * ROWS],
+            cell: vec![0; MAX_COLUMNS * ROWS],
             records: singles.collect(),
             triangles: Vec::new(),
             lists: Vec::new(),
         };
         let mut seen_mixed: HashMap<([u16; KEEP], u8), u16, Cheap> = HashMap::default();
         let mut seen_split: HashMap<[u16; 2], u16, Cheap> = HashMap::default();
-        let blocks = (ncols.div_ceil(BLOCK), ROWS / BLOCK);
+        let blocks = (ncols.div_ceil(BLOCK.0), ROWS / BLOCK.1);
         let mut block_record: Vec<Option<u16>> = vec![None; blocks.0 * blocks.1];
         // Row by row: what meets each cell of the row, then what each holds.
         let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; ncols];
@@ -241,7 +243,7 @@ impl Cells {
                 if j < spans[t].0 || j > spans[t].1 {
                     continue;
                 }
-                let Some((outer, inner)) = grid.scan_row(tri, &rows[t], j) else {
+                let Some((outer, inner)) = grid.scan_row(tri, &edge_slopes[t], &rows[t], j) else {
                     continue;
                 };
                 for s in &mut scratch[outer.0..=outer.1] {
@@ -262,11 +264,11 @@ impl Cells {
                     (Some(t), _) => t,
                     (None, 0) => {
                         // No triangle meets the enlarged cell: outside the hull.
-                        let b = (i / BLOCK, j / BLOCK);
+                        let b = (i / BLOCK.0, j / BLOCK.1);
                         match block_record[b.1 * blocks.0 + b.0] {
                             Some(r) => r,
                             None => {
-                                let list = outside_candidates(g.hull, &grid.rectangle((b.0 * BLOCK, b.1 * BLOCK), BLOCK));
+                                let list = outside_candidates(g.hull, &grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
                                 cells.lists.push(list);
                                 let r = cells.push(Record::of_kind(Kind::Outside, u16::try_from(cells.lists.len() - 1).ok()?))?;
                                 block_record[b.1 * blocks.0 + b.0] = Some(r);
@@ -274,7 +276,7 @@ impl Cells {
                             }
                         }
                     }
-                    (None, _) => match split_of(g, &rows, &grid.rectangle((i, j), 1), &s.meets[..count]) {
+                    (None, _) => match split_of(g, &rows, &grid.rectangle((i, j), (1, 1)), &s.meets[..count]) {
                         Some(record) => match seen_split.get(&record.pair) {
                             Some(&r) => r,
                             None => {
@@ -294,7 +296,7 @@ impl Cells {
                         },
                     },
                 };
-                cells.cell[i * ROWS + j] = entry;
+                cells.cell[j * MAX_COLUMNS + i] = entry;
             }
         }
         Some(cells)
@@ -332,9 +334,11 @@ impl Cells {
         // even, so a point on a row border may go to either row, and both
         // hold it with their margin.
         let row = (((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (ROWS - 1);
-        // get, not indexing: the fast path has no panic to unwind from
-        // (and a column past the last is beyond the table).
-        let r = *self.cell.get(column.checked_mul(ROWS)? | row)?;
+        if column >= self.columns.count() {
+            return None;
+        }
+        // get, not indexing: the fast path has no panic to unwind from.
+        let r = *self.cell.get(row * MAX_COLUMNS + column)?;
         self.records.get(r as usize)
     }
 
@@ -383,8 +387,9 @@ impl Cells {
     /// Fractions of single-triangle, split, mixed and outside cells.
     #[cfg(test)]
     pub(crate) fn census(&self) -> [f64; 4] {
-        let n = self.cell.len() as f64;
-        let count = |kind: Kind| self.cell.iter().filter(|&&r| self.records[r as usize].kind == kind).count() as f64 / n;
+        let used = |k: &usize| k % MAX_COLUMNS < self.columns.count();
+        let n = (0..self.cell.len()).filter(used).count() as f64;
+        let count = |kind: Kind| (0..self.cell.len()).filter(used).filter(|&k| self.records[self.cell[k] as usize].kind == kind).count() as f64 / n;
         [Kind::Single, Kind::Split, Kind::Mixed, Kind::Outside].map(count)
     }
 }
@@ -477,14 +482,14 @@ struct Raster<'a> {
 }
 
 impl Raster<'_> {
-    /// The enlarged rectangle of `count` x `count` cells from cell (i, j)
-    /// (fewer columns at the last), as its corners counter-clockwise from
+    /// The enlarged rectangle of count.0 columns x count.1 rows of cells
+    /// from cell (i, j) (fewer columns at the last), as its corners counter-clockwise from
     /// the lower left.
-    fn rectangle(&self, (i, j): (usize, usize), count: usize) -> [(f64, f64); 4] {
+    fn rectangle(&self, (i, j): (usize, usize), count: (usize, usize)) -> [(f64, f64); 4] {
         let b = &self.columns.bounds;
         let (eu, ev) = (self.enlarge_u, ENLARGE * self.size_v);
         let (u0, v0) = (b[i] - eu, self.lo_v + j as f64 * self.size_v - ev);
-        let (u1, v1) = (b[(i + count).min(b.len() - 1)] + eu, self.lo_v + (j + count) as f64 * self.size_v + ev);
+        let (u1, v1) = (b[(i + count.0).min(b.len() - 1)] + eu, self.lo_v + (j + count.1) as f64 * self.size_v + ev);
         [(u0, v0), (u1, v0), (u1, v1), (u0, v1)]
     }
 
@@ -502,10 +507,10 @@ impl Raster<'_> {
     /// margin, if any (a run, checked at its two ends: the barycentric
     /// coordinates are affine, so their least value over the run is at its
     /// corners).
-    fn scan_row(&self, t: &[(f64, f64); 3], l: &[Line; 3], j: usize) -> Option<(Run, Option<Run>)> {
+    fn scan_row(&self, t: &[(f64, f64); 3], slopes: &[f64; 3], l: &[Line; 3], j: usize) -> Option<(Run, Option<Run>)> {
         let ncols = self.columns.count();
         let column_of = |u: f64| self.columns.count_below(u, true).saturating_sub(1).min(ncols - 1);
-        let r = self.rectangle((0, j), 1);
+        let r = self.rectangle((0, j), (1, 1));
         let (vb, vt) = (r[0].1, r[3].1);
         // u-range of the triangle within the strip [vb, vt].
         let mut umin = f64::INFINITY;
@@ -516,8 +521,8 @@ impl Raster<'_> {
                 umax = umax.max(p.0);
             }
         }
-        let bottom = section(t, vb);
-        let top = section(t, vt);
+        let bottom = section(t, slopes, vb);
+        let top = section(t, slopes, vt);
         for (a, b) in [bottom, top].into_iter().flatten() {
             umin = umin.min(a);
             umax = umax.max(b);
@@ -564,18 +569,28 @@ impl Raster<'_> {
     /// Whether the enlarged cell (i, j) lies inside the triangle with the
     /// barycentric margin at all four corners.
     fn clear(&self, l: &[Line; 3], cell: (usize, usize)) -> bool {
-        self.rectangle(cell, 1).iter().all(|&p| l.iter().all(|l| at(l, p) >= SINGLE_MARGIN))
+        self.rectangle(cell, (1, 1)).iter().all(|&p| l.iter().all(|l| at(l, p) >= SINGLE_MARGIN))
     }
 }
 
+/// du/dv of each edge of a triangle, from corner k to k + 1 (unused where
+/// the edge is horizontal).
+fn slopes(t: &[(f64, f64); 3]) -> [f64; 3] {
+    std::array::from_fn(|k| {
+        let (a, b) = (t[k], t[(k + 1) % 3]);
+        (b.0 - a.0) / (b.1 - a.1)
+    })
+}
+
 /// The u-interval where the horizontal line v = c cuts the triangle, if it does.
-fn section(t: &[(f64, f64); 3], c: f64) -> Option<(f64, f64)> {
+/// `slopes[k]` is du/dv of the edge from corner k to k + 1 (see [`slopes`]).
+fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)> {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
     for k in 0..3 {
         let (a, b) = (t[k], t[(k + 1) % 3]);
         if (a.1 - c) * (b.1 - c) <= 0.0 {
-            let u = if a.1 == b.1 { a.0.min(b.0) } else { a.0 + (c - a.1) * (b.0 - a.0) / (b.1 - a.1) };
+            let u = if a.1 == b.1 { a.0.min(b.0) } else { a.0 + (c - a.1) * slopes[k] };
             let w = if a.1 == b.1 { a.0.max(b.0) } else { u };
             lo = lo.min(u);
             hi = hi.max(w);
