@@ -456,49 +456,42 @@ unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr:
     }
 }
 
-/// HOPF_Q where the short path did not answer: the cell table's answers
+/// HOPF_Q (`temperature` false: q and dq/dtau) or T_OF_TAU (true: T and
+/// dT/dtau) where the short path did not answer: the cell table's answers
 /// for mixed cells and outside the hull, then the general path.
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(never)]
-unsafe fn hopf_q_general(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
+unsafe fn depth_general(teff: *const f64, logg: *const f64, tau: *const f64, outs: [*mut f64; 2], ierr: *mut FInt, temperature: bool) {
     // SAFETY: the pointers are null or valid (caller contract).
     unsafe {
         if grid_relation_fixed()
-            && fast([teff, logg, tau], [q, dqdtau], ierr, |g, [t, l, x]| {
-                let (h, outside) = g.ttau(Relation::Grid).hopf_q_fast(t, l, x)?;
-                Some(([h.q, h.dq_dtau], outside))
+            && fast([teff, logg, tau], outs, ierr, |g, [t, l, x]| {
+                let relation = g.ttau(Relation::Grid);
+                if temperature {
+                    let (v, outside) = relation.t_of_tau_fast(t, l, x)?;
+                    Some(([v.t, v.dt_dtau], outside))
+                } else {
+                    let (h, outside) = relation.hopf_q_fast(t, l, x)?;
+                    Some(([h.q, h.dq_dtau], outside))
+                }
             })
         {
             return;
         }
-        scalar(ierr, [q, dqdtau], || {
-            let h = ttau()?.hopf_q_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-            Ok(([h.value.q, h.value.dq_dtau], h.location))
-        })
-    }
-}
-
-/// T_OF_TAU where the short path did not answer, as [`hopf_q_general`].
-///
-/// # Safety
-/// As the exports: every pointer null or valid.
-#[inline(never)]
-unsafe fn t_of_tau_general(teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe {
-        if grid_relation_fixed()
-            && fast([teff, logg, tau], [t, dtdtau], ierr, |g, [te, l, x]| {
-                let (v, outside) = g.ttau(Relation::Grid).t_of_tau_fast(te, l, x)?;
-                Some(([v.t, v.dt_dtau], outside))
-            })
-        {
-            return;
-        }
-        scalar(ierr, [t, dtdtau], || {
-            let r = ttau()?.t_of_tau_located(arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?)?;
-            Ok(([r.value.t, r.value.dt_dtau], r.location))
+        scalar(ierr, outs, || {
+            // The relation first, then the arguments: the order of the
+            // errors of every routine.
+            let relation = ttau()?;
+            let (teff, log_g, tau) = (arg(teff, "teff")?, arg(logg, "log_g")?, arg(tau, "tau")?);
+            if temperature {
+                let r = relation.t_of_tau_located(teff, log_g, tau)?;
+                Ok(([r.value.t, r.value.dt_dtau], r.location))
+            } else {
+                let h = relation.hopf_q_located(teff, log_g, tau)?;
+                Ok(([h.value.q, h.value.dq_dtau], h.location))
+            }
         })
     }
 }
@@ -868,7 +861,7 @@ export! {
             {
                 return;
             }
-            hopf_q_general(teff, logg, tau, q, dqdtau, ierr)
+            depth_general(teff, logg, tau, [q, dqdtau], ierr, false)
         }
     }
 }
@@ -946,7 +939,7 @@ export! {
             {
                 return;
             }
-            t_of_tau_general(teff, logg, tau, t, dtdtau, ierr)
+            depth_general(teff, logg, tau, [t, dtdtau], ierr, true)
         }
     }
 }
