@@ -275,12 +275,12 @@ impl Triangulation {
     }
 
     /// The triangle of a point that is inside one with a margin from its
-    /// edges, found from its cell's record alone (else None: near an edge,
-    /// outside, in a cell of several triangles, or in no cell), for the
-    /// callers that interpolate by planes. Without a branch on what the
-    /// cell holds, and without a call; u is log10 teff, and the cell is
-    /// found from teff's bits, not from u, so that the lookup does not
-    /// wait for the logarithm.
+    /// edges (else None: near an edge or a node, outside, or in no cell),
+    /// for the callers that interpolate by planes: from its cell's record
+    /// without a branch on what the cell holds, or in a cell of several
+    /// triangles from their list, one call away. u is log10 teff, and the
+    /// cell is found from teff's bits, not from u, so that the lookup does
+    /// not wait for the logarithm.
     #[inline(always)]
     pub(crate) fn clear_triangle(&self, teff: f64, u: f64, v: f64) -> Option<u32> {
         let cells = self.cells.as_ref()?;

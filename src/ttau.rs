@@ -166,8 +166,8 @@ impl<'a> Ttau<'a> {
         Ok(Local { source, teff, location })
     }
 
-    /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0.
-    /// Inside the grid, or IERR 1 outside it with the nearest hull point.
+    /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0;
+    /// outside the grid those of the nearest hull point (`Location::Outside`).
     #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
         match self.hopf_q_fast(teff, log_g, tau) {
@@ -185,8 +185,8 @@ impl<'a> Ttau<'a> {
         Ok(Interp { value: l.hopf(tau), location: l.location })
     }
 
-    /// [`Ttau::hopf_q_fast`] for a point clear inside a triangle by its
-    /// cell's record alone, the shortest path (None for any other call).
+    /// [`Ttau::hopf_q_fast`] for a point clear inside a triangle, found
+    /// from its cell: the shortest path (None for any other call).
     #[inline(always)]
     pub(crate) fn hopf_q_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
         if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
@@ -199,9 +199,9 @@ impl<'a> Ttau<'a> {
 
     /// The grid's q where the cell table answers alone (clear inside a
     /// triangle, or outside the hull, when the nearest hull point in
-    /// (log10 Teff, log g) comes with it) and tau is within the table: the
-    /// path of most calls, the general path's values bit for bit (None for
-    /// any other call, bad arguments included, which take the full path).
+    /// (log10 Teff, log g) comes with it), at any tau > 0: the general
+    /// path's values bit for bit (None for any other call, bad arguments
+    /// included, which take the full path).
     #[inline(always)]
     pub(crate) fn hopf_q_fast(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
         if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
