@@ -1,14 +1,19 @@
 //! A table of cells over the bounding box of the grid, each knowing in
 //! advance what any point in it will meet: a single triangle (most cells: a
-//! point is located by its cell alone), a few triangles (tried in turn), or
-//! none (outside the hull, with the few hull edges that can hold the nearest
-//! hull point).
+//! point is located by its cell alone), two triangles and the edge between
+//! them (a split cell: the side of the edge decides), a few triangles
+//! (tried in turn), or none (outside the hull, with the few hull edges that
+//! can hold the nearest hull point). Each cell points to a [`Record`] that
+//! the fast path reads without a branch on what it is.
 //!
+//! Rows are uniform in v = log g; columns are uniform in the bits of Teff
+//! (see [`MAX_COLUMNS`]), so that a point's cell is known before its log10.
 //! Every classification is made with a margin, on cells enlarged a little:
-//! a point whose cell index is off by rounding is still in the enlarged
-//! cell, so the answer is the one an exact test would give. The table is
-//! built by scanning each triangle row by row (the cost is that of the cells
-//! it covers, not cells times triangles).
+//! a point whose row is off by rounding, or whose computed log10 is off by
+//! its last bit, is still in the enlarged cell, so the answer is the one an
+//! exact test would give. The table is built row by row, from the triangles
+//! that span each row (the cost is that of the cells they cover, not cells
+//! times triangles).
 
 use std::collections::HashMap;
 
