@@ -432,9 +432,9 @@ unsafe fn fast<const M: usize, const N: usize>(
     }
 }
 
-// The general paths of the routines with a fast path, out of line: the
-// exported function then keeps only the fast path's few registers and no
-// stack frame, and jumps here for every other answer and error.
+// What the exports with a short path do when it does not answer, out of
+// line: the exported function then keeps only the short path's registers
+// and a small stack frame, and calls here for every other answer and error.
 
 /// ALPHA_INTERP (plane 0) or ALPHA_SIGMA (plane 1) where the short path
 /// did not answer: the cell table's answers for mixed cells and outside
@@ -443,7 +443,7 @@ unsafe fn fast<const M: usize, const N: usize>(
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(never)]
-unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, plane: usize) {
+unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, plane: usize) {
     // SAFETY: the pointers are null or valid (caller contract).
     unsafe {
         if fast([teff, logg], [out], ierr, |g, [t, l]| g.value_fast(t, l, plane).map(|(a, o)| ([a], o))) {
@@ -463,7 +463,7 @@ unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr:
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(never)]
-unsafe fn depth_general(teff: *const f64, logg: *const f64, tau: *const f64, outs: [*mut f64; 2], ierr: *mut FInt, temperature: bool) {
+unsafe fn depth_rest(teff: *const f64, logg: *const f64, tau: *const f64, outs: [*mut f64; 2], ierr: *mut FInt, temperature: bool) {
     // SAFETY: the pointers are null or valid (caller contract).
     unsafe {
         if grid_relation_fixed()
@@ -720,7 +720,7 @@ export! {
             if fast([teff, logg], [alpha], ierr, |g, [t, l]| Some(([g.plane_value(t, l, 0)?], None))) {
                 return;
             }
-            alpha_general(teff, logg, alpha, ierr, 0)
+            alpha_rest(teff, logg, alpha, ierr, 0)
         }
     }
 }
@@ -740,7 +740,7 @@ export! {
             if fast([teff, logg], [sigma], ierr, |g, [t, l]| Some(([g.plane_value(t, l, 1)?], None))) {
                 return;
             }
-            alpha_general(teff, logg, sigma, ierr, 1)
+            alpha_rest(teff, logg, sigma, ierr, 1)
         }
     }
 }
@@ -791,20 +791,8 @@ export! {
             let grid = grid()?;
             let mut first: Option<Error> = None;
             for k in 0..len {
-                if let Some((a, outside)) = grid.value_fast(teff[k], logg[k], 0) {
-                    alpha[k] = a;
-                    ierr[k] = match outside {
-                        None => IERR_OK as FInt,
-                        Some(nearest) => {
-                            if first.is_none() {
-                                first = Some(Outside::new(teff[k], logg[k], nearest).into());
-                            }
-                            IERR_OUTSIDE as FInt
-                        }
-                    };
-                    continue;
-                }
-                let (value, code) = match grid.node_value_located(teff[k], logg[k], 0) {
+                // The cell table's answer where it has one, else the general path.
+                let (value, code) = match grid.node_value(teff[k], logg[k], 0) {
                     Ok(a) => match a.location {
                         Location::Inside => (a.value, IERR_OK as FInt),
                         Location::Outside(o) => {
@@ -861,7 +849,7 @@ export! {
             {
                 return;
             }
-            depth_general(teff, logg, tau, [q, dqdtau], ierr, false)
+            depth_rest(teff, logg, tau, [q, dqdtau], ierr, false)
         }
     }
 }
@@ -939,7 +927,7 @@ export! {
             {
                 return;
             }
-            depth_general(teff, logg, tau, [t, dtdtau], ierr, true)
+            depth_rest(teff, logg, tau, [t, dtdtau], ierr, true)
         }
     }
 }

@@ -269,8 +269,10 @@ impl Grid {
         }
     }
 
+    /// alpha (plane 0) or sigma (plane 1): [`Grid::value_fast`], else the
+    /// general path.
     #[inline(always)]
-    fn node_value(&self, teff: f64, log_g: f64, plane: usize) -> Result<Interp<f64>, Error> {
+    pub(crate) fn node_value(&self, teff: f64, log_g: f64, plane: usize) -> Result<Interp<f64>, Error> {
         match self.value_fast(teff, log_g, plane) {
             Some((value, None)) => Ok(Interp { value, location: Location::Inside }),
             Some((value, Some(nearest))) => Ok(Interp { value, location: Location::Outside(Outside::new(teff, log_g, nearest)) }),
