@@ -14,10 +14,11 @@
 //! dF/dln f = -F, b = dln kappa/dln T, and dln T/d(ln Teff, ln g) at fixed
 //! tau from the relation (including how q(tau) moves across the grid).
 //!
-//! The start, at tau0 = min(1e-4 tau_base, 1e-4, tau_top), tau_top the depth above
+//! The start is at tau0 = min(1e-4 tau_base, 1e-4, tau_top) (by default;
+//! [`Atmosphere::start_factor`] sets the 1e-4), tau_top the depth above
 //! which q is constant (the top of a table, the hold of the Ball fit) or
-//! linear in tau (1 for the exponential fits): above tau0 the temperature
-//! little, and hydrostatic equilibrium integrates to
+//! linear in tau (1 for the exponential fits). Above tau0 the temperature
+//! changes little, and hydrostatic equilibrium integrates to
 //! integral_0^P kappa(P', T(tau(P'))) dP' = g tau0: an 8-point
 //! Gauss-Laguerre quadrature in ln P (exact when kappa is a power law in P,
 //! each node at the depth that law gives it), solved for P by Newton's
@@ -31,10 +32,10 @@
 use std::f64::consts::LN_10;
 
 use crate::error::{self, Error};
-use crate::grid::{Interp, Location};
+use crate::located::{Interp, Location};
 use crate::ode::{self, Control, Stop};
 pub use crate::ode::Stats;
-use crate::ttau::{Local, Ttau};
+use crate::ttau::{self, Local, Ttau};
 
 /// What an opacity routine returns at one (P, T).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -335,7 +336,7 @@ impl<'l, 'a> Problem<'l, 'a> {
     fn temperature(&self, tau: f64) -> (f64, f64, f64) {
         let g = self.local.q_grad(tau);
         let s = tau + g.q;
-        let lnt = self.ln_teff + 0.25 * (0.75 * s).ln();
+        let lnt = ttau::ln_temperature(self.ln_teff, tau, g.q);
         // T^4 ~ Teff^4 (tau + q): dln T = dln Teff + dq / (4 s); q moves with
         // u = log10 Teff and v = log10 g, so dq/dln Teff = dq_du / ln 10.
         let c = 0.25 / (s * LN_10);
@@ -345,7 +346,7 @@ impl<'l, 'a> Problem<'l, 'a> {
     /// ln T at tau alone.
     #[inline]
     fn lnt(&self, tau: f64) -> f64 {
-        self.ln_teff + 0.25 * (0.75 * (tau + self.local.hopf(tau).q)).ln()
+        ttau::ln_temperature(self.ln_teff, tau, self.local.hopf(tau).q)
     }
 
     /// The next step boundary after s: where q(tau) is not smooth enough.

@@ -1,10 +1,12 @@
-//! A table of cells over the bounding box of the grid, each knowing in
-//! advance what any point in it will meet: a single triangle (most cells: a
-//! point is located by its cell alone), two triangles and the edge between
-//! them (a split cell: the side of the edge decides), a few triangles
-//! (tried in turn), or none (outside the hull, with the few hull edges that
-//! can hold the nearest hull point). Each cell points to a [`Record`] that
-//! the fast path reads without a branch on what it is.
+//! The table that point location reads first (`locate.rs`): cells over the
+//! bounding box of the grid, each knowing in advance what any point in it
+//! will meet: a single triangle (most cells: a point is located by its cell
+//! alone), two triangles and the edge between them (a split cell: the side
+//! of the edge decides), a few triangles (tried in turn), or none (outside
+//! the triangles, with the few boundary edges that can hold the nearest
+//! boundary point). Each cell points to a [`Record`] that the fast path
+//! reads without a branch on what it is. This module builds the table and
+//! reads its entries; what they mean for a point is `locate.rs`'s.
 //!
 //! Rows are uniform in v = log g; columns are uniform in the bits of Teff
 //! (see [`MAX_COLUMNS`]), so that a point's cell is known before its log10.
@@ -28,9 +30,16 @@ pub(crate) const ROWS: usize = 128;
 /// and is exact. The columns are equal in Teff within each octave.
 pub(crate) const MAX_COLUMNS: usize = 128;
 
-/// Barycentric margin of a single-triangle cell: twice the walk's NEAR_EDGE,
-/// so that a point in such a cell is located as the walk would locate it.
-const SINGLE_MARGIN: f64 = 2e-9;
+/// A point whose barycentric coordinates are all at least this is *clear*
+/// inside its triangle: floating-point coordinates place it there beyond
+/// doubt. Nearer an edge, point location decides with exact predicates.
+/// Rounding in the coordinates is about 1e-16 times the triangle's
+/// condition number (about 1e4 for the thinnest triangle of the real grid).
+pub(crate) const NEAR_EDGE: f64 = 1e-9;
+
+/// Barycentric margin of a single-triangle cell: twice NEAR_EDGE, so that
+/// every point of such a cell is clear inside its triangle.
+const SINGLE_MARGIN: f64 = 2.0 * NEAR_EDGE;
 
 /// Cells are enlarged by this fraction of their size (of the widest
 /// column, for u) on every side.
@@ -39,19 +48,20 @@ const ENLARGE: f64 = 1e-6;
 /// Blocks of BLOCK.0 columns x BLOCK.1 rows share their outside lists.
 const BLOCK: (usize, usize) = (8, 16);
 
-/// At most this many triangles are kept per cell (a cell that meets more
-/// tries these, then walks: slower, never wrong).
+/// At most this many triangles are kept per cell (a point of a cell that
+/// meets more, clear inside none of these, is located exactly: slower,
+/// never wrong).
 const KEEP: usize = 6;
 
 /// What the cell of a point holds.
 pub(crate) enum Lookup<'a> {
     /// Only this triangle, with a margin from its edges.
     Single(u32),
-    /// Triangles that meet the cell (a point clear inside one of them is in
-    /// that one; the first is where a walk starts).
+    /// Triangles that meet the cell: a point clear inside one of them is in
+    /// that one.
     Mixed(&'a [u16]),
-    /// Outside the hull: the nearest hull point is on one of these hull
-    /// edges (edge k from hull vertex k to k + 1), listed in hull order.
+    /// Outside the triangles: the nearest boundary point is on one of these
+    /// boundary edges (edge k from boundary vertex k to k + 1), in order.
     Outside(&'a [u8]),
     /// Not in the table (beyond its box, or NaN).
     Beyond,
@@ -185,7 +195,7 @@ pub(crate) struct Cells {
     records: Vec<Record>,
     /// Triangles that meet each mixed cell, deduplicated.
     triangles: Vec<Vec<u16>>,
-    /// Candidate hull edges of outside cells, deduplicated.
+    /// Candidate boundary edges of outside cells, deduplicated.
     lists: Vec<Vec<u8>>,
 }
 
@@ -193,8 +203,8 @@ pub(crate) struct Cells {
 pub(crate) struct Geometry<'a> {
     /// Triangles as their three corners, counter-clockwise.
     pub triangles: &'a [[(f64, f64); 3]],
-    /// Hull vertices, counter-clockwise.
-    pub hull: &'a [(f64, f64)],
+    /// The boundary whose nearest point outside points take, in order.
+    pub boundary: &'a [(f64, f64)],
     pub lo: (f64, f64),
     pub hi: (f64, f64),
 }
@@ -212,7 +222,7 @@ impl Cells {
     /// The table, or None for a grid too large to encode (then every point
     /// takes the general path).
     pub(crate) fn new(g: &Geometry) -> Option<Cells> {
-        if g.triangles.len() > u16::MAX as usize / 2 || g.hull.len() > u8::MAX as usize + 1 {
+        if g.triangles.len() > u16::MAX as usize / 2 || g.boundary.len() > u8::MAX as usize + 1 {
             return None;
         }
         let size_v = (g.hi.1 - g.lo.1) / ROWS as f64;
@@ -268,12 +278,12 @@ impl Cells {
                 let entry = match (s.single, count) {
                     (Some(t), _) => t,
                     (None, 0) => {
-                        // No triangle meets the enlarged cell: outside the hull.
+                        // No triangle meets the enlarged cell: outside them all.
                         let b = (i / BLOCK.0, j / BLOCK.1);
                         match block_record[b.1 * blocks.0 + b.0] {
                             Some(r) => r,
                             None => {
-                                let list = outside_candidates(g.hull, &grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
+                                let list = outside_candidates(g.boundary, &grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
                                 cells.lists.push(list);
                                 let r = cells.push(Record::of_kind(Kind::Outside, u16::try_from(cells.lists.len() - 1).ok()?))?;
                                 block_record[b.1 * blocks.0 + b.0] = Some(r);
@@ -604,14 +614,15 @@ fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)>
     (lo <= hi).then_some((lo, hi))
 }
 
-/// The hull edges that can hold the nearest hull point of any point of the
-/// rectangle (corners counter-clockwise from the lower left): those whose
-/// least distance to the rectangle is within the least of the edges'
-/// greatest distances (distance to an edge is convex, so its greatest value
-/// over the rectangle is at a corner). Squared distances throughout.
-fn outside_candidates(hull: &[(f64, f64)], corners: &[(f64, f64); 4]) -> Vec<u8> {
-    let n = hull.len();
-    let edge = |k: usize| (hull[k], hull[(k + 1) % n]);
+/// The boundary edges that can hold the nearest boundary point of any
+/// point of the rectangle (corners counter-clockwise from the lower left):
+/// those whose least distance to the rectangle is within the least of the
+/// edges' greatest distances (distance to an edge is convex, so its
+/// greatest value over the rectangle is at a corner). Squared distances
+/// throughout. Any polygon will do, convex or not.
+fn outside_candidates(boundary: &[(f64, f64)], corners: &[(f64, f64); 4]) -> Vec<u8> {
+    let n = boundary.len();
+    let edge = |k: usize| (boundary[k], boundary[(k + 1) % n]);
     let bound = (0..n)
         .map(|k| corners.iter().map(|&p| point_segment2(p, edge(k))).fold(0.0, f64::max))
         .fold(f64::INFINITY, f64::min)

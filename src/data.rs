@@ -1,12 +1,13 @@
-//! Readers for the two data sources: Table 1 of the paper (embedded) and the
-//! CDS file `TtauFeH0.dat` (catalogue J/MNRAS/442/805).
+//! Readers for the data sources, both compiled in: the grid file
+//! `TtauFeH0.dat` (CDS catalogue J/MNRAS/442/805) and Table 1 of Paper II.
 //!
-//! Layout of the CDS file (docs/method.md): a title line; a Teff row,
-//! a log g row, an [Fe/H] row, an alpha row and a sigma-alpha row, each a few
-//! label words followed by N numbers; then one row per optical depth: log10
-//! tau followed by N values of q. Columns are identified by their own (Teff,
-//! log g), never by position. Blank lines and lines starting with `#` or `!`
-//! after the title are comments. Fortran `D` exponents are accepted.
+//! Layout of the grid file (docs/method.md): line 1 the counts (`Ntau, Nsims
+//! 82 37`: depths, then simulations); a Teff row, a log g row, an [Fe/H]
+//! row, an alpha row and a sigma-alpha row, each a few label words followed
+//! by Nsims numbers; then Ntau rows, one per optical depth: log10 tau
+//! followed by Nsims values of q. Columns are identified by their own
+//! (Teff, log g), never by position. Blank lines and lines starting with `#`
+//! or `!` after line 1 are comments. Fortran `D` exponents are accepted.
 
 use std::io::{BufRead, Read};
 use std::sync::Arc;
@@ -15,6 +16,11 @@ use crate::error::{Clip, Error, Number};
 
 /// Table 1 of Trampedach et al. (2014, MNRAS 445, 4366), compiled in.
 pub(crate) const TABLE1: &str = include_str!("../data/trampedach2014_table1.dat");
+
+/// The grid file of Trampedach et al. (2014, MNRAS 442, 805), CDS
+/// J/MNRAS/442/805 `TtauFeH0.dat`, byte for byte (data/README.md), compiled
+/// in: the default source.
+pub(crate) const TTAU_FEH0: &str = include_str!("../data/TtauFeH0.dat");
 
 /// One simulation of the grid.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,11 +49,13 @@ pub(crate) struct HopfColumns {
     pub lines: Vec<usize>,
 }
 
-/// Where each header row of the CDS file was found, for messages.
+/// What the header says beyond the nodes.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct HeaderLines {
-    /// The file's first line.
-    pub title: String,
+    /// The text after the counts on line 1, if any (a synthetic test grid
+    /// says so there).
+    pub title: Option<String>,
+    /// The line of the Teff row, for messages about the nodes.
     pub teff: usize,
 }
 
@@ -170,18 +178,52 @@ const HEADER: [HeaderRow; 5] = [
     HeaderRow { what: "sigma_alpha", ok: |v| v >= 0.0, expected: "a finite number >= 0" },
 ];
 
-/// Parse the CDS file. Returns the nodes (with alpha and sigma from the file)
-/// and their q columns.
-pub(crate) fn parse_cds(
-    lines: impl Iterator<Item = Line>,
-    file: &Arc<str>,
-) -> Result<(Vec<Node>, HopfColumns, HeaderLines), Error> {
-    let mut lines = lines;
-    let Some((_, title)) = lines.next().transpose()? else {
-        return Err(Error::parse(file, 1, "empty file: expected a title line, then the Teff row"));
-    };
-    let mut content = lines.filter(|l| !matches!(l, Ok((_, text)) if is_comment(text)));
+/// The counts of line 1, `Ntau, Nsims  82  37`: label words, then the
+/// number of depths and of simulations, then (optionally) a title.
+struct Counts {
+    depths: usize,
+    columns: usize,
+    title: Option<String>,
+}
 
+fn parse_counts(file: &Arc<str>, line: &str) -> Result<Counts, Error> {
+    let fail = |what: String| {
+        Error::parse(file, 1, format!("{what}; line 1 holds the counts, as in TtauFeH0.dat: 'Ntau, Nsims  82  37' (depths, then simulations)"))
+    };
+    let tokens: Vec<&str> = line.split_whitespace().collect();
+    let Some(first) = tokens.iter().position(|t| number(t).is_some()) else {
+        return Err(fail("no counts".into()));
+    };
+    let count = |k: usize, what: &str| -> Result<usize, Error> {
+        let t = tokens.get(first + k).copied().unwrap_or("");
+        match t.parse::<usize>() {
+            Ok(n) if n > 0 => Ok(n),
+            _ => Err(fail(format!("{what} '{}' is not a whole number > 0", Clip(t)))),
+        }
+    };
+    let (depths, columns) = (count(0, "the number of depths")?, count(1, "the number of simulations")?);
+    let rest = tokens[first + 2..].join(" ");
+    Ok(Counts { depths, columns, title: (!rest.is_empty()).then_some(rest) })
+}
+
+/// Parse a grid file in the layout of `TtauFeH0.dat`. Returns the nodes
+/// (with alpha and sigma from the file) and their q columns.
+pub(crate) fn parse_cds(lines: impl Iterator<Item = Line>, file: &Arc<str>) -> Result<(Vec<Node>, HopfColumns, HeaderLines), Error> {
+    let mut lines = lines;
+    let Some((_, first)) = lines.next().transpose()? else {
+        return Err(Error::parse(file, 1, "empty file: expected the counts 'Ntau, Nsims', then the Teff row"));
+    };
+    let counts = parse_counts(file, &first)?;
+    let mut content = lines.filter(|l| !matches!(l, Ok((_, text)) if is_comment(text)));
+    let (nodes, header_lines) = parse_header(&mut content, file, counts.columns)?;
+    let last_header = header_lines[HEADER.len() - 1];
+    let columns = parse_rows(content, file, nodes.len(), counts.depths, last_header)?;
+    Ok((nodes, columns, HeaderLines { title: counts.title, teff: header_lines[0] }))
+}
+
+/// The five header rows (Teff, log g, [Fe/H], alpha, sigma_alpha), each of
+/// `ncol` values; the nodes and the line of each row.
+fn parse_header(content: &mut impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize) -> Result<(Vec<Node>, [usize; 5]), Error> {
     let mut header: Vec<Vec<f64>> = Vec::with_capacity(HEADER.len());
     let mut header_lines = [0usize; 5];
     let mut last_line = 1;
@@ -195,75 +237,47 @@ pub(crate) fn parse_cds(
         };
         last_line = n;
         let values = header_numbers(file, n, &line, row.what)?;
-        let expected = header.first().map_or(values.len(), |first: &Vec<f64>| first.len());
-        if r == 0 && values.len() < 3 {
-            return Err(Error::parse(
-                file,
-                n,
-                format!("Teff row has {} values: at least three simulations are needed to triangulate", values.len()),
-            ));
-        }
-        if values.len() != expected {
-            return Err(Error::parse(
-                file,
-                n,
-                format!("{} row has {} values, expected {expected} (one per Teff on line {})", row.what, values.len(), header_lines[0]),
-            ));
+        if values.len() != ncol {
+            let source = if r == 0 { "line 1 counts".to_string() } else { format!("line 1 counts, as the Teff row on line {} has", header_lines[0]) };
+            return Err(Error::parse(file, n, format!("{} row has {} values, expected {ncol} ({source})", row.what, values.len())));
         }
         if let Some((k, v)) = values.iter().enumerate().find(|(_, v)| !(v.is_finite() && (row.ok)(**v))) {
-            return Err(Error::parse(
-                file,
-                n,
-                format!("{} of column {}: {}, expected {}", row.what, k + 1, Number(*v), row.expected),
-            ));
+            return Err(Error::parse(file, n, format!("{} of column {}: {}, expected {}", row.what, k + 1, Number(*v), row.expected)));
         }
         header_lines[r] = n;
         header.push(values);
     }
-    let ncol = header[0].len();
+    if ncol < 3 {
+        return Err(Error::parse(file, header_lines[0], format!("{ncol} simulations: at least three are needed to triangulate")));
+    }
     let nodes: Vec<Node> = (0..ncol)
-        .map(|k| Node {
-            sim: None,
-            teff: header[0][k],
-            log_g: header[1][k],
-            feh: header[2][k],
-            alpha: header[3][k],
-            sigma_alpha: header[4][k],
-        })
+        .map(|k| Node { sim: None, teff: header[0][k], log_g: header[1][k], feh: header[2][k], alpha: header[3][k], sigma_alpha: header[4][k] })
         .collect();
     for k in 1..ncol {
         if (nodes[k].feh - nodes[0].feh).abs() > 1e-6 {
-            return Err(Error::parse(
-                file,
-                header_lines[2],
-                format!(
-                    "mixed [Fe/H]: column {} has {}, column 1 has {}; a grid file holds one metallicity",
-                    k + 1,
-                    nodes[k].feh,
-                    nodes[0].feh
-                ),
-            ));
+            let message = format!("mixed [Fe/H]: column {} has {}, column 1 has {}; a grid file holds one metallicity", k + 1, nodes[k].feh, nodes[0].feh);
+            return Err(Error::parse(file, header_lines[2], message));
         }
         if let Some(j) = (0..k).find(|&j| nodes[j].teff == nodes[k].teff && nodes[j].log_g == nodes[k].log_g) {
-            return Err(Error::parse(
-                file,
-                header_lines[0],
-                format!(
-                    "columns {} and {} are the same point (Teff = {}, log g = {})",
-                    j + 1,
-                    k + 1,
-                    nodes[k].teff,
-                    nodes[k].log_g
-                ),
-            ));
+            let message = format!("columns {} and {} are the same point (Teff = {}, log g = {})", j + 1, k + 1, nodes[k].teff, nodes[k].log_g);
+            return Err(Error::parse(file, header_lines[0], message));
         }
     }
+    Ok((nodes, header_lines))
+}
 
-    let mut log_tau = Vec::new();
-    let mut q: Vec<Vec<f64>> = vec![Vec::new(); ncol];
-    let mut row_lines = Vec::new();
+/// The `depths` rows of q(tau) after the header (which ends on line
+/// `last_header`): log10 tau increasing, then `ncol` values of q.
+fn parse_rows(content: impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize, depths: usize, last_header: usize) -> Result<HopfColumns, Error> {
+    let mut log_tau = Vec::with_capacity(depths);
+    let mut q: Vec<Vec<f64>> = vec![Vec::with_capacity(depths); ncol];
+    let mut row_lines = Vec::with_capacity(depths);
+    let mut last_line = last_header;
     for item in content {
         let (n, line) = item?;
+        if log_tau.len() == depths {
+            return Err(Error::parse(file, n, format!("more than the {depths} rows of q(tau) that line 1 counts")));
+        }
         let mut count = 0;
         for (k, t) in line.split_whitespace().enumerate() {
             let Some(v) = number(t) else {
@@ -274,19 +288,7 @@ pub(crate) fn parse_cds(
                 return Err(Error::parse(file, n, format!("{what} is {v}, expected a finite number")));
             }
             if k == 0 {
-                // tau = 10^x must be a positive, finite double, with room to spare.
-                if v.abs() >= 300.0 {
-                    return Err(Error::parse(file, n, format!("log10 tau = {} is out of range, expected -300 < log10 tau < 300", Number(v))));
-                }
-                if let Some(&prev) = log_tau.last() {
-                    if v <= prev {
-                        return Err(Error::parse(
-                            file,
-                            n,
-                            format!("log10 tau = {v} does not increase (previous row has {prev})"),
-                        ));
-                    }
-                }
+                check_log_tau(file, n, v, log_tau.last().copied())?;
                 log_tau.push(v);
             } else if k <= ncol {
                 q[k - 1].push(v);
@@ -294,22 +296,31 @@ pub(crate) fn parse_cds(
             count += 1;
         }
         if count != ncol + 1 {
-            return Err(Error::parse(
-                file,
-                n,
-                format!("row has {count} numbers, expected {} (log10 tau and {ncol} values of q)", ncol + 1),
-            ));
+            return Err(Error::parse(file, n, format!("row has {count} numbers, expected {} (log10 tau and {ncol} values of q)", ncol + 1)));
         }
         row_lines.push(n);
+        last_line = n;
     }
-    if log_tau.len() < 2 {
-        return Err(Error::parse(
-            file,
-            last_line + 1,
-            format!("{} rows of q(tau) after the header, expected at least 2", log_tau.len()),
-        ));
+    if log_tau.len() < depths {
+        let message = format!("file ends after {} rows of q(tau); line 1 counts {depths}", log_tau.len());
+        return Err(Error::parse(file, last_line + 1, message));
     }
-    Ok((nodes, HopfColumns { log_tau, q, lines: row_lines }, HeaderLines { title: title.trim().to_string(), teff: header_lines[0] }))
+    if depths < 2 {
+        return Err(Error::parse(file, 1, format!("{depths} row of q(tau): at least 2 depths are needed")));
+    }
+    Ok(HopfColumns { log_tau, q, lines: row_lines })
+}
+
+/// log10 tau of a row: tau = 10^x a positive, finite double with room to
+/// spare, and increasing from the row before.
+fn check_log_tau(file: &Arc<str>, line: usize, x: f64, previous: Option<f64>) -> Result<(), Error> {
+    if x.abs() >= 300.0 {
+        return Err(Error::parse(file, line, format!("log10 tau = {} is out of range, expected -300 < log10 tau < 300", Number(x))));
+    }
+    match previous {
+        Some(prev) if x <= prev => Err(Error::parse(file, line, format!("log10 tau = {x} does not increase (previous row has {prev})"))),
+        _ => Ok(()),
+    }
 }
 
 #[cfg(test)]

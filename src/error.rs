@@ -10,8 +10,8 @@ use std::sync::Arc;
 
 /// Success.
 pub const IERR_OK: i32 = 0;
-/// Outside the grid's convex hull: the value was taken at the nearest point of
-/// the hull. It is valid, but extrapolated.
+/// Outside the grid's triangles: the value was taken at the nearest point of
+/// their boundary. It is valid, but extrapolated.
 pub const IERR_OUTSIDE: i32 = 1;
 /// Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, or an unknown name.
 pub const IERR_INVALID: i32 = -1;
@@ -21,7 +21,8 @@ pub const IERR_NO_DATA: i32 = -2;
 /// No solution: TAU_OF_T with T at or below T(tau -> 0).
 pub const IERR_NO_SOLUTION: i32 = -3;
 /// TTAU_INIT called after the grid was already loaded from another source,
-/// or TTAU_SET_RELATION after another relation was already in use.
+/// TTAU_SET_RELATION after another relation was already in use, or
+/// TTAU_SET_TRIANGULATION after the grid was loaded with another.
 pub const IERR_ALREADY_LOADED: i32 = -4;
 /// Internal error: a bug in trampedach was caught at the library boundary.
 pub const IERR_INTERNAL: i32 = -5;
@@ -36,11 +37,11 @@ pub const IERR_CODES: [i32; 8] = [IERR_OK, IERR_OUTSIDE, IERR_INVALID, IERR_NO_D
 /// the same static text.
 const MEANINGS: [(i32, &str); 8] = [
     (IERR_OK, "success\0"),
-    (IERR_OUTSIDE, "outside the grid: values of the nearest point of its convex hull\0"),
+    (IERR_OUTSIDE, "outside the grid: values of the nearest point of its boundary\0"),
     (IERR_INVALID, "invalid argument\0"),
     (IERR_NO_DATA, "data not available: no q(tau) table, or the data file could not be read\0"),
     (IERR_NO_SOLUTION, "no solution: T below T(tau -> 0), or the atmosphere integration could not reach tau_base\0"),
-    (IERR_ALREADY_LOADED, "too late: the data source or the T(tau) relation is already fixed\0"),
+    (IERR_ALREADY_LOADED, "too late: the data source, the triangulation or the T(tau) relation is already fixed\0"),
     (IERR_INTERNAL, "internal error in trampedach (please report it)\0"),
     (IERR_OPACITY, "the opacity routine failed or returned a bad kappa\0"),
 ];
@@ -71,31 +72,36 @@ pub enum Error {
         /// What was required, e.g. `"a finite number > 0"`.
         expected: &'static str,
     },
-    /// The point is outside the convex hull of the simulation grid. Values are
-    /// still available (taken at the nearest hull point); this variant is what
-    /// a caller gets when it asks for strictly interpolated values, and what
-    /// the C boundary reports with IERR = 1.
+    /// The point is outside the grid's triangles. Values are still available
+    /// (taken at the nearest point of the grid's boundary); this variant is
+    /// what a caller gets when it asks for strictly interpolated values, and
+    /// what the C boundary reports with IERR = 1.
     Outside {
         /// Requested effective temperature, K.
         teff: f64,
         /// Requested log10 g (cgs).
         log_g: f64,
-        /// Effective temperature of the nearest hull point, K.
+        /// Effective temperature of the nearest boundary point, K.
         nearest_teff: f64,
-        /// log10 g (cgs) of the nearest hull point.
+        /// log10 g (cgs) of the nearest boundary point.
         nearest_log_g: f64,
     },
-    /// A T(tau) relation name that is not one of [`crate::Relation::ALL`].
-    UnknownRelation {
+    /// A name that is not one of the valid choices: a T(tau) relation
+    /// ([`crate::Relation`]) or a triangulation ([`crate::Topology`]).
+    UnknownName {
+        /// What the name is for: "T(tau) relation", "triangulation".
+        what: &'static str,
         /// The name given.
         name: Arc<str>,
+        /// The valid names.
+        valid: &'static [&'static str],
     },
     /// The relation needs the solar simulation (30), which the grid lacks.
     NoSolarSimulation {
         /// Description of the loaded source.
         source: Arc<str>,
     },
-    /// The grid has alpha only (the embedded Table 1); q(tau) needs the data file.
+    /// The grid has alpha only (the compiled-in Table 1); q(tau) needs a grid file.
     NoHopfTable {
         /// Description of the loaded source.
         source: Arc<str>,
@@ -130,11 +136,14 @@ pub enum Error {
         /// The source in use.
         loaded: Arc<str>,
     },
-    /// TTAU_SET_RELATION after another relation was already in use.
-    RelationFixed {
-        /// The relation asked for.
+    /// A choice made too late: TTAU_SET_RELATION after another relation was
+    /// in use, TTAU_SET_TRIANGULATION after the grid was loaded with another.
+    AlreadyFixed {
+        /// What was chosen: "T(tau) relation", "triangulation".
+        what: &'static str,
+        /// The choice asked for.
         requested: &'static str,
-        /// The relation in use.
+        /// The choice in use.
         active: &'static str,
     },
     /// A bug: a panic caught at the library boundary.
@@ -170,12 +179,12 @@ impl Error {
     /// The IERR code of this error (see the `IERR_*` constants).
     pub fn code(&self) -> i32 {
         match self {
-            Error::InvalidArgument { .. } | Error::UnknownRelation { .. } => IERR_INVALID,
+            Error::InvalidArgument { .. } | Error::UnknownName { .. } => IERR_INVALID,
             Error::NoSolarSimulation { .. } => IERR_NO_DATA,
             Error::Outside { .. } => IERR_OUTSIDE,
             Error::NoHopfTable { .. } | Error::Io { .. } | Error::Parse { .. } => IERR_NO_DATA,
             Error::NoSolution { .. } => IERR_NO_SOLUTION,
-            Error::AlreadyLoaded { .. } | Error::RelationFixed { .. } => IERR_ALREADY_LOADED,
+            Error::AlreadyLoaded { .. } | Error::AlreadyFixed { .. } => IERR_ALREADY_LOADED,
             Error::Internal { .. } => IERR_INTERNAL,
             Error::Opacity { .. } => IERR_OPACITY,
             Error::Integration { .. } => IERR_NO_SOLUTION,
@@ -191,9 +200,6 @@ impl Error {
     }
 }
 
-/// Where the data file comes from, for messages.
-pub const DATA_URL: &str = "https://cdsarc.cds.unistra.fr/ftp/J/MNRAS/442/805/";
-
 impl Error {
     /// What went wrong, without the advice on how to fix it.
     pub fn description(&self) -> Description<'_> {
@@ -204,7 +210,7 @@ impl Error {
     /// gives its own).
     fn hint(&self) -> Option<&'static str> {
         match self {
-            Error::NoHopfTable { .. } => Some("load TtauFeH0.dat with Grid::from_path"),
+            Error::NoHopfTable { .. } => Some("use Grid::embedded() or Grid::from_path"),
             Error::Internal { .. } => Some("please report it"),
             _ => None,
         }
@@ -222,16 +228,16 @@ impl fmt::Display for Description<'_> {
             }
             Error::Outside { teff, log_g, nearest_teff, nearest_log_g } => write!(
                 f,
-                "outside the grid: (Teff = {} K, log g = {}) is outside the convex hull \
-                 of the simulations; values are taken at the nearest hull point \
+                "outside the grid: (Teff = {} K, log g = {}) is outside the triangles \
+                 of the simulations; values are taken at the nearest point of their boundary \
                  (Teff = {nearest_teff:.1} K, log g = {nearest_log_g:.4})",
                 Number(*teff),
                 Number(*log_g)
             ),
-            Error::UnknownRelation { name } => {
-                write!(f, "invalid argument: unknown T(tau) relation '{}'; valid names:", Clip(name))?;
-                for (k, r) in crate::Relation::ALL.iter().enumerate() {
-                    write!(f, "{} {}", if k == 0 { "" } else { "," }, r.name())?;
+            Error::UnknownName { what, name, valid } => {
+                write!(f, "invalid argument: unknown {what} '{}'; valid names:", Clip(name))?;
+                for (k, v) in valid.iter().enumerate() {
+                    write!(f, "{} {v}", if k == 0 { "" } else { "," })?;
                 }
                 Ok(())
             }
@@ -241,7 +247,7 @@ impl fmt::Display for Description<'_> {
                  which {source} does not have"
             ),
             Error::NoHopfTable { source } => {
-                write!(f, "no q(tau) table: {source} has alpha only; q(tau) needs TtauFeH0.dat ({DATA_URL})")
+                write!(f, "no q(tau) table: {source} has alpha only; q(tau) needs a grid file such as TtauFeH0.dat")
             }
             Error::NoSolution { t, t_min } => write!(
                 f,
@@ -254,10 +260,9 @@ impl fmt::Display for Description<'_> {
             Error::AlreadyLoaded { requested, loaded } => {
                 write!(f, "too late to load {requested}: the grid is already loaded from {loaded}")
             }
-            Error::RelationFixed { requested, active } => write!(
-                f,
-                "too late to choose the T(tau) relation '{requested}': '{active}' is already in use"
-            ),
+            Error::AlreadyFixed { what, requested, active } => {
+                write!(f, "too late to choose the {what} '{requested}': '{active}' is already in use")
+            }
             Error::Internal { message } => write!(f, "internal error in trampedach: {}", Clip(message)),
             Error::Opacity { ierr, lnp, lnt, kappa, dlnkap } => {
                 if *ierr != 0 {
@@ -291,12 +296,6 @@ impl fmt::Display for Error {
             Some(h) => write!(f, "; {h}"),
             None => Ok(()),
         }
-    }
-}
-
-impl From<crate::grid::Outside> for Error {
-    fn from(o: crate::grid::Outside) -> Error {
-        Error::Outside { teff: o.teff, log_g: o.log_g, nearest_teff: o.nearest_teff, nearest_log_g: o.nearest_log_g }
     }
 }
 

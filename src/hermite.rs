@@ -5,52 +5,71 @@
 //! other than at nodes (so it never overshoots the data). Here the abscissa
 //! is x = log10 tau, common to every simulation of the grid.
 
-/// Node slopes of Steffen's interpolant through (x[i], y[i]); `x` strictly increasing.
+/// Node slopes of Steffen's interpolant through (x[i], y[i]); `x` strictly
+/// increasing: the whole row at once (the library's tables need only the
+/// slopes around one interval; the tests compare the two).
+#[cfg(test)]
 pub(crate) fn slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
     let n = x.len();
     debug_assert_eq!(n, y.len());
-    match n {
-        0 => return Vec::new(),
-        1 => return vec![0.0],
-        2 => {
-            let s = (y[1] - y[0]) / (x[1] - x[0]);
-            return vec![s, s];
-        }
-        _ => {}
+    if n < 3 {
+        // One interval (or none): the straight line.
+        let s = if n == 2 { (y[1] - y[0]) / (x[1] - x[0]) } else { 0.0 };
+        return vec![s; n];
     }
     let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
     let s: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
+    let at = |(a, b): (f64, f64), s0: f64, s1: f64| a * s0 + b * s1;
     let mut m = vec![0.0; n];
     for i in 1..n - 1 {
-        let p = (s[i - 1] * h[i] + s[i] * h[i - 1]) / (h[i - 1] + h[i]);
-        m[i] = (sign(s[i - 1]) + sign(s[i])) * s[i - 1].abs().min(s[i].abs()).min(0.5 * p.abs());
+        m[i] = at(interior(s[i - 1], s[i], h[i] / (h[i - 1] + h[i])), s[i - 1], s[i]);
     }
-    m[0] = end_slope(s[0], s[1], h[0], h[1]);
-    m[n - 1] = end_slope(s[n - 2], s[n - 3], h[n - 2], h[n - 3]);
+    m[0] = at(end(s[0], s[1], h[0] / (h[0] + h[1])), s[0], s[1]);
+    m[n - 1] = at(end(s[n - 2], s[n - 3], h[n - 2] / (h[n - 2] + h[n - 3])), s[n - 2], s[n - 3]);
     m
 }
 
-/// Steffen's one-sided end slope (his eqs. 26-27), from the two end intervals:
-/// `s0`, `h0` the outermost, `s1`, `h1` the next.
-fn end_slope(s0: f64, s1: f64, h0: f64, h1: f64) -> f64 {
-    let p = s0 * (1.0 + h0 / (h0 + h1)) - s1 * h0 / (h0 + h1);
-    if p * s0 <= 0.0 {
-        0.0
-    } else if p.abs() > 2.0 * s0.abs() {
-        2.0 * s0
+// Steffen's slopes are piecewise linear in the data: at each node the rule
+// picks one of a few linear candidates. Written as the weights (a, b) of
+// the slope m = a s0 + b s1 on the slopes s0, s1 of the two intervals it
+// depends on, the same pick applies to any quantity that moves with the
+// data, such as the derivatives of q across the grid.
+
+/// Steffen's slope at an interior node, as weights on the slopes of the
+/// interval before (`s_before`) and after (`s_after`) it: the parabola's
+/// slope p = w s_before + (1 - w) s_after, w = h_after/(h_before + h_after),
+/// limited as m = (sign s_before + sign s_after) min(|s_before|, |s_after|, |p|/2).
+#[inline(always)]
+pub(crate) fn interior(s_before: f64, s_after: f64, w: f64) -> (f64, f64) {
+    // Opposite signs or a zero: a local extremum of the data, m = 0.
+    if !(s_before * s_after > 0.0) {
+        return (0.0, 0.0);
+    }
+    // Same signs: p has it too, and m is twice the smallest candidate.
+    let (a, b, half_p) = (s_before.abs(), s_after.abs(), 0.5 * (w * s_before + (1.0 - w) * s_after).abs());
+    if half_p <= a && half_p <= b {
+        (w, 1.0 - w)
+    } else if a <= b {
+        (2.0, 0.0)
     } else {
-        p
+        (0.0, 2.0)
     }
 }
 
-/// `sign` with sign(0) = 0, as Steffen's formula needs.
-fn sign(v: f64) -> f64 {
-    if v > 0.0 {
-        1.0
-    } else if v < 0.0 {
-        -1.0
+/// Steffen's one-sided end slope (his eqs. 26-27, MESA's `interp_pm`), as
+/// weights on the slopes of the end interval (`s_end`) and the next
+/// (`s_next`): the slope of the parabola through the three end points,
+/// p = s_end (1 + r) - s_next r with r = h_end/(h_end + h_next), set to 0
+/// when its sign is not s_end's and limited to 2 s_end.
+#[inline(always)]
+pub(crate) fn end(s_end: f64, s_next: f64, r: f64) -> (f64, f64) {
+    let p = s_end * (1.0 + r) - s_next * r;
+    if p * s_end <= 0.0 {
+        (0.0, 0.0)
+    } else if p.abs() > 2.0 * s_end.abs() {
+        (2.0, 0.0)
     } else {
-        0.0
+        (1.0 + r, -r)
     }
 }
 
@@ -71,6 +90,7 @@ pub(crate) struct Cubic {
 
 impl Cubic {
     /// The cubic through (x0, y0, m0) and (x0 + h, y1, m1).
+    #[cfg(test)]
     pub(crate) fn new(x0: f64, h: f64, (y0, m0): (f64, f64), (y1, m1): (f64, f64)) -> Cubic {
         Cubic { x0, h, inv_h: 1.0 / h, y0, m0, y1, m1 }
     }
@@ -110,22 +130,6 @@ impl Cubic {
         let t = (x - self.x0) * self.inv_h;
         let (c1, c2, c3) = self.coefficients();
         self.y0 + t * (c1 + t * (c2 + t * c3))
-    }
-
-    /// Smallest value of dy/dx over the interval: dy/dx is a quadratic in
-    /// t, so its minimum is at an end or at its vertex.
-    pub(crate) fn min_slope(&self) -> f64 {
-        let (c1, c2, c3) = self.coefficients();
-        // h dy/dx = c1 + 2 c2 t + 3 c3 t^2
-        let d = |t: f64| (c1 + t * (2.0 * c2 + 3.0 * t * c3)) * self.inv_h;
-        let mut m = d(0.0).min(d(1.0));
-        if c3 != 0.0 {
-            let tv = -c2 / (3.0 * c3);
-            if tv > 0.0 && tv < 1.0 {
-                m = m.min(d(tv));
-            }
-        }
-        m
     }
 }
 
@@ -191,9 +195,6 @@ mod tests {
             assert!(v >= prev - 1e-15 && d >= -1e-12, "not monotone at {xv}");
             prev = v;
         }
-        for i in 0..x.len() - 1 {
-            assert!(cubic(&x, &y, &m, i).min_slope() >= -1e-15);
-        }
     }
 
     #[test]
@@ -216,10 +217,31 @@ mod tests {
         }
     }
 
+    /// The weights against Steffen's formulas as published (his eqs. 11,
+    /// 26-27, as MESA's `interp_pm` writes them, with Fortran's sign(1, 0) = 1):
+    /// m = (sign s0 + sign s1) min(|s0|, |s1|, |p|/2), and the end rule.
     #[test]
-    fn min_slope_finds_interior_minimum() {
-        // y = x^3 - x on [-1, 1] has slope 3x^2 - 1, minimum -1 at x = 0.
-        let c = Cubic::new(-1.0, 2.0, (0.0, 2.0), (0.0, 2.0));
-        assert!((c.min_slope() + 1.0).abs() < 1e-14);
+    fn the_weights_are_steffens_formulas() {
+        let sign = |v: f64| if v >= 0.0 { 1.0 } else { -1.0 };
+        let mut rng = crate::TestRng(0x5EFF_E1A5_1990_0443);
+        let mut values = vec![0.0, 1.0, -1.0, 0.5, -2.0];
+        values.extend((0..400).map(|_| 4.0 * rng.next() - 2.0));
+        let mut checked = 0;
+        for (k, &s0) in values.iter().enumerate() {
+            for &s1 in values.iter().skip(k % 7).step_by(7) {
+                for w in [0.3, 0.5, 0.8] {
+                    let p = w * s0 + (1.0 - w) * s1;
+                    let want = (sign(s0) + sign(s1)) * s0.abs().min(s1.abs()).min(0.5 * p.abs());
+                    let (a, b) = interior(s0, s1, w);
+                    assert!((a * s0 + b * s1 - want).abs() <= 1e-15 * (1.0 + want.abs()), "{s0} {s1} {w}");
+                    let pe = s0 * (1.0 + w) - s1 * w;
+                    let want = if pe * s0 <= 0.0 { 0.0 } else if pe.abs() > 2.0 * s0.abs() { 2.0 * s0 } else { pe };
+                    let (a, b) = end(s0, s1, w);
+                    assert!((a * s0 + b * s1 - want).abs() <= 1e-15 * (1.0 + want.abs()), "end {s0} {s1} {w}");
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 20_000, "{checked}");
     }
 }

@@ -1,15 +1,21 @@
-//! Hopf functions q(tau) of the simulations, their interpolation in tau, and
-//! the T(tau) relation T^4 = (3/4) Teff^4 [tau + q(tau)] with its inverse.
+//! Hopf functions q(tau) of the simulations, and q at a located point.
 //!
-//! Every simulation's q is tabulated on one log10 tau grid. At a point of the
-//! (Teff, log g) plane q is the weighted sum of (at most) three simulations'
-//! q at the same tau, each interpolated in x = log10 tau with Steffen's C1
-//! monotone cubic. Beyond the table q is held at its end value.
+//! Every simulation's q is tabulated on one log10 tau grid x_0 < ... < x_n-1.
+//! At a point of the (Teff, log g) plane the *row* of the point is q at
+//! each tabulated depth, the weighted sum of (at most) three simulations'
+//! q there; between depths q(x) is Steffen's monotone cubic of that row, as
+//! the routine distributed with the paper builds it (MESA's `interp_pm`):
+//! the slope at each depth from the row around it (`hermite.rs`). At x only
+//! the row at the four depths around x is needed. Beyond the table q is
+//! held at its end value, with zero derivatives.
 
 use std::f64::consts::LN_10;
 
 use crate::data::HopfColumns;
+use crate::fastlog::log10;
 use crate::hermite::{self, Cubic};
+use crate::locate::{WeightGradient, Weights};
+use crate::roots;
 
 /// q and its derivative at one depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,30 +52,103 @@ impl Hopf2 {
     }
 }
 
-/// Tabulated q with Steffen slopes, node-major: `qm[k * n + i]` is
-/// (q, dq/dx) of node k at depth i, x = log10 tau, so that one interval of
-/// one node is 32 contiguous bytes.
+/// q and its partial derivatives across the grid at one depth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct QGrad {
+    pub q: f64,
+    /// dq / d log10 Teff at fixed tau and log g.
+    pub dq_du: f64,
+    /// dq / d log10 g at fixed tau and Teff.
+    pub dq_dv: f64,
+}
+
+/// What Steffen's rule needs of interval i = [x_i, x_i+1]: its start and
+/// width, the widths of its neighbours, and the parabolas' weights at its
+/// two ends (hermite::interior's w inside the table, hermite::end's r at
+/// its ends).
+#[derive(Clone, Copy, Debug)]
+struct Interval {
+    x0: f64,
+    h: f64,
+    inv_h: f64,
+    /// 1/h of the intervals before and after (0 where there is none).
+    inv_h_before: f64,
+    inv_h_after: f64,
+    w0: f64,
+    w1: f64,
+    /// Interval 0, the last interval.
+    first: bool,
+    last: bool,
+}
+
+/// The end slopes of an interval's cubic as weights on the slopes of the
+/// intervals before it, itself and after it: the picks of Steffen's rule,
+/// which apply to anything that moves with the row.
+#[derive(Clone, Copy, Debug)]
+struct Picks {
+    m0: [f64; 3],
+    m1: [f64; 3],
+}
+
+impl Interval {
+    /// The interval slopes of a row [q_i-1, q_i, q_i+1, q_i+2] (the ends
+    /// repeated where the table ends).
+    #[inline(always)]
+    fn slopes(&self, r: &[f64; 4]) -> [f64; 3] {
+        [(r[1] - r[0]) * self.inv_h_before, (r[2] - r[1]) * self.inv_h, (r[3] - r[2]) * self.inv_h_after]
+    }
+
+    /// Steffen's picks for interval slopes s = [before, this, after].
+    #[inline(always)]
+    fn picks(&self, s: &[f64; 3]) -> Picks {
+        // A table of two depths is one straight line.
+        let line = [0.0, 1.0, 0.0];
+        let m0 = if !self.first {
+            let (a, b) = hermite::interior(s[0], s[1], self.w0);
+            [a, b, 0.0]
+        } else if !self.last {
+            let (a, b) = hermite::end(s[1], s[2], self.w0);
+            [0.0, a, b]
+        } else {
+            line
+        };
+        let m1 = if !self.last {
+            let (a, b) = hermite::interior(s[1], s[2], self.w1);
+            [0.0, a, b]
+        } else if !self.first {
+            let (a, b) = hermite::end(s[1], s[0], self.w1);
+            [b, a, 0.0]
+        } else {
+            line
+        };
+        Picks { m0, m1 }
+    }
+
+    /// The cubic of a row with given picks.
+    #[inline(always)]
+    fn cubic(&self, r: &[f64; 4], s: &[f64; 3], p: &Picks) -> Cubic {
+        let dot = |c: &[f64; 3]| c[0] * s[0] + c[1] * s[1] + c[2] * s[2];
+        Cubic { x0: self.x0, h: self.h, inv_h: self.inv_h, y0: r[1], m0: dot(&p.m0), y1: r[2], m1: dot(&p.m1) }
+    }
+}
+
+/// Tabulated q of every simulation, node-major: `q[k * n + i]` is node k
+/// at depth i, so that the four depths around any x are contiguous.
 #[derive(Clone, Debug)]
 pub(crate) struct HopfTable {
     log_tau: Vec<f64>,
     tau: Vec<f64>,
-    n: usize,
-    qm: Vec<[f64; 2]>,
-    /// Node-major q alone, for `column`.
-    q: Vec<f64>,
-    /// 1 / (x[i+1] - x[i]).
-    inv_h: Vec<f64>,
     /// ln tau of the tabulated depths.
     ln_tau: Vec<f64>,
-    /// Node-major |jump| of d2q/dx2 at each tabulated depth (where the
-    /// cubic is only C1); at the two ends |dq/dx| (q is held constant beyond).
-    kinks: Vec<f64>,
+    n: usize,
+    q: Vec<f64>,
+    intervals: Vec<Interval>,
     /// The interval of x, found by arithmetic on a uniform grid or not:
     /// bins no wider than the smallest interval, each with the interval at
     /// its start (None for a table that would need too many bins).
     index: Option<IntervalIndex>,
-    /// tau + q(tau) increases with tau for every node, so it does for any
-    /// convex combination of nodes and tau_of_t has exactly one root.
+    /// tau + q increases from depth to depth for every node, so it does for
+    /// any row: a binary search finds the interval of a root.
     monotone: bool,
 }
 
@@ -123,14 +202,12 @@ impl HopfTable {
         let x = &columns.log_tau;
         let n = x.len();
         let tau: Vec<f64> = x.iter().map(|&v| 10f64.powf(v)).collect();
-        let mut q = Vec::with_capacity(n * columns.q.len());
-        let mut qm = Vec::with_capacity(q.capacity());
         let mut monotone = true;
         for (k, col) in columns.q.iter().enumerate() {
-            let m = hermite::slopes(x, col);
             // T^4 must be positive at every depth: q(tau -> 0) > 0, and
             // tau + q > 0 over each interval (Steffen's cubic stays between
-            // its end values, so the smaller end bounds it).
+            // its end values, so the smaller end bounds it; a row is a
+            // convex combination of columns, so this holds for every row).
             if col[0] <= 0.0 {
                 return Err((k, 0, "q at the smallest tau must be > 0 (T(tau -> 0) would not be positive)"));
             }
@@ -138,29 +215,41 @@ impl HopfTable {
                 if tau[i] + col[i].min(col[i + 1]) <= 0.0 {
                     return Err((k, i + 1, "tau + q(tau) must stay > 0 (T^4 would not be positive)"));
                 }
-                let c = Cubic::new(x[i], x[i + 1] - x[i], (col[i], m[i]), (col[i + 1], m[i + 1]));
-                if tau[i] * LN_10 + c.min_slope() <= 0.0 {
-                    monotone = false;
+                monotone &= tau[i] + col[i] < tau[i + 1] + col[i + 1];
+            }
+        }
+        let h: Vec<f64> = x.windows(2).map(|p| p[1] - p[0]).collect();
+        let inv = |i: Option<usize>| i.and_then(|i| h.get(i)).map_or(0.0, |&h| 1.0 / h);
+        let intervals = (0..n - 1)
+            .map(|i| {
+                let (first, last) = (i == 0, i == n - 2);
+                // Interior weight at depth j: h_j/(h_j-1 + h_j); end ratio
+                // at depth 0: h_0/(h_0 + h_1), at depth n-1: h_n-2/(h_n-2 + h_n-3).
+                let w0 = if !first { h[i] / (h[i - 1] + h[i]) } else if !last { h[0] / (h[0] + h[1]) } else { 0.0 };
+                let w1 = if !last { h[i + 1] / (h[i] + h[i + 1]) } else if !first { h[n - 2] / (h[n - 2] + h[n - 3]) } else { 0.0 };
+                Interval {
+                    x0: x[i],
+                    h: h[i],
+                    inv_h: 1.0 / h[i],
+                    inv_h_before: inv(i.checked_sub(1)),
+                    inv_h_after: inv((i + 1 < n - 1).then_some(i + 1)),
+                    w0,
+                    w1,
+                    first,
+                    last,
                 }
-            }
-            q.extend_from_slice(col);
-            qm.extend(col.iter().zip(&m).map(|(&a, &b)| [a, b]));
-        }
-        let index = IntervalIndex::new(x);
-        let inv_h = x.windows(2).map(|p| 1.0 / (p[1] - p[0])).collect();
-        let ln_tau = x.iter().map(|v| v * LN_10).collect();
-        let mut kinks = Vec::with_capacity(qm.len());
-        for col in qm.chunks(n) {
-            let cubic = |i: usize| Cubic::new(x[i], x[i + 1] - x[i], (col[i][0], col[i][1]), (col[i + 1][0], col[i + 1][1]));
-            for i in 0..n {
-                kinks.push(if i == 0 || i == n - 1 {
-                    col[i][1].abs()
-                } else {
-                    (cubic(i).eval2(x[i]).2 - cubic(i - 1).eval2(x[i]).2).abs()
-                });
-            }
-        }
-        Ok(HopfTable { log_tau: x.clone(), tau, n, qm, q, inv_h, ln_tau, kinks, index, monotone })
+            })
+            .collect();
+        Ok(HopfTable {
+            log_tau: x.clone(),
+            ln_tau: x.iter().map(|v| v * LN_10).collect(),
+            tau,
+            n,
+            q: columns.q.concat(),
+            intervals,
+            index: IntervalIndex::new(x),
+            monotone,
+        })
     }
 
     /// The tabulated log10 tau.
@@ -173,57 +262,13 @@ impl HopfTable {
         &self.q[k * self.n..(k + 1) * self.n]
     }
 
-    /// Weighted q at table row i.
-    #[inline]
-    fn q_row(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> f64 {
-        match self.q_row_get(nodes, w, i) {
-            Some(q) => q,
-            None => panic!("depth {i} or a node is not in the q(tau) table"),
-        }
-    }
-
-    /// [`HopfTable::q_row`] without a panic.
-    #[inline(always)]
-    fn q_row_get(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Option<f64> {
-        let q = |k: usize| self.qm.get(nodes[k] * self.n + i).map(|m| m[0]);
-        Some(w[0] * q(0)? + w[1] * q(1)? + w[2] * q(2)?)
-    }
-
-    /// The weighted cubic on interval i: q is linear in the nodes' data, so
-    /// the three nodes' end values and slopes are combined first.
-    #[inline(always)]
-    fn cubic(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Cubic {
-        match self.cubic_get(nodes, w, i) {
-            Some(c) => c,
-            None => panic!("interval {i} or a node is not in the q(tau) table"),
-        }
-    }
-
-    /// [`HopfTable::cubic`], None for an interval or node not in the table
-    /// (never, for the intervals and nodes the callers pass): the fast path
-    /// has no panic to unwind from.
-    #[inline(always)]
-    fn cubic_get(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize) -> Option<Cubic> {
-        let mut c = [0.0; 4];
-        for k in 0..3 {
-            let j = nodes[k] * self.n + i;
-            let ([q0, m0], [q1, m1]) = (*self.qm.get(j)?, *self.qm.get(j + 1)?);
-            c[0] += w[k] * q0;
-            c[1] += w[k] * m0;
-            c[2] += w[k] * q1;
-            c[3] += w[k] * m1;
-        }
-        let (x0, x1) = (*self.log_tau.get(i)?, *self.log_tau.get(i + 1)?);
-        Some(Cubic { x0, h: x1 - x0, inv_h: *self.inv_h.get(i)?, y0: c[0], m0: c[1], y1: c[2], m1: c[3] })
-    }
-
     /// The interval i with x[i] <= x < x[i+1] (the last, for x at the end),
     /// for x inside the table.
     #[inline(always)]
     fn interval(&self, x: f64) -> usize {
         let last = self.n - 2;
         let Some(index) = &self.index else {
-            return (self.log_tau.partition_point(|&v| v <= x) - 1).min(last);
+            return (self.log_tau.partition_point(|&v| v <= x).max(1) - 1).min(last);
         };
         let mut i = index.start(x);
         // A bin holds at most one tabulated depth; rounding of the bin may
@@ -238,117 +283,211 @@ impl HopfTable {
         i
     }
 
-    /// q and dq/dtau at tau > 0 for the weighted nodes.
+    /// `weights` of `nodes` summed at the depths i-1..=i+2 (clamped to the
+    /// table: the ends repeated), or None for a node or depth not in the
+    /// table (never, for what the callers pass: the fast path has no panic).
+    #[inline(always)]
+    fn rows(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<[f64; 4]> {
+        let depth = [i.saturating_sub(1), i, i + 1, (i + 2).min(self.n - 1)];
+        let mut r = [0.0; 4];
+        for k in 0..3 {
+            let col = self.q.get(nodes[k] * self.n..(nodes[k] + 1) * self.n)?;
+            for (rj, &d) in r.iter_mut().zip(&depth) {
+                *rj += weights[k] * *col.get(d)?;
+            }
+        }
+        Some(r)
+    }
+
+    /// One depth of a row.
+    #[inline(always)]
+    fn row(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<f64> {
+        let q = |k: usize| self.q.get(nodes[k] * self.n + i).copied();
+        Some(weights[0] * q(0)? + weights[1] * q(1)? + weights[2] * q(2)?)
+    }
+
+    /// The cubic of interval i of a row, with its picks and interval slopes.
+    #[inline(always)]
+    fn cubic(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<(Cubic, Picks)> {
+        let int = self.intervals.get(i)?;
+        let r = self.rows(nodes, weights, i)?;
+        let s = int.slopes(&r);
+        let p = int.picks(&s);
+        Some((int.cubic(&r, &s, &p), p))
+    }
+}
+
+/// Which end of the table x is beyond, if any: q is held there.
+enum Beyond {
+    Top,
+    Bottom,
+}
+
+/// q(tau) at one located point: the table and the point's weights.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct HopfAt<'a> {
+    table: &'a HopfTable,
+    nodes: [usize; 3],
+    w: [f64; 3],
+}
+
+impl<'a> HopfAt<'a> {
+    /// q at the point of `w`.
+    #[inline(always)]
+    pub(crate) fn new(table: &'a HopfTable, w: &Weights) -> HopfAt<'a> {
+        HopfAt { table, nodes: w.nodes, w: w.w }
+    }
+
+    /// q of node k alone.
+    pub(crate) fn node(table: &'a HopfTable, k: usize) -> HopfAt<'a> {
+        HopfAt { table, nodes: [k; 3], w: [1.0, 0.0, 0.0] }
+    }
+
+    #[inline(always)]
+    fn beyond(&self, x: f64) -> Option<Beyond> {
+        let t = self.table;
+        if !(x >= t.log_tau[0]) {
+            Some(Beyond::Top)
+        } else if x > t.log_tau[t.n - 1] {
+            Some(Beyond::Bottom)
+        } else {
+            None
+        }
+    }
+
+    fn end_row(&self, b: Beyond) -> usize {
+        match b {
+            Beyond::Top => 0,
+            Beyond::Bottom => self.table.n - 1,
+        }
+    }
+
+    /// q and dq/dtau at tau > 0.
     #[inline]
-    pub(crate) fn eval(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64) -> Hopf {
-        match self.eval_get(nodes, w, tau, log10(tau)) {
+    pub(crate) fn eval(&self, tau: f64) -> Hopf {
+        match self.eval_x(tau, log10(tau)) {
             Some(h) => h,
             None => panic!("a node is not in the q(tau) table"),
         }
     }
 
-    /// [`HopfTable::eval`] at x = log10 tau, inline and without a panic,
-    /// for the fast path (None for a node not in the table: never).
+    /// [`HopfAt::eval`] at x = log10 tau, inline and without a panic, for
+    /// the fast path (None for a node not in the table: never).
     #[inline(always)]
-    pub(crate) fn eval_get(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64, x: f64) -> Option<Hopf> {
-        let (first, last) = (*self.log_tau.first()?, *self.log_tau.last()?);
+    pub(crate) fn eval_x(&self, tau: f64, x: f64) -> Option<Hopf> {
+        let t = self.table;
+        let (first, last) = (*t.log_tau.first()?, *t.log_tau.last()?);
         if !(x >= first) || x > last {
-            // Beyond the table q is held at its end value.
-            let row = if x > last { self.n - 1 } else { 0 };
-            return Some(Hopf { q: self.q_row_get(nodes, w, row)?, dq_dtau: 0.0 });
+            let row = if x > last { t.n - 1 } else { 0 };
+            return Some(Hopf { q: t.row(&self.nodes, &self.w, row)?, dq_dtau: 0.0 });
         }
-        let (q, dq_dx) = self.cubic_get(nodes, w, self.interval(x))?.eval(x);
+        let (q, dq_dx) = t.cubic(&self.nodes, &self.w, t.interval(x))?.0.eval(x);
         Some(Hopf { q, dq_dtau: dq_dx / (tau * LN_10) })
     }
 
-    /// q and its first two derivatives in tau, for the weighted nodes.
-    /// Beyond the table both derivatives are 0; at a tabulated depth the
-    /// second is that of the interval above it (q is only C1 there).
-    pub(crate) fn eval2(&self, nodes: &[usize; 3], w: &[f64; 3], tau: f64) -> Hopf2 {
+    /// q and its first two derivatives in tau. Beyond the table both
+    /// derivatives are 0; at a tabulated depth the second is that of the
+    /// interval above it (q is only C1 there).
+    pub(crate) fn eval2(&self, tau: f64) -> Hopf2 {
         let x = log10(tau);
-        let last = self.n - 1;
-        if !(x >= self.log_tau[0]) {
-            return Hopf2 { q: self.q_row(nodes, w, 0), dq_dtau: 0.0, d2q_dtau2: 0.0 };
+        let t = self.table;
+        if let Some(b) = self.beyond(x) {
+            return Hopf2 { q: self.at_row(self.end_row(b)), dq_dtau: 0.0, d2q_dtau2: 0.0 };
         }
-        if x > self.log_tau[last] {
-            return Hopf2 { q: self.q_row(nodes, w, last), dq_dtau: 0.0, d2q_dtau2: 0.0 };
-        }
-        let (q, q_x, q_xx) = self.cubic(nodes, w, self.interval(x)).eval2(x);
+        let (q, q_x, q_xx) = self.interval_cubic(t.interval(x)).eval2(x);
         Hopf2::from_log10(tau, q, q_x, q_xx)
     }
 
-    /// q of each of three nodes at tau, unweighted (for gradients across the grid).
-    #[inline]
-    pub(crate) fn node_values(&self, nodes: &[usize; 3], tau: f64) -> [f64; 3] {
+    /// q and its derivatives in log10 Teff and log10 g at fixed tau, with
+    /// `g` the weights' gradient: the same cubic applied to the row's
+    /// gradient, with the picks of the row itself (Steffen's slopes are
+    /// linear in the row wherever they are smooth).
+    pub(crate) fn with_gradient(&self, tau: f64, g: &WeightGradient) -> QGrad {
         let x = log10(tau);
-        let last = self.n - 1;
-        let row = if !(x >= self.log_tau[0]) {
-            Some(0)
-        } else if x > self.log_tau[last] {
-            Some(last)
-        } else {
-            None
+        let t = self.table;
+        const NOT_IN_TABLE: &str = "a node is not in the q(tau) table";
+        if let Some(b) = self.beyond(x) {
+            let i = self.end_row(b);
+            let at = |w: &[f64; 3], nodes: &[usize; 3]| t.row(nodes, w, i).expect(NOT_IN_TABLE);
+            return QGrad { q: at(&self.w, &self.nodes), dq_du: at(&g.du, &g.nodes), dq_dv: at(&g.dv, &g.nodes) };
+        }
+        let i = t.interval(x);
+        let (c, picks) = t.cubic(&self.nodes, &self.w, i).expect(NOT_IN_TABLE);
+        let int = &t.intervals[i];
+        let along = |d: &[f64; 3]| {
+            let r = t.rows(&g.nodes, d, i).expect(NOT_IN_TABLE);
+            int.cubic(&r, &int.slopes(&r), &picks).value(x)
         };
-        match row {
-            Some(i) => nodes.map(|k| self.qm[k * self.n + i][0]),
-            None => {
-                // Each node's own cubic (not the weighted one with weights
-                // (1, 0, 0): a third of the work, the same value).
-                let i = self.interval(x);
-                let (x0, h, inv_h) = (self.log_tau[i], self.log_tau[i + 1] - self.log_tau[i], self.inv_h[i]);
-                nodes.map(|k| {
-                    let ([y0, m0], [y1, m1]) = (self.qm[k * self.n + i], self.qm[k * self.n + i + 1]);
-                    Cubic { x0, h, inv_h, y0, m0, y1, m1 }.value(x)
-                })
-            }
+        QGrad { q: c.value(x), dq_du: along(&g.du), dq_dv: along(&g.dv) }
+    }
+
+    /// The row at depth i.
+    fn at_row(&self, i: usize) -> f64 {
+        self.table.row(&self.nodes, &self.w, i).unwrap_or_else(|| panic!("depth {i} or a node is not in the q(tau) table"))
+    }
+
+    /// The cubic of interval i.
+    fn interval_cubic(&self, i: usize) -> Cubic {
+        match self.table.cubic(&self.nodes, &self.w, i) {
+            Some((c, _)) => c,
+            None => panic!("interval {i} or a node is not in the q(tau) table"),
         }
     }
 
-    /// The first tabulated depth with ln tau > s where q(tau) of the weighted
-    /// nodes is not smooth enough for an integrator to step across: the two
-    /// ends of the table (q is held beyond them: dq/dtau jumps), and the
-    /// depths where d2q/dx2 jumps by more than `jump(tau, q)`.
-    pub(crate) fn next_kink(&self, nodes: &[usize; 3], w: &[f64; 3], s: f64, jump: impl Fn(f64, f64) -> f64) -> f64 {
-        let last = self.n - 1;
-        let mut i = self.ln_tau.partition_point(|&v| v <= s);
+    /// tau of the first tabulated depth: above it q is constant.
+    pub(crate) fn top(&self) -> f64 {
+        self.table.tau[0]
+    }
+
+    /// The first tabulated depth with ln tau > s where q(tau) is not smooth
+    /// enough for an integrator to step across: the two ends of the table
+    /// (q is held beyond them: dq/dtau jumps), and the depths where d2q/dx2
+    /// jumps by more than `jump(tau, q)`.
+    pub(crate) fn next_kink(&self, s: f64, jump: impl Fn(f64, f64) -> f64) -> f64 {
+        let t = self.table;
+        let last = t.n - 1;
+        let mut i = t.ln_tau.partition_point(|&v| v <= s);
         while i <= last {
             if i == 0 || i == last {
-                return self.ln_tau[i];
+                return t.ln_tau[i];
             }
-            let size: f64 = (0..3).map(|k| w[k].abs() * self.kinks[nodes[k] * self.n + i]).sum();
-            if size > jump(self.tau[i], self.q_row(nodes, w, i)) {
-                return self.ln_tau[i];
+            let x = t.log_tau[i];
+            let size = (self.interval_cubic(i).eval2(x).2 - self.interval_cubic(i - 1).eval2(x).2).abs();
+            if size > jump(t.tau[i], self.at_row(i)) {
+                return t.ln_tau[i];
             }
             i += 1;
         }
         f64::INFINITY
     }
 
-    /// The smallest tau > 0 at which tau + q(tau) = r, with r = (4/3)(T/Teff)^4.
-    /// `Err(q0)` when there is none; q0 = q(tau -> 0).
-    pub(crate) fn solve(&self, nodes: &[usize; 3], w: &[f64; 3], r: f64) -> Result<f64, f64> {
-        let last = self.n - 1;
-        let q0 = self.q_row(nodes, w, 0);
+    /// The smallest tau > 0 at which tau + q(tau) = r, with r = (4/3)(T/Teff)^4
+    /// (in the first interval where tau + q reaches r). `Err(q0)` when there
+    /// is none; q0 = q(tau -> 0).
+    pub(crate) fn solve(&self, r: f64) -> Result<f64, f64> {
+        let t = self.table;
+        let last = t.n - 1;
+        let q0 = self.at_row(0);
         // Above the table's first depth q is constant: tau = r - q0.
-        if r > q0 && r - q0 < self.tau[0] {
+        if r > q0 && r - q0 < t.tau[0] {
             return Ok(r - q0);
         }
-        let f = |i: usize| self.tau[i] + self.q_row(nodes, w, i);
+        let f = |i: usize| t.tau[i] + self.at_row(i);
         // Row i with f(i-1) < r <= f(i), or none.
-        let row = if self.monotone {
-            let i = partition(self.n, |i| f(i) < r);
+        let row = if t.monotone {
+            let i = roots::partition(t.n, |i| f(i) < r);
             (i <= last).then_some(i)
         } else {
-            (0..self.n).find(|&i| f(i) >= r && (i == 0 || f(i - 1) < r))
+            (0..t.n).find(|&i| f(i) >= r && (i == 0 || f(i - 1) < r))
         };
         match row {
-            Some(0) if f(0) == r => Ok(self.tau[0]),
+            Some(0) if f(0) == r => Ok(t.tau[0]),
             Some(0) => Err(q0),
-            Some(i) if f(i) == r => Ok(self.tau[i]),
-            Some(i) => Ok(self.newton(nodes, w, i - 1, r)),
+            Some(i) if f(i) == r => Ok(t.tau[i]),
+            Some(i) => Ok(self.newton(i - 1, r)),
             None => {
-                let q_end = self.q_row(nodes, w, last);
-                if r - q_end > self.tau[last] { Ok(r - q_end) } else { Err(q0) }
+                let q_end = self.at_row(last);
+                if r - q_end > t.tau[last] { Ok(r - q_end) } else { Err(q0) }
             }
         }
     }
@@ -357,12 +496,13 @@ impl HopfTable {
     /// g(tau) = tau + q(tau) - r changes sign from - to +. In tau, g is
     /// nearly linear (deep, q constant) or concave (near the surface), so
     /// Newton from the secant converges in a few steps.
-    fn newton(&self, nodes: &[usize; 3], w: &[f64; 3], i: usize, r: f64) -> f64 {
-        let cubic = self.cubic(nodes, w, i);
-        let (a, b) = (self.tau[i], self.tau[i + 1]);
+    fn newton(&self, i: usize, r: f64) -> f64 {
+        let cubic = self.interval_cubic(i);
+        let t = self.table;
+        let (a, b) = (t.tau[i], t.tau[i + 1]);
         let (ga, gb) = (a + cubic.y0 - r, b + cubic.y1 - r);
         let start = a + (b - a) * (-ga / (gb - ga));
-        safeguarded_newton(a, b, start, |tau| {
+        roots::safeguarded_newton(a, b, start, |tau| {
             // g and dg/dtau both times s = tau ln 10 > 0 (same sign, same
             // Newton step): one division per step instead of two.
             let (q, dq_dx) = cubic.eval(log10(tau));
@@ -370,66 +510,6 @@ impl HopfTable {
             ((tau + q - r) * s, s + dq_dx)
         })
     }
-}
-
-/// The root of g in [a, b], where g(a) < 0 < g(b): Newton steps from
-/// `start`, bisection whenever a step would leave the shrinking bracket,
-/// to the resolution of a double. `g` returns (g, dg/dtau), or both times
-/// the same positive factor.
-pub(crate) fn safeguarded_newton(mut a: f64, mut b: f64, start: f64, g: impl Fn(f64) -> (f64, f64)) -> f64 {
-    let mut tau = start;
-    let (mut previous, mut newton_before) = (f64::INFINITY, false);
-    for _ in 0..200 {
-        let (value, slope) = g(tau);
-        if value == 0.0 {
-            break;
-        }
-        if value < 0.0 {
-            a = tau;
-        } else {
-            b = tau;
-        }
-        let newton = tau - value / slope;
-        let next = if newton > a && newton < b { newton } else { a + 0.5 * (b - a) };
-        let step = (next - tau).abs();
-        tau = next;
-        if step <= 1e-15 * tau || b - a <= 1e-15 * tau {
-            break;
-        }
-        // Two Newton steps in a row, converging quadratically (each the
-        // square of the last, in ratio), predict the error after this one,
-        // step (step / previous)^2: when that is below the resolution of a
-        // double, one evaluation of g is saved.
-        if next == newton && newton_before && step * step * step <= 1e-17 * tau * previous * previous {
-            break;
-        }
-        (previous, newton_before) = (step, next == newton);
-    }
-    tau
-}
-
-use crate::fastlog::log10;
-
-/// First i in 0..n for which `below(i)` is false, for `below` true then false.
-fn partition(n: usize, below: impl Fn(usize) -> bool) -> usize {
-    let (mut lo, mut hi) = (0, n);
-    while lo < hi {
-        let mid = (lo + hi) / 2;
-        if below(mid) {
-            lo = mid + 1;
-        } else {
-            hi = mid;
-        }
-    }
-    lo
-}
-
-/// T and dT/dtau from the T(tau) relation.
-#[inline]
-pub(crate) fn temperature(teff: f64, tau: f64, h: Hopf) -> (f64, f64) {
-    let s = tau + h.q;
-    let t = teff * (0.75 * s).sqrt().sqrt();
-    (t, 0.25 * t * (1.0 + h.dq_dtau) / s)
 }
 
 #[cfg(test)]
@@ -459,6 +539,29 @@ mod tests {
                 let i = t.interval(p);
                 let search = (x.partition_point(|&v| v <= p) - 1).min(x.len() - 2);
                 assert_eq!(i, search, "x = {p}");
+            }
+        }
+    }
+
+    /// The row's cubic against the Steffen interpolant of the whole row
+    /// built independently (`hermite::slopes` over every depth): the same
+    /// curve, at every x, for tables of 2, 3, 4 and many depths.
+    #[test]
+    fn four_depths_give_the_cubic_of_the_whole_row() {
+        for n in [2usize, 3, 4, 5, 12] {
+            let x: Vec<f64> = (0..n).map(|i| -2.0 + 0.7 * i as f64 + 0.05 * (i * i) as f64).collect();
+            let cols: Vec<Vec<f64>> = (0..3).map(|k| x.iter().map(|v| 0.5 + 0.2 * (v * (1.0 + k as f64)).sin() + 0.1 * k as f64).collect()).collect();
+            let t = HopfTable::new(&HopfColumns { log_tau: x.clone(), q: cols.clone(), lines: (0..n).collect() }).unwrap();
+            let w = [0.2, 0.5, 0.3];
+            let row: Vec<f64> = (0..n).map(|i| (0..3).map(|k| w[k] * cols[k][i]).sum()).collect();
+            let m = hermite::slopes(&x, &row);
+            let at = HopfAt { table: &t, nodes: [0, 1, 2], w };
+            for k in 0..=200 {
+                let xv = x[0] + (x[n - 1] - x[0]) * k as f64 / 200.0;
+                let i = x.windows(2).position(|p| xv < p[1]).unwrap_or(n - 2);
+                let want = Cubic::new(x[i], x[i + 1] - x[i], (row[i], m[i]), (row[i + 1], m[i + 1])).eval(xv);
+                let got = at.interval_cubic(t.interval(xv)).eval(xv);
+                assert!((got.0 - want.0).abs() < 1e-14 && (got.1 - want.1).abs() < 1e-12, "n = {n}, x = {xv}: {got:?} {want:?}");
             }
         }
     }

@@ -37,16 +37,13 @@ impl Relation {
         Relation::ValC,
     ];
 
+    /// The names `TRAMPEDACH_TTAU` and `TTAU_SET_RELATION` take, in the
+    /// order of [`Relation::ALL`].
+    pub const NAMES: [&'static str; 6] = ["grid", "grid_solar", "trampedach_solar", "eddington", "krishna_swamy", "val_c"];
+
     /// The name used by `TRAMPEDACH_TTAU` and `TTAU_SET_RELATION`.
     pub fn name(self) -> &'static str {
-        match self {
-            Relation::Grid => "grid",
-            Relation::GridSolar => "grid_solar",
-            Relation::TrampedachSolar => "trampedach_solar",
-            Relation::Eddington => "eddington",
-            Relation::KrishnaSwamy => "krishna_swamy",
-            Relation::ValC => "val_c",
-        }
+        Relation::NAMES[self as usize]
     }
 
     /// The relation of a name, case-insensitive, surrounding blanks ignored.
@@ -55,7 +52,7 @@ impl Relation {
         Relation::ALL
             .into_iter()
             .find(|r| r.name().eq_ignore_ascii_case(wanted))
-            .ok_or_else(|| Error::UnknownRelation { name: Arc::from(wanted) })
+            .ok_or_else(|| Error::UnknownName { what: "T(tau) relation", name: Arc::from(wanted), valid: &Relation::NAMES })
     }
 
     /// True for the relations that need the grid's Hopf-function table.

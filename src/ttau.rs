@@ -1,15 +1,24 @@
 //! One T(tau) relation on one grid: q(tau) and its derivatives, the
-//! temperature T^4 = (3/4) Teff^4 [tau + q(tau)] and its inverse, and the
-//! radiative-gradient factor that carries the relation through the envelope.
+//! temperature T^4 = (3/4) Teff^4 [tau + q(tau)] and its inverse (the one
+//! place these formulas are written), and the radiative-gradient factor
+//! that carries the relation through the envelope.
+//!
+//! Each routine has up to three paths, each answering what the one before
+//! could not: `*_if_clear` for a point clear inside a triangle (the short
+//! path of the C boundary), `*_by_cells` wherever the cell table answers
+//! alone (clear inside, or outside), and `*_general` for every call. They
+//! give the same bits wherever more than one answers.
 
 use std::f64::consts::LN_10;
 use std::sync::Arc;
 
 use crate::error::{self, Error};
-use crate::grid::{Grid, Interp, Location};
-use crate::hopf::{self, Hopf, Hopf2, HopfTable};
+use crate::grid::Grid;
+use crate::hopf::{Hopf, Hopf2, HopfAt, QGrad};
+use crate::locate::WeightGradient;
+use crate::located::{Interp, Location};
 use crate::relation::{Analytic, Kind, Relation, Table};
-use crate::triangulation::{WeightGradient, Weights};
+use crate::roots;
 
 /// T and dT/dtau at one depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,12 +42,34 @@ pub struct TemperatureD {
     pub dt_dlog_g: f64,
 }
 
+/// T and dT/dtau from T^4 = (3/4) Teff^4 [tau + q].
+#[inline(always)]
+pub(crate) fn temperature(teff: f64, tau: f64, h: Hopf) -> Temperature {
+    let s = tau + h.q;
+    let t = teff * (0.75 * s).sqrt().sqrt();
+    Temperature { t, dt_dtau: 0.25 * t * (1.0 + h.dq_dtau) / s }
+}
+
+/// ln T from the relation, ln Teff given: ln T = ln Teff + ln(3/4 (tau + q))/4.
+/// d ln T/dq = 1/(4 (tau + q)).
+#[inline(always)]
+pub(crate) fn ln_temperature(ln_teff: f64, tau: f64, q: f64) -> f64 {
+    ln_teff + 0.25 * (0.75 * (tau + q)).ln()
+}
+
+/// tau + q(tau) where the relation gives T: (4/3) (T/Teff)^4.
+#[inline(always)]
+fn tau_plus_q(teff: f64, t: f64) -> f64 {
+    let ratio = t / teff;
+    4.0 / 3.0 * (ratio * ratio) * (ratio * ratio)
+}
+
 /// Where q comes from at one point (Teff, log g).
 #[derive(Clone, Copy, Debug)]
 enum Source<'a> {
-    /// Weighted simulations of the table, and how the weights change across
-    /// the grid (None where q does not depend on the point: grid_solar).
-    Table(&'a HopfTable, Weights, Option<WeightGradient>),
+    /// A row of the table, and how the weights change across the grid
+    /// (None where q does not depend on the point: grid_solar).
+    Table(HopfAt<'a>, Option<WeightGradient>),
     /// A closed-form relation.
     Analytic(Analytic),
 }
@@ -59,32 +90,13 @@ pub(crate) struct Local<'a> {
     pub location: Location,
 }
 
-/// q and its partial derivatives across the grid at one depth.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct QGrad {
-    pub q: f64,
-    /// dq / d log10 Teff at fixed tau and log g.
-    pub dq_du: f64,
-    /// dq / d log10 g at fixed tau and Teff.
-    pub dq_dv: f64,
-}
-
 impl<'a> Local<'a> {
     /// q and its derivatives in log10 Teff and log10 g at fixed tau.
     #[inline]
     pub(crate) fn q_grad(&self, tau: f64) -> QGrad {
         match &self.source {
-            Source::Table(table, w, Some(g)) => {
-                let qk = table.node_values(&g.nodes, tau);
-                let q = if w.nodes == g.nodes {
-                    w.w[0] * qk[0] + w.w[1] * qk[1] + w.w[2] * qk[2]
-                } else {
-                    table.eval(&w.nodes, &w.w, tau).q
-                };
-                let dot = |d: &[f64; 3]| d[0] * qk[0] + d[1] * qk[1] + d[2] * qk[2];
-                QGrad { q, dq_du: dot(&g.du), dq_dv: dot(&g.dv) }
-            }
-            Source::Table(table, w, None) => QGrad { q: table.eval(&w.nodes, &w.w, tau).q, dq_du: 0.0, dq_dv: 0.0 },
+            Source::Table(at, Some(g)) => at.with_gradient(tau, g),
+            Source::Table(at, None) => QGrad { q: at.eval(tau).q, dq_du: 0.0, dq_dv: 0.0 },
             Source::Analytic(a) => QGrad { q: a.hopf(tau).q, dq_du: 0.0, dq_dv: 0.0 },
         }
     }
@@ -94,7 +106,7 @@ impl<'a> Local<'a> {
     /// d2q/dtau2 where it jumps by more than `jump(tau, q)` (in log10 tau).
     pub(crate) fn next_kink(&self, s: f64, jump: impl Fn(f64, f64) -> f64) -> f64 {
         match &self.source {
-            Source::Table(table, w, _) => table.next_kink(&w.nodes, &w.w, s, jump),
+            Source::Table(at, _) => at.next_kink(s, jump),
             Source::Analytic(a) => a.next_break(s),
         }
     }
@@ -104,7 +116,7 @@ impl<'a> Local<'a> {
     /// exponential fits (linear in tau for tau << 1).
     pub(crate) fn top(&self) -> f64 {
         match &self.source {
-            Source::Table(table, _, _) => 10f64.powf(table.log_tau()[0]),
+            Source::Table(at, _) => at.top(),
             Source::Analytic(a) => a.kink().map_or(1.0, f64::exp),
         }
     }
@@ -113,7 +125,7 @@ impl<'a> Local<'a> {
     #[inline(always)]
     pub(crate) fn hopf(&self, tau: f64) -> Hopf {
         match &self.source {
-            Source::Table(table, w, _) => table.eval(&w.nodes, &w.w, tau),
+            Source::Table(at, _) => at.eval(tau),
             Source::Analytic(a) => a.hopf(tau),
         }
     }
@@ -121,8 +133,21 @@ impl<'a> Local<'a> {
     /// q and its first two derivatives at tau.
     pub(crate) fn hopf2(&self, tau: f64) -> Hopf2 {
         match &self.source {
-            Source::Table(table, w, _) => table.eval2(&w.nodes, &w.w, tau),
+            Source::Table(at, _) => at.eval2(tau),
             Source::Analytic(a) => a.hopf2(tau),
+        }
+    }
+
+    /// q(tau -> 0): q at the top, where T(0) = Teff (3 q(0)/4)^(1/4).
+    pub(crate) fn q_top(&self) -> f64 {
+        self.hopf(f64::MIN_POSITIVE).q
+    }
+
+    /// The tau > 0 with tau + q(tau) = r; `Err(q0)` when there is none.
+    fn solve(&self, r: f64) -> Result<f64, f64> {
+        match &self.source {
+            Source::Table(at, _) => at.solve(r),
+            Source::Analytic(a) => solve_analytic(*a, r),
         }
     }
 }
@@ -149,14 +174,14 @@ impl<'a> Ttau<'a> {
         let (source, location) = match self.relation.kind() {
             Kind::Table(Table::Grid) => {
                 let (w, location) = g.weights(teff, log_g)?;
-                let grad = gradient.then(|| g.weight_gradient(&w));
-                (Source::Table(g.hopf_table()?, w, grad), location)
+                let grad = gradient.then(|| g.locator().gradient(&w));
+                (Source::Table(HopfAt::new(g.hopf_table()?, &w), grad), location)
             }
             Kind::Table(Table::SolarSimulation) => {
                 error::check_point(teff, log_g)?;
                 let table = g.hopf_table()?;
                 let sun = g.solar_node().ok_or_else(|| Error::NoSolarSimulation { source: Arc::clone(g.source_text()) })?;
-                (Source::Table(table, g.node_weights(sun), None), Location::Inside)
+                (Source::Table(HopfAt::node(table, sun), None), Location::Inside)
             }
             Kind::Analytic(a) => {
                 error::check_point(teff, log_g)?;
@@ -167,49 +192,48 @@ impl<'a> Ttau<'a> {
     }
 
     /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and tau > 0;
-    /// outside the grid those of the nearest hull point (`Location::Outside`).
+    /// outside the grid those of the nearest boundary point (`Location::Outside`).
     #[inline]
     pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
-        match self.hopf_q_fast(teff, log_g, tau) {
-            Some((value, outside)) => Ok(Interp { value, location: located(teff, log_g, outside) }),
-            None => self.hopf_q_located(teff, log_g, tau),
+        match self.hopf_q_by_cells(teff, log_g, tau) {
+            Some((value, nearest)) => Ok(Interp { value, location: Location::of(teff, log_g, nearest) }),
+            None => self.hopf_q_general(teff, log_g, tau),
         }
     }
 
-    /// [`Ttau::hopf_q`] by the general path (the C boundary calls this after
-    /// its own fast path).
+    /// [`Ttau::hopf_q`] by the general path.
     #[inline(never)]
-    pub(crate) fn hopf_q_located(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
+    pub(crate) fn hopf_q_general(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
         let tau = error::positive("tau", tau)?;
         let l = self.local(teff, log_g, false)?;
         Ok(Interp { value: l.hopf(tau), location: l.location })
     }
 
-    /// [`Ttau::hopf_q_fast`] for a point clear inside a triangle, found
-    /// from its cell: the shortest path (None for any other call).
+    /// The grid's q at a point clear inside a triangle, found from its
+    /// cell: the shortest path (None for any other call).
     #[inline(always)]
-    pub(crate) fn hopf_q_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
+    pub(crate) fn hopf_q_if_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
         if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
             return None;
         }
-        let table = self.grid.hopf.as_ref()?;
-        let (nodes, w) = self.grid.tri.clear_weights(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
-        table.eval_get(&nodes, &w, tau, crate::fastlog::log10(tau))
+        let table = self.grid.hopf_if_any()?;
+        let w = self.grid.locator().clear_weights(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10(tau))
     }
 
     /// The grid's q where the cell table answers alone (clear inside a
-    /// triangle, or outside the hull, when the nearest hull point in
+    /// triangle, or outside, when the nearest boundary point in
     /// (log10 Teff, log g) comes with it), at any tau > 0: the general
     /// path's values bit for bit (None for any other call, bad arguments
-    /// included, which take the full path).
+    /// included, which take the general path).
     #[inline(always)]
-    pub(crate) fn hopf_q_fast(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
+    pub(crate) fn hopf_q_by_cells(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
         if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
             return None;
         }
-        let table = self.grid.hopf.as_ref()?;
-        let w = self.grid.tri.weights_fast(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
-        Some((table.eval_get(&w.nodes, &w.w, tau, crate::fastlog::log10(tau))?, w.outside))
+        let table = self.grid.hopf_if_any()?;
+        let w = self.grid.locator().weights_by_cells(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        Some((HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10(tau))?, w.outside))
     }
 
     /// q(tau), dq/dtau and d2q/dtau2 at (Teff in K, log g in cgs dex) and
@@ -241,40 +265,36 @@ impl<'a> Ttau<'a> {
         Ok(l.location)
     }
 
-    /// [`Ttau::t_of_tau`] on the fast path of [`Ttau::hopf_q`] (None for
-    /// any call that needs the full path).
+    /// [`Ttau::t_of_tau`] on the path of [`Ttau::hopf_q_if_clear`].
     #[inline(always)]
-    pub(crate) fn t_of_tau_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Temperature> {
-        let h = self.hopf_q_clear(teff, log_g, tau)?;
-        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
-        (t.is_finite() && dt_dtau.is_finite()).then_some(Temperature { t, dt_dtau })
+    pub(crate) fn t_of_tau_if_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Temperature> {
+        let t = temperature(teff, tau, self.hopf_q_if_clear(teff, log_g, tau)?);
+        (t.t.is_finite() && t.dt_dtau.is_finite()).then_some(t)
     }
 
-    /// [`Ttau::t_of_tau`] on [`Ttau::hopf_q_fast`] (None for any call that
-    /// needs the full path).
+    /// [`Ttau::t_of_tau`] on the path of [`Ttau::hopf_q_by_cells`].
     #[inline(always)]
-    pub(crate) fn t_of_tau_fast(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Temperature, Option<(f64, f64)>)> {
-        let (h, outside) = self.hopf_q_fast(teff, log_g, tau)?;
-        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
-        (t.is_finite() && dt_dtau.is_finite()).then_some((Temperature { t, dt_dtau }, outside))
+    pub(crate) fn t_of_tau_by_cells(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Temperature, Option<(f64, f64)>)> {
+        let (h, nearest) = self.hopf_q_by_cells(teff, log_g, tau)?;
+        let t = temperature(teff, tau, h);
+        (t.t.is_finite() && t.dt_dtau.is_finite()).then_some((t, nearest))
     }
 
     /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)].
     #[inline]
     pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
-        match self.t_of_tau_fast(teff, log_g, tau) {
-            Some((value, outside)) => Ok(Interp { value, location: located(teff, log_g, outside) }),
-            None => self.t_of_tau_located(teff, log_g, tau),
+        match self.t_of_tau_by_cells(teff, log_g, tau) {
+            Some((value, nearest)) => Ok(Interp { value, location: Location::of(teff, log_g, nearest) }),
+            None => self.t_of_tau_general(teff, log_g, tau),
         }
     }
 
-    /// [`Ttau::t_of_tau`] by the general path (the C boundary calls this
-    /// after its own fast path).
-    pub(crate) fn t_of_tau_located(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
-        let h = self.hopf_q_located(teff, log_g, tau)?;
-        let (t, dt_dtau) = hopf::temperature(teff, tau, h.value);
-        check_temperature(tau, t, dt_dtau)?;
-        Ok(Interp { value: Temperature { t, dt_dtau }, location: h.location })
+    /// [`Ttau::t_of_tau`] by the general path.
+    pub(crate) fn t_of_tau_general(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
+        let h = self.hopf_q_general(teff, log_g, tau)?;
+        let t = temperature(teff, tau, h.value);
+        check_temperature(tau, &t)?;
+        Ok(Interp { value: t, location: h.location })
     }
 
     /// T and its partial derivatives with respect to tau, Teff and log g, as
@@ -286,16 +306,11 @@ impl<'a> Ttau<'a> {
         let tau = error::positive("tau", tau)?;
         let l = self.local(teff, log_g, true)?;
         let h = l.hopf(tau);
-        let (t, dt_dtau) = hopf::temperature(teff, tau, h);
-        check_temperature(tau, t, dt_dtau)?;
+        let t = temperature(teff, tau, h);
+        check_temperature(tau, &t)?;
         let g = l.q_grad(tau);
-        let dt_dq = 0.25 * t / (tau + h.q);
-        let value = TemperatureD {
-            t,
-            dt_dtau,
-            dt_dteff: t / teff + dt_dq * g.dq_du / (teff * LN_10),
-            dt_dlog_g: dt_dq * g.dq_dv,
-        };
+        let dt_dq = 0.25 * t.t / (tau + h.q);
+        let value = TemperatureD { t: t.t, dt_dtau: t.dt_dtau, dt_dteff: t.t / teff + dt_dq * g.dq_du / (teff * LN_10), dt_dlog_g: dt_dq * g.dq_dv };
         if !(value.dt_dteff.is_finite() && value.dt_dlog_g.is_finite()) {
             // A Teff so small (or large) that dT/dTeff leaves the doubles.
             return Err(Error::InvalidArgument { name: "teff", value: teff, expected: "a Teff for which dT/dTeff is within the range of a double" });
@@ -315,50 +330,39 @@ impl<'a> Ttau<'a> {
     /// The Rosseland optical depth at which the relation gives T (K).
     /// [`Error::NoSolution`] for T at or below T(tau -> 0).
     pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
-        match self.tau_of_t_fast(teff, log_g, t) {
-            Some((tau, outside)) => Ok(Interp { value: tau, location: located(teff, log_g, outside) }),
-            None => self.tau_of_t_located(teff, log_g, t),
+        match self.tau_of_t_by_cells(teff, log_g, t) {
+            Some((tau, nearest)) => Ok(Interp { value: tau, location: Location::of(teff, log_g, nearest) }),
+            None => self.tau_of_t_general(teff, log_g, t),
         }
-    }
-
-    /// (4/3) (T/Teff)^4: tau + q(tau) at the root.
-    #[inline(always)]
-    fn tau_plus_q(teff: f64, t: f64) -> f64 {
-        let ratio = t / teff;
-        4.0 / 3.0 * (ratio * ratio) * (ratio * ratio)
     }
 
     /// [`Ttau::tau_of_t`] for the grid where the cell table answers alone
-    /// (see [`Ttau::hopf_q_fast`]) and there is a root: the general path's
-    /// tau bit for bit; None for any other call.
+    /// (see [`Ttau::hopf_q_by_cells`]) and there is a root: the general
+    /// path's tau bit for bit; None for any other call.
     #[inline]
-    pub(crate) fn tau_of_t_fast(&self, teff: f64, log_g: f64, t: f64) -> Option<(f64, Option<(f64, f64)>)> {
+    pub(crate) fn tau_of_t_by_cells(&self, teff: f64, log_g: f64, t: f64) -> Option<(f64, Option<(f64, f64)>)> {
         if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
             return None;
         }
-        let table = self.grid.hopf.as_ref()?;
-        let w = self.grid.tri.weights_fast(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
-        let r = Self::tau_plus_q(teff, t);
+        let table = self.grid.hopf_if_any()?;
+        let w = self.grid.locator().weights_by_cells(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        let r = tau_plus_q(teff, t);
         if !r.is_finite() {
             return None;
         }
-        Some((table.solve(&w.nodes, &w.w, r).ok()?, w.outside))
+        Some((HopfAt::new(table, &w).solve(r).ok()?, w.outside))
     }
 
     /// [`Ttau::tau_of_t`] by the general path.
-    pub(crate) fn tau_of_t_located(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
+    pub(crate) fn tau_of_t_general(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
         let t = error::positive("t", t)?;
         let l = self.local(teff, log_g, false)?;
-        let r = Self::tau_plus_q(teff, t);
+        let r = tau_plus_q(teff, t);
         if !r.is_finite() {
             // tau would be about r: beyond the range of a double.
             return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
         }
-        let solved = match &l.source {
-            Source::Table(table, w, _) => table.solve(&w.nodes, &w.w, r),
-            Source::Analytic(a) => solve_analytic(*a, r),
-        };
-        match solved {
+        match l.solve(r) {
             Ok(tau) => Ok(Interp { value: tau, location: l.location }),
             Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),
         }
@@ -370,8 +374,8 @@ impl<'a> Ttau<'a> {
     }
 }
 
-fn check_temperature(tau: f64, t: f64, dt_dtau: f64) -> Result<(), Error> {
-    if t.is_finite() && dt_dtau.is_finite() {
+fn check_temperature(tau: f64, t: &Temperature) -> Result<(), Error> {
+    if t.t.is_finite() && t.dt_dtau.is_finite() {
         Ok(())
     } else {
         Err(Error::InvalidArgument { name: "tau", value: tau, expected: "Teff and tau for which T is within the range of a double" })
@@ -390,18 +394,48 @@ fn solve_analytic(relation: Analytic, r: f64) -> Result<f64, f64> {
     if q0 == q_inf {
         return Ok(b);
     }
-    let tau = hopf::safeguarded_newton(a, b, a + 0.5 * (b - a), |tau| {
+    let tau = roots::safeguarded_newton(a, b, a + 0.5 * (b - a), |tau| {
         let h = relation.hopf(tau);
         (tau + h.q - r, 1.0 + h.dq_dtau)
     });
     Ok(tau)
 }
 
-/// Where a fast-path answer was found: inside, or outside with its nearest
-/// hull point in (log10 Teff, log g).
-fn located(teff: f64, log_g: f64, outside: Option<(f64, f64)>) -> Location {
-    match outside {
-        None => Location::Inside,
-        Some(nearest) => Location::Outside(crate::grid::Outside::new(teff, log_g, nearest)),
+/// The grid's own relation, and any other on it.
+impl Grid {
+    /// The T(tau) relation `relation` on this grid: q(tau), T(tau) and
+    /// tau(T) as that relation gives them.
+    pub fn ttau(&self, relation: Relation) -> Ttau<'_> {
+        Ttau::new(self, relation)
+    }
+
+    /// q(tau) and dq/dtau at (Teff in K, log g in cgs dex) and Rosseland
+    /// optical depth tau > 0, interpolated in the grid. Beyond the table q
+    /// is held at its end value and dq/dtau = 0.
+    #[inline]
+    pub fn hopf_q(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
+        self.ttau(Relation::Grid).hopf_q(teff, log_g, tau)
+    }
+
+    /// [`Grid::hopf_q`] at many depths `tau` for one (Teff, log g), located once.
+    pub fn hopf_q_many(&self, teff: f64, log_g: f64, tau: &[f64], q: &mut [f64], dq_dtau: &mut [f64]) -> Result<Location, Error> {
+        self.ttau(Relation::Grid).hopf_q_many(teff, log_g, tau, q, dq_dtau)
+    }
+
+    /// T (K) and dT/dtau from T^4 = (3/4) Teff^4 [tau + q(tau)], q from the grid.
+    #[inline]
+    pub fn t_of_tau(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Temperature>, Error> {
+        self.ttau(Relation::Grid).t_of_tau(teff, log_g, tau)
+    }
+
+    /// The Rosseland optical depth at which the grid's T(tau) relation gives
+    /// T (K). [`Error::NoSolution`] for T at or below T(tau -> 0).
+    pub fn tau_of_t(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
+        self.ttau(Relation::Grid).tau_of_t(teff, log_g, t)
+    }
+
+    /// tau_eff, where T = Teff: tau_eff + q(tau_eff) = 4/3.
+    pub fn tau_eff(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
+        self.tau_of_t(teff, log_g, teff)
     }
 }

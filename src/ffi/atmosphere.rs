@@ -1,0 +1,106 @@
+//! The exports of the outer boundary condition.
+
+use std::ffi::c_void;
+
+use super::args::{arg, input, length, opacity, output, point};
+use super::boundary::{Outputs, arrays, scalar};
+use super::process::ttau;
+use super::{FInt, KapFn};
+use crate::atmosphere::AtmosphereBase;
+
+impl Outputs<7> for AtmosphereBase {
+    fn outputs(&self) -> [f64; 7] {
+        [self.lnp, self.lnt, self.dlnp_dlnteff, self.dlnp_dlng, self.dlnp_dlnkap, self.dlnt_dlnteff, self.dlnt_dlng]
+    }
+}
+
+export! {
+    /// The outer boundary condition: ln P and ln T at optical depth TAUB from
+    /// hydrostatic equilibrium dP/dtau = g/kappa integrated from tau -> 0
+    /// (P -> 0) with the process's T(tau) relation and the caller's opacity
+    /// KAP, with their partials. P in dyn cm^-2, T in K, natural logarithms,
+    /// partials with respect to ln Teff and ln g (g in cm s^-2; LOGG is still
+    /// log10 g), and DLNP_DLNKAP the response of ln P to multiplying kappa
+    /// everywhere by one factor (-1 for a constant kappa).
+    ///
+    /// Fortran: `CALL TTAU_ATMOSPHERE(TEFF, LOGG, TAUB, KAP, KDATA, LNP, LNT,
+    /// DLNP_DLNTEFF, DLNP_DLNG, DLNP_DLNKAP, DLNT_DLNTEFF, DLNT_DLNG, IERR)`
+    /// with `EXTERNAL KAP`; KAP is called as
+    /// `CALL KAP(LNP, LNT, KDATA, KAPPA, DLNKAP_DLNP, DLNKAP_DLNT, IERR)`.
+    /// IERR: 0, 1 (outside the grid: q(tau) of the nearest boundary point), -1 bad
+    /// argument (TAUB <= 0, NaN, null KAP), -2 no q(tau) table, -3 the
+    /// integration cannot reach TAUB, -6 KAP set its IERR or returned a kappa
+    /// that is not finite and > 0. On IERR < 0 every real output is NaN.
+    ///
+    /// # Safety
+    /// Every pointer must be null or valid; `kap` must be null or a routine of
+    /// that signature; `kdata` is passed to it untouched.
+    aka [ttau_atmosphere__, trampedach_atmosphere]
+    fn ttau_atmosphere_(
+        teff: *const f64,
+        logg: *const f64,
+        tau_base: *const f64,
+        kap: KapFn,
+        kdata: *mut c_void,
+        lnp: *mut f64,
+        lnt: *mut f64,
+        dlnp_dlnteff: *mut f64,
+        dlnp_dlng: *mut f64,
+        dlnp_dlnkap: *mut f64,
+        dlnt_dlnteff: *mut f64,
+        dlnt_dlng: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [lnp, lnt, dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng], || {
+                let (t, l) = point(teff, logg)?;
+                let tau_base = arg(tau_base, "tau_base")?;
+                let kap = opacity(kap, kdata)?;
+                ttau()?.atmosphere().base(t, l, tau_base, kap)
+            })
+        }
+    }
+}
+
+export! {
+    /// The atmosphere on the caller's mesh: LNP(K) and LNT(K) at the N depths
+    /// TAU(K), ascending, from one integration (as TTAU_ATMOSPHERE, without
+    /// partials).
+    ///
+    /// Fortran: `CALL TTAU_ATMOSPHERE_PROFILE(TEFF, LOGG, N, TAU, KAP, KDATA, LNP, LNT, IERR)`.
+    /// IERR as TTAU_ATMOSPHERE, and -1 if N < 0 or the depths are not
+    /// ascending; on IERR < 0 every LNP(K) and LNT(K) is NaN.
+    ///
+    /// # Safety
+    /// `tau`, `lnp` and `lnt` must be valid for N doubles and may not overlap;
+    /// other arguments as `ttau_atmosphere_`.
+    aka [ttau_atmosphere_profile__, trampedach_atmosphere_profile]
+    fn ttau_atmosphere_profile_(
+        teff: *const f64,
+        logg: *const f64,
+        n: *const FInt,
+        tau: *const f64,
+        kap: KapFn,
+        kdata: *mut c_void,
+        lnp: *mut f64,
+        lnt: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: n is null or valid (caller contract).
+        let len = unsafe { length(n, &[!tau.is_null(), !lnp.is_null(), !lnt.is_null()]) };
+        let n_ok = *len.as_ref().unwrap_or(&0);
+        // SAFETY: valid for n_ok doubles, not overlapping (caller contract).
+        let (tau_s, lnp_s, lnt_s) = unsafe { (input(tau, n_ok), output(lnp, n_ok), output(lnt, n_ok)) };
+        // SAFETY: ierr is null or valid, the scalars null or valid (caller contract).
+        unsafe {
+            arrays(ierr, [lnp_s, lnt_s], |[lnp_s, lnt_s]| {
+                len?;
+                let (t, l) = point(teff, logg)?;
+                let kap = opacity(kap, kdata)?;
+                let (location, _) = ttau()?.atmosphere().profile(t, l, tau_s, lnp_s, lnt_s, kap)?;
+                Ok(location)
+            })
+        }
+    }
+}

@@ -1,0 +1,195 @@
+//! The short paths of the routines called millions of times: ALPHA_INTERP,
+//! ALPHA_SIGMA, HOPF_Q, T_OF_TAU and TAU_OF_T. The only hot-path file of
+//! the boundary.
+//!
+//! Each export first tries [`alpha`] or [`depth`]: inline, for a loaded
+//! grid, non-null pointers and a point the cell table places clear inside
+//! a triangle (alpha's path has no call that can unwind, so its panic
+//! boundary costs nothing). When that does not answer, one call out of line
+//! ([`alpha_general`], [`depth_general`]) takes the cell table's other
+//! answers (a cell of several triangles, outside the triangles) and then the
+//! general path, which gives every other answer and error. The export thus
+//! keeps only the short path's registers and a small stack frame.
+
+use super::FInt;
+use super::args::{arg, point};
+use super::boundary::{guarded, record_outside, scalar};
+use super::process::{LOADED, grid, grid_relation_fixed, ttau};
+use crate::error::IERR_OK;
+use crate::grid::{Grid, Quantity};
+use crate::located::{Interp, Outside};
+use crate::relation::Relation;
+use crate::ttau::Ttau;
+
+/// The short path of a routine: when the grid is already loaded, no
+/// pointer is null, and `f` answers (valid arguments, and a place the cell
+/// table gives: the values and, outside, the nearest boundary point), write
+/// its values and IERR (0, or 1 with the point kept for its message) and
+/// return true. Otherwise, or if `f` panics, false: the caller takes the
+/// general path. Inputs 0 and 1 are Teff and log g.
+///
+/// # Safety
+/// Every pointer must be null or valid (reads for `inputs`, writes for
+/// `outs` and `ierr`).
+#[inline(always)]
+unsafe fn short<const M: usize, const N: usize>(
+    inputs: [*const f64; M],
+    outs: [*mut f64; N],
+    ierr: *mut FInt,
+    f: impl FnOnce(&'static Grid, [f64; M]) -> Option<([f64; N], Option<(f64, f64)>)>,
+) -> bool {
+    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+        return false;
+    };
+    if ierr.is_null() || inputs.iter().any(|p| p.is_null()) || outs.iter().any(|p| p.is_null()) {
+        return false;
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    let x = inputs.map(|p| unsafe { *p });
+    match guarded(|| f(grid, x)) {
+        Ok(Some((values, nearest))) => {
+            for (p, v) in outs.into_iter().zip(values) {
+                // SAFETY: non-null (checked) and valid for writes (caller contract).
+                unsafe { *p = v };
+            }
+            let code = match nearest {
+                None => IERR_OK as FInt,
+                Some(n) => record_outside(Outside::new(x[0], x[1], n)),
+            };
+            // SAFETY: as above.
+            unsafe { *ierr = code };
+            true
+        }
+        _ => false,
+    }
+}
+
+/// ALPHA_INTERP or ALPHA_SIGMA at a point clear inside a triangle, from
+/// its triangle's plane: true when it answered.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(always)]
+pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) -> bool {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe { short([teff, logg], [out], ierr, |g, [t, l]| Some(([g.value_if_clear(t, l, q)?], None))) }
+}
+
+/// ALPHA_INTERP or ALPHA_SIGMA where the short path did not answer: the
+/// cell table's other answers, then the general path.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(never)]
+pub(super) unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
+        if short([teff, logg], [out], ierr, |g, [t, l]| g.value_by_cells(t, l, q).map(|(a, n)| ([a], n))) {
+            return;
+        }
+        scalar(ierr, [out], || {
+            let (t, l) = point(teff, logg)?;
+            grid()?.value_general(t, l, q)
+        })
+    }
+}
+
+/// What a routine of (Teff, log g, x) computes on its short paths, x being
+/// tau (q, T) or T (tau).
+#[derive(Clone, Copy, PartialEq)]
+pub(super) enum AtDepth {
+    /// HOPF_Q: q and dq/dtau at tau.
+    Hopf,
+    /// T_OF_TAU: T and dT/dtau at tau.
+    Temperature,
+    /// TAU_OF_T: tau at T (the second output unused).
+    Tau,
+}
+
+/// The short path of a routine of (Teff, log g, x), on the grid relation
+/// once it is fixed: `f` gets the relation and the three inputs.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(always)]
+pub(super) unsafe fn depth<const N: usize>(
+    inputs: [*const f64; 3],
+    outs: [*mut f64; N],
+    ierr: *mut FInt,
+    f: impl FnOnce(Ttau<'static>, [f64; 3]) -> Option<([f64; N], Option<(f64, f64)>)>,
+) -> bool {
+    // SAFETY: the pointers are null or valid (caller contract).
+    grid_relation_fixed() && unsafe { short(inputs, outs, ierr, |g, x| f(g.ttau(Relation::Grid), x)) }
+}
+
+/// HOPF_Q, T_OF_TAU or TAU_OF_T clear inside a triangle: true when it answered.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(always)]
+pub(super) unsafe fn depth_if_clear<const N: usize>(inputs: [*const f64; 3], outs: [*mut f64; N], ierr: *mut FInt, what: AtDepth) -> bool {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
+        depth(inputs, outs, ierr, |r, [t, l, x]| {
+            let v = match what {
+                AtDepth::Hopf => r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]),
+                AtDepth::Temperature => r.t_of_tau_if_clear(t, l, x).map(|v| [v.t, v.dt_dtau]),
+                // TAU_OF_T has no path shorter than the cells'.
+                AtDepth::Tau => None,
+            }?;
+            Some((std::array::from_fn(|k| v[k]), None))
+        })
+    }
+}
+
+/// HOPF_Q, T_OF_TAU or TAU_OF_T where the short path did not answer: the
+/// cell table's other answers, then the general path. The relation is
+/// checked before the arguments, as every routine of q orders its errors.
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(never)]
+pub(super) unsafe fn depth_general<const N: usize>(teff: *const f64, logg: *const f64, x: *const f64, outs: [*mut f64; N], ierr: *mut FInt, what: AtDepth) {
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
+        let by_cells = depth([teff, logg, x], outs, ierr, |r, [t, l, x]| {
+            let (v, n) = match what {
+                AtDepth::Hopf => r.hopf_q_by_cells(t, l, x).map(|(h, n)| ([h.q, h.dq_dtau], n)),
+                AtDepth::Temperature => r.t_of_tau_by_cells(t, l, x).map(|(v, n)| ([v.t, v.dt_dtau], n)),
+                AtDepth::Tau => r.tau_of_t_by_cells(t, l, x).map(|(tau, n)| ([tau, f64::NAN], n)),
+            }?;
+            Some((std::array::from_fn(|k| v[k]), n))
+        });
+        if by_cells {
+            return;
+        }
+        scalar(ierr, outs, || {
+            let relation = ttau()?;
+            let (t, l) = point(teff, logg)?;
+            let (v, location) = match what {
+                AtDepth::Hopf => {
+                    let h = relation.hopf_q_general(t, l, arg(x, "tau")?)?;
+                    ([h.value.q, h.value.dq_dtau], h.location)
+                }
+                AtDepth::Temperature => {
+                    let v = relation.t_of_tau_general(t, l, arg(x, "tau")?)?;
+                    ([v.value.t, v.value.dt_dtau], v.location)
+                }
+                AtDepth::Tau => {
+                    let tau = relation.tau_of_t_general(t, l, arg(x, "t")?)?;
+                    ([tau.value, f64::NAN], tau.location)
+                }
+            };
+            Ok(Interp { value: Values(std::array::from_fn(|k| v[k])), location })
+        })
+    }
+}
+
+/// N values as one result, for [`scalar`].
+pub(super) struct Values<const N: usize>(pub [f64; N]);
+
+impl<const N: usize> super::boundary::Outputs<N> for Values<N> {
+    fn outputs(&self) -> [f64; N] {
+        self.0
+    }
+}

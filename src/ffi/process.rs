@@ -1,0 +1,155 @@
+//! The process's state: its one grid, loaded and triangulated once, and its
+//! one T(tau) relation.
+//!
+//! The grid is loaded on the first call of any routine: from the source
+//! given to `TTAU_INIT`, else the one named by `TRAMPEDACH_DATA`, else the
+//! embedded `TtauFeH0.dat`; the source `table1` is the compiled-in Table 1
+//! (alpha and sigma only). Its triangles are those of the topology chosen by
+//! `TTAU_SET_TRIANGULATION`, else `TRAMPEDACH_TRIANGULATION`, else the
+//! routine's. The outcome of that one load, grid or error, is kept for the
+//! life of the process. The T(tau) relation is fixed likewise, by
+//! `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
+
+use std::sync::atomic::{AtomicI32, Ordering};
+
+use once_cell::sync::OnceCell;
+
+use super::boundary::install_quiet_panic_hook;
+use crate::error::Error;
+use crate::grid::Grid;
+use crate::relation::Relation;
+use crate::triangulation::Topology;
+
+/// The one load of the process: what was asked for, and its outcome.
+pub(super) struct Loaded {
+    /// The source given (TTAU_INIT or TRAMPEDACH_DATA), or None for the embedded file.
+    path: Option<String>,
+    pub(super) grid: Result<Grid, Error>,
+}
+
+pub(super) static LOADED: OnceCell<Loaded> = OnceCell::new();
+
+/// How many times a grid load was started in this process (0 or 1: the
+/// thread tests count it).
+pub(super) static LOADS: AtomicI32 = AtomicI32::new(0);
+
+/// The source name of the compiled-in Table 1 (case-insensitive); a file of
+/// that name is reached as `./table1`.
+const TABLE1: &str = "table1";
+
+fn load(path: Option<String>) -> Loaded {
+    LOADS.fetch_add(1, Ordering::SeqCst);
+    install_quiet_panic_hook();
+    let path = path.or_else(|| std::env::var("TRAMPEDACH_DATA").ok().filter(|p| !p.trim().is_empty()));
+    let grid = topology().and_then(|topology| {
+        let grid = match &path {
+            None => Grid::embedded(),
+            Some(p) if p.trim().eq_ignore_ascii_case(TABLE1) => Grid::table1(),
+            Some(p) => Grid::from_path(p)?,
+        };
+        if topology == grid.topology() { Ok(grid) } else { grid.with_topology(topology) }
+    });
+    Loaded { path, grid }
+}
+
+/// The process's grid, loaded on first use.
+pub(super) fn grid() -> Result<&'static Grid, Error> {
+    LOADED.get_or_init(|| load(None)).grid.as_ref().map_err(Clone::clone)
+}
+
+/// The triangulation of the process: chosen by TTAU_SET_TRIANGULATION,
+/// else by TRAMPEDACH_TRIANGULATION (read once, by the load), else the
+/// routine's.
+static TOPOLOGY: OnceCell<Result<Topology, Error>> = OnceCell::new();
+
+fn topology() -> Result<Topology, Error> {
+    TOPOLOGY
+        .get_or_init(|| match std::env::var("TRAMPEDACH_TRIANGULATION") {
+            Ok(name) if !name.trim().is_empty() => Topology::from_name(&name),
+            _ => Ok(Topology::Routine),
+        })
+        .clone()
+}
+
+/// The T(tau) relation of the process: chosen by TTAU_SET_RELATION, else
+/// by TRAMPEDACH_TTAU (read once, by the first call that uses q), else the grid.
+static RELATION: OnceCell<Result<Relation, Error>> = OnceCell::new();
+
+fn relation() -> Result<Relation, Error> {
+    RELATION
+        .get_or_init(|| match std::env::var("TRAMPEDACH_TTAU") {
+            Ok(name) if !name.trim().is_empty() => Relation::from_name(&name),
+            _ => Ok(Relation::Grid),
+        })
+        .clone()
+}
+
+/// The process's relation on the process's grid.
+pub(super) fn ttau() -> Result<crate::Ttau<'static>, Error> {
+    Ok(grid()?.ttau(relation()?))
+}
+
+/// The process's relation when it is already fixed as the grid: the short
+/// paths' test (they answer only for the grid relation).
+#[inline(always)]
+pub(super) fn grid_relation_fixed() -> bool {
+    matches!(RELATION.get(), Some(Ok(Relation::Grid)))
+}
+
+/// Fix a choice held in `cell`: the first one wins; the same one again is
+/// fine; another is too late (IERR -4).
+fn fix<T: Copy + PartialEq>(cell: &OnceCell<Result<T, Error>>, wanted: T, what: &'static str, name: fn(T) -> &'static str) -> Result<(), Error> {
+    let mut set_here = false;
+    let active = cell.get_or_init(|| {
+        set_here = true;
+        Ok(wanted)
+    });
+    match active {
+        Ok(r) if set_here || *r == wanted => Ok(()),
+        Ok(r) => Err(Error::AlreadyFixed { what, requested: name(wanted), active: name(*r) }),
+        Err(_) => Err(Error::AlreadyFixed { what, requested: name(wanted), active: "(an invalid name in the environment)" }),
+    }
+}
+
+pub(super) fn set_relation(name: &[u8]) -> Result<(), Error> {
+    let wanted = Relation::from_name(&String::from_utf8_lossy(name))?;
+    fix(&RELATION, wanted, "T(tau) relation", Relation::name)
+}
+
+pub(super) fn set_triangulation(name: &[u8]) -> Result<(), Error> {
+    let wanted = Topology::from_name(&String::from_utf8_lossy(name))?;
+    // After the load the grid's own topology is the one in use.
+    if let Some(Loaded { grid: Ok(g), .. }) = LOADED.get() {
+        if g.topology() != wanted {
+            return Err(Error::AlreadyFixed { what: "triangulation", requested: wanted.name(), active: g.topology().name() });
+        }
+    }
+    fix(&TOPOLOGY, wanted, "triangulation", Topology::name)
+}
+
+pub(super) fn init(path: &[u8]) -> Result<(), Error> {
+    if path.is_empty() {
+        return Err(Error::InvalidArgument { name: "path", value: f64::NAN, expected: "a non-blank file name" });
+    }
+    let requested = String::from_utf8_lossy(path).into_owned();
+    let mut loaded_here = false;
+    let loaded = LOADED.get_or_init(|| {
+        loaded_here = true;
+        load(Some(requested.clone()))
+    });
+    if !loaded_here && loaded.path.as_deref() != Some(requested.as_str()) {
+        let source = match (&loaded.grid, &loaded.path) {
+            (Ok(g), _) => g.source().to_string(),
+            (Err(_), Some(p)) => format!("file {p} (which failed to load)"),
+            (Err(_), None) => "the embedded TtauFeH0.dat".to_string(),
+        };
+        return Err(Error::AlreadyLoaded { requested: requested.into(), loaded: source.into() });
+    }
+    loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
+}
+
+/// TRAMPEDACH_VERBOSE=1: every non-zero IERR is also written to stderr.
+pub(super) fn verbose() -> bool {
+    static VERBOSE: OnceCell<bool> = OnceCell::new();
+    *VERBOSE.get_or_init(|| std::env::var("TRAMPEDACH_VERBOSE").is_ok_and(|v| v.trim() == "1"))
+}
