@@ -130,6 +130,9 @@ $(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
 $(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
 	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LIBDIR)/libtrampedach.a $(NATIVE_LIBS)
 
+$(BUILD)/table1_f77: tests/fortran/table1_f77.f $(CHECK) lib | $(BUILD)
+	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
+
 $(BUILD)/relation_f77: tests/fortran/relation_f77.f $(CHECK) lib | $(BUILD)
 	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
@@ -168,17 +171,23 @@ define run_quiet
 	  exit $$rc
 endef
 
-HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static relation_f77 atmosphere_f77 ilp64_f77 ilp64_f90 \
-             synthetic_f90 atmosphere_f90 bad_args_f90 threads_omp test_abi atmosphere_c bad_args header_c89.o \
+HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static table1_f77 relation_f77 atmosphere_f77 ilp64_f77 ilp64_f90 \
+             synthetic_f90 atmosphere_f90 bad_args_f90 threads_omp test_abi atmosphere_c bad_args routine_ref header_c89.o \
              synthetic_linear.dat synthetic_curved.dat)
-QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE -u TRAMPEDACH_TTAU
+QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE -u TRAMPEDACH_TTAU -u TRAMPEDACH_TRIANGULATION
 LINEAR  := $(BUILD)/synthetic_linear.dat
 CURVED  := $(BUILD)/synthetic_curved.dat
 
 harness: $(HARNESS)
+	$(call run_quiet,C: the routine's numbers on the embedded TtauFeH0.dat (no file, no environment),$(QUIET) $(BUILD)/routine_ref tests/data/routine_reference.txt)
+	$(call run_quiet,C: the routine's numbers after TTAU_INIT of data/TtauFeH0.dat,$(QUIET) $(BUILD)/routine_ref tests/data/routine_reference.txt data/TtauFeH0.dat)
 	$(call run_quiet,Fortran 77 on the embedded default,$(QUIET) $(BUILD)/embedded_f77)
 	$(call run_quiet,Fortran 77 with -fsecond-underscore,$(QUIET) $(BUILD)/embedded_f77_us2)
 	$(call run_quiet,Fortran 77 linked statically,$(QUIET) $(BUILD)/embedded_f77_static)
+	$(call run_quiet,Fortran 77: TTAU_INIT('table1'),$(QUIET) $(BUILD)/table1_f77 init)
+	$(call run_quiet,Fortran 77: TRAMPEDACH_DATA=table1,$(QUIET) TRAMPEDACH_DATA=table1 $(BUILD)/table1_f77 env)
+	$(call run_quiet,Fortran 77: TTAU_SET_TRIANGULATION('delaunay'),$(QUIET) $(BUILD)/table1_f77 delaunay)
+	$(call run_quiet,Fortran 77: TRAMPEDACH_TRIANGULATION=delaunay,$(QUIET) TRAMPEDACH_TRIANGULATION=delaunay $(BUILD)/table1_f77 denv)
 	$(call run_quiet,Fortran 77: TTAU_SET_RELATION and the derivative routines,$(QUIET) $(BUILD)/relation_f77 set)
 	$(call run_quiet,Fortran 77: TRAMPEDACH_TTAU=krishna_swamy,$(QUIET) TRAMPEDACH_TTAU=krishna_swamy $(BUILD)/relation_f77 env)
 	$(call run_quiet,Fortran 77: TRAMPEDACH_TTAU=milne (unknown),$(QUIET) TRAMPEDACH_TTAU=milne $(BUILD)/relation_f77 badenv)
@@ -266,12 +275,12 @@ test-valgrind: $(HARNESS)
 # venv of its own (benchmark-only, skipped with a message when pip cannot
 # reach PyPI).
 BENCH_VENV := target/bench-venv
-bench: lib $(BUILD)/synthetic_curved.dat $(BUILD)/synthetic_nonuniform.dat
+bench: lib $(BUILD)/synthetic_nonuniform.dat
 	$(CC) -O2 -shared -fPIC -o $(BUILD)/libnoop.so bench/noop.c
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/cold_start bench/cold_start.c $(LDLIBS)
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/bench_abi bench/bench_abi.c $(LDLIBS) \
 	  -L$(BUILD) -lnoop -Wl,-rpath,$(CURDIR)/$(BUILD) -lm -lpthread
-	@$(QUIET) $(BUILD)/bench_abi all $(BUILD)/synthetic_curved.dat $(BUILD)/cold_start
+	@$(QUIET) $(BUILD)/bench_abi all data/TtauFeH0.dat $(BUILD)/cold_start
 	@echo
 	@echo "The same q(tau) rows on a NON-UNIFORM depth grid (one load per process, so a second process):"
 	@echo

@@ -1,6 +1,7 @@
 /* make bench: every routine through the shared library, arguments by
- * reference, exactly as a Fortran code calls it, on a SYNTHETIC grid of the
- * size and layout of TtauFeH0.dat (same cost; its values are not the paper's).
+ * reference, exactly as a Fortran code calls it, on the grid file GRID
+ * (make bench: the real data/TtauFeH0.dat; `depths` mode: a SYNTHETIC grid
+ * on a non-uniform depth grid, another layout).
  *
  *   bench_abi all GRID COLD_START_EXE   every table
  *   bench_abi depths GRID               the q(tau) rows only (another depth grid)
@@ -156,6 +157,17 @@ static void chain_tau(const double *teff, const double *logg, const double *x) {
         tau_of_t_(&teff[i], &logg[i], &t, &tau, &ierr);
     }
     sink = tau;
+}
+
+static void run_photosphere(const double *teff, const double *logg, const double *x) {
+    double lnp, lnt, d[5], s = 0;
+    const double kappa = 0.3;
+    int ierr;
+    for (int i = 0; i < N; i++) {
+        ttau_photosphere_(&teff[i], &logg[i], &x[i], &kappa, &lnp, &lnt, &d[0], &d[1], &d[2], &d[3], &d[4], &ierr);
+        s += lnp;
+    }
+    sink = s;
 }
 
 /* ---- timing ---- */
@@ -452,6 +464,7 @@ int main(int argc, char **argv) {
     q_rows(name);
     report_threads("HOPF_Q", "(a) + (c), two threads at once, per thread", run_hopf, teff_a, logg_a, tau_c);
     report_hopf_vec();
+    report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);
 
     /* The alpha cost for the SciPy comparison, read by bench/scipy_alpha.py. */
     {

@@ -1,6 +1,6 @@
 /* make demo without gfortran: the Fortran demo's table, from C. Mixing-length
- * alpha from the embedded Table 1 of Trampedach et al. (2014), interpolated on
- * the triangulated grid of 3D simulations. */
+ * alpha from the embedded TtauFeH0.dat of Trampedach et al. (2014), interpolated on
+ * the triangles of the routine distributed with the paper. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,21 +12,23 @@ int main(void) {
     const double stars[5][2] = {{5774.0, 4.438}, {5790.0, 4.30}, {5260.0, 4.54}, {4750.0, 2.50}, {7200.0, 4.30}};
     char msg[512];
     int i, j;
-    printf("trampedach demo: alpha from the embedded Table 1 (Trampedach et al. 2014)\n\n");
-    printf("%24s%9s%9s%7s%7s  %s\n", "star", "Teff", "log g", "alpha", "sigma", "IERR");
+    printf("trampedach demo: alpha from the embedded TtauFeH0.dat (Trampedach et al. 2014)\n\n");
+    printf("%24s%9s%9s%7s%7s%9s  %s\n", "star", "Teff", "log g", "alpha", "sigma", "tau_eff", "IERR");
     for (i = 0; i < 5; i++) {
-        double alpha, sigma;
+        double alpha, sigma, tau_eff;
         trampedach_int ierr, ierr2;
         alpha_interp_(&stars[i][0], &stars[i][1], &alpha, &ierr);
         alpha_sigma_(&stars[i][0], &stars[i][1], &sigma, &ierr2);
+        /* Where T = Teff: tau_eff + q(tau_eff) = 4/3. */
+        tau_of_t_(&stars[i][0], &stars[i][1], &stars[i][0], &tau_eff, &ierr2);
         /* Fortran's A24 left-justifies text; F9.0 prints "5774.". */
-        printf("%-24s%8.0f.%9.3f%7.3f%7.3f  %d\n", names[i], stars[i][0], stars[i][1], alpha, sigma, (int)ierr);
+        printf("%-24s%8.0f.%9.3f%7.3f%7.3f%9.4f  %d\n", names[i], stars[i][0], stars[i][1], alpha, sigma, tau_eff, (int)ierr);
         if (ierr != TRAMPEDACH_IERR_OK) {
             trampedach_errmsg(msg, sizeof msg);
             printf("    %s\n", msg);
         }
     }
-    printf("\nalpha over the grid (* = outside the convex hull: nearest hull value, IERR = 1)\n");
+    printf("\nalpha over the grid (* = outside the grid: value of the nearest boundary point, IERR = 1)\n");
     printf("%9s", "log g \\ T");
     for (j = 0; j <= 9; j++) printf("%7d", 4200 + 300 * j);
     printf("\n");

@@ -1,5 +1,5 @@
-! make demo: mixing-length alpha from the embedded Table 1 of Trampedach et
-! al. (2014), interpolated on the triangulated grid of 3D simulations.
+! make demo: mixing-length alpha from the embedded TtauFeH0.dat of Trampedach et
+! al. (2014), interpolated on the triangles of the routine distributed with it.
 program alpha_demo
   use trampedach
   implicit none
@@ -10,17 +10,19 @@ program alpha_demo
        5774.0_dp, 4.438_dp, 5790.0_dp, 4.30_dp, 5260.0_dp, 4.54_dp, &
        4750.0_dp, 2.50_dp, 7200.0_dp, 4.30_dp], [2, 5])
   character(len=256) :: msg
-  real(dp) :: alpha, sigma, teff, logg
+  real(dp) :: alpha, sigma, tau_eff, teff, logg
   integer :: ierr, ierr2, i, j
   character(len=7) :: cell(10)
 
-  write (*, '(a)') 'trampedach demo: alpha from the embedded Table 1 (Trampedach et al. 2014)'
+  write (*, '(a)') 'trampedach demo: alpha from the embedded TtauFeH0.dat (Trampedach et al. 2014)'
   write (*, '(a)') ''
-  write (*, '(a24, 2a9, 2a7, 2x, a)') 'star', 'Teff', 'log g', 'alpha', 'sigma', 'IERR'
+  write (*, '(a24, 2a9, 2a7, a9, 2x, a)') 'star', 'Teff', 'log g', 'alpha', 'sigma', 'tau_eff', 'IERR'
   do i = 1, size(stars, 2)
     call alpha_interp(stars(1, i), stars(2, i), alpha, ierr)
     call alpha_sigma(stars(1, i), stars(2, i), sigma, ierr2)
-    write (*, '(a24, f9.0, f9.3, 2f7.3, 2x, i0)') names(i), stars(1, i), stars(2, i), alpha, sigma, ierr
+    ! Where T = Teff: tau_eff + q(tau_eff) = 4/3.
+    call tau_of_t(stars(1, i), stars(2, i), stars(1, i), tau_eff, ierr2)
+    write (*, '(a24, f9.0, f9.3, 2f7.3, f9.4, 2x, i0)') names(i), stars(1, i), stars(2, i), alpha, sigma, tau_eff, ierr
     if (ierr /= ttau_ok) then
       call ttau_errmsg(msg)
       write (*, '(4x, a)') trim(msg)
@@ -28,7 +30,7 @@ program alpha_demo
   end do
 
   write (*, '(a)') ''
-  write (*, '(a)') 'alpha over the grid (* = outside the convex hull: nearest hull value, IERR = 1)'
+  write (*, '(a)') 'alpha over the grid (* = outside the grid: value of the nearest boundary point, IERR = 1)'
   write (*, '(a9, 10i7)') 'log g \ T', (nint(4200 + 300.0_dp * j), j = 0, 9)
   do i = 0, 5
     logg = 2.2_dp + 0.5_dp * i

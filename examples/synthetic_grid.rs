@@ -6,7 +6,7 @@
 //!     cargo run --example synthetic_grid -- curved nonuniform > target/synthetic_nonuniform.dat
 //!
 //! The second argument chooses the log10 tau grid: `uniform` (0.1 dex, the
-//! default) or `nonuniform` (irregular steps, as the real file very likely has).
+//! default) or `nonuniform` (irregular steps; the real file's are uniform).
 //!
 //! See tests/common/synthetic.rs for the forms.
 

@@ -31,11 +31,11 @@ module trampedach
 #endif
 
   integer(ttau_int), parameter, public :: ttau_ok = 0              ! success
-  integer(ttau_int), parameter, public :: ttau_outside = 1         ! outside the grid: value of the nearest hull point
+  integer(ttau_int), parameter, public :: ttau_outside = 1         ! outside the grid: value of the nearest boundary point
   integer(ttau_int), parameter, public :: ttau_invalid = -1        ! NaN, Inf, Teff <= 0, tau <= 0, T <= 0, null KAP ...
   integer(ttau_int), parameter, public :: ttau_no_data = -2        ! no q(tau) table, or data file unreadable
   integer(ttau_int), parameter, public :: ttau_no_solution = -3    ! TAU_OF_T below T(tau -> 0); atmosphere not integrated to TAUB
-  integer(ttau_int), parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT / TTAU_SET_RELATION too late
+  integer(ttau_int), parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT / TTAU_SET_TRIANGULATION / TTAU_SET_RELATION too late
   integer(ttau_int), parameter, public :: ttau_internal = -5       ! a bug in trampedach, caught
   integer(ttau_int), parameter, public :: ttau_opacity = -6        ! the opacity routine failed or gave a bad kappa
   ! Longest TTAU_ERRMSG message, not counting the file names it repeats.
@@ -43,8 +43,8 @@ module trampedach
 
   public :: alpha_interp, alpha_interp_d, alpha_interp_vec, alpha_sigma
   public :: hopf_q, hopf_q2, hopf_q_vec, t_of_tau, t_of_tau_d, tau_of_t, ttau_gradr_factor
-  public :: ttau_atmosphere, ttau_atmosphere_profile, ttau_kap_fn
-  public :: ttau_init, ttau_set_relation, ttau_errmsg, ttau_errmsg_len, ttau_ierr_string
+  public :: ttau_atmosphere, ttau_atmosphere_profile, ttau_photosphere, ttau_kap_fn
+  public :: ttau_init, ttau_set_triangulation, ttau_set_relation, ttau_errmsg, ttau_errmsg_len, ttau_ierr_string
   public :: ttau_load_count, ttau_version
 
   abstract interface
@@ -166,6 +166,16 @@ module trampedach
       integer(ttau_int), intent(out) :: ierr
     end subroutine ttau_atmosphere
 
+    ! The simple photosphere: ln P and ln T at tau with a constant kappa,
+    ! P = tau g/kappa + a T(0)^4/3, and their partials at fixed tau, kappa.
+    subroutine ttau_photosphere(teff, logg, tau, kappa, lnp, lnt, &
+         dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng, ierr) bind(C, name='ttau_photosphere_')
+      import :: c_double, ttau_int
+      real(c_double), intent(in) :: teff, logg, tau, kappa
+      real(c_double), intent(out) :: lnp, lnt, dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng
+      integer(ttau_int), intent(out) :: ierr
+    end subroutine ttau_photosphere
+
     ! ln P and ln T at n ascending depths, from one integration.
     subroutine ttau_atmosphere_profile(teff, logg, n, tau, kap, kdata, lnp, lnt, ierr) &
          bind(C, name='ttau_atmosphere_profile_')
@@ -204,6 +214,13 @@ module trampedach
       integer(ttau_int), intent(out) :: ierr
     end subroutine ttau_init_c
 
+    subroutine ttau_set_triangulation_c(name, name_len, ierr) bind(C, name='ttau_set_triangulation_c')
+      import :: c_char, c_size_t, ttau_int
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_size_t), value :: name_len
+      integer(ttau_int), intent(out) :: ierr
+    end subroutine ttau_set_triangulation_c
+
     subroutine ttau_set_relation_c(name, name_len, ierr) bind(C, name='ttau_set_relation_c')
       import :: c_char, c_size_t, ttau_int
       character(kind=c_char), intent(in) :: name(*)
@@ -227,12 +244,22 @@ module trampedach
 
 contains
 
-  ! Choose the data file (layout of TtauFeH0.dat) before any other call.
+  ! Choose the data source before any other call: a file in the layout of
+  ! TtauFeH0.dat, or 'table1' (the compiled-in Table 1); else the embedded
+  ! TtauFeH0.dat.
   subroutine ttau_init(path, ierr)
     character(len=*), intent(in) :: path
     integer(ttau_int), intent(out) :: ierr
     call ttau_init_c(path, int(len(path), c_size_t), ierr)
   end subroutine ttau_init
+
+  ! Choose the triangles before any other call: 'routine' (the default)
+  ! or 'delaunay'.
+  subroutine ttau_set_triangulation(name, ierr)
+    character(len=*), intent(in) :: name
+    integer(ttau_int), intent(out) :: ierr
+    call ttau_set_triangulation_c(name, int(len(name), c_size_t), ierr)
+  end subroutine ttau_set_triangulation
 
   ! Choose the T(tau) relation before first use: grid, grid_solar,
   ! trampedach_solar, eddington, krishna_swamy, val_c.

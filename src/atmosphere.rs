@@ -291,11 +291,57 @@ impl<'a> Atmosphere<'a> {
     }
 }
 
+/// The radiation density constant a = 4 sigma / c, erg cm^-3 K^-4 (sigma
+/// = 5.670374419e-5 erg cm^-2 s^-1 K^-4, c = 2.99792458e10 cm/s, CODATA 2018).
+pub const RADIATION_A: f64 = 4.0 * 5.670374419e-5 / 2.99792458e10;
+
 impl<'a> Ttau<'a> {
     /// The atmosphere of this relation: P(tau) and T(tau) from hydrostatic
     /// equilibrium with an opacity routine of the caller's.
     pub fn atmosphere(&self) -> Atmosphere<'a> {
         Atmosphere::new(*self)
+    }
+
+    /// The simple photosphere at optical depth `tau` with a constant opacity
+    /// `kappa` (cm^2 g^-1), as MESA's `T_tau` with fixed opacity and
+    /// MESA-contrib's hydro_Ttau compute it: hydrostatic equilibrium with
+    /// constant kappa from the radiation pressure at the top,
+    /// P = tau g / kappa + a T(0)^4 / 3, T(0) the relation's own T at
+    /// tau -> 0 (a T(0)^4/3 = q(0) L / (4 pi c R^2)); T from the relation at
+    /// tau. The partials are at fixed tau and kappa, with q's dependence on
+    /// Teff and g (`stats` is zero: nothing is integrated).
+    pub fn photosphere(&self, teff: f64, log_g: f64, tau: f64, kappa: f64) -> Result<Interp<AtmosphereBase>, Error> {
+        Atmosphere::check_point(teff, log_g)?;
+        let tau = error::positive("tau", tau)?;
+        let kappa = error::positive("kappa", kappa)?;
+        let local = self.local(teff, log_g, true)?;
+        // q(0): q at the smallest positive tau (q is held or flat there).
+        let (at, top) = (local.q_grad(tau), local.q_grad(f64::MIN_POSITIVE));
+        // P0 = tau g / kappa; Prad0 = (a/4) Teff^4 q(0) = a T(0)^4 / 3.
+        let ln_p0 = tau.ln() + log_g * LN_10 - kappa.ln();
+        let ln_prad = (0.25 * RADIATION_A).ln() + 4.0 * teff.ln() + top.q.ln();
+        // ln(P0 + Prad), without overflow when either dwarfs the other.
+        let (big, small) = if ln_p0 > ln_prad { (ln_p0, ln_prad) } else { (ln_prad, ln_p0) };
+        let lnp = big + (small - big).exp().ln_1p();
+        let (f0, fr) = ((ln_p0 - lnp).exp(), (ln_prad - lnp).exp());
+        // d ln q / d ln Teff = (dq/du) / (q ln 10), and likewise for g.
+        let (dlnq0_dlnteff, dlnq0_dlng) = (top.dq_du / (top.q * LN_10), top.dq_dv / (top.q * LN_10));
+        let c = 0.25 / ((tau + at.q) * LN_10);
+        let value = AtmosphereBase {
+            lnp,
+            lnt: ttau::ln_temperature(teff.ln(), tau, at.q),
+            dlnp_dlnteff: fr * (4.0 + dlnq0_dlnteff),
+            dlnp_dlng: f0 + fr * dlnq0_dlng,
+            dlnp_dlnkap: -f0,
+            dlnt_dlnteff: 1.0 + c * at.dq_du,
+            dlnt_dlng: c * at.dq_dv,
+            stats: Stats::default(),
+        };
+        let finite = [value.lnp, value.lnt, value.dlnp_dlnteff, value.dlnp_dlng, value.dlnt_dlnteff, value.dlnt_dlng].iter().all(|v| v.is_finite());
+        if !finite {
+            return Err(Error::InvalidArgument { name: "tau", value: tau, expected: "Teff, g, tau and kappa for which P and T are within the range of a double" });
+        }
+        Ok(Interp { value, location: local.location })
     }
 }
 

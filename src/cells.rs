@@ -57,9 +57,13 @@ const KEEP: usize = 6;
 pub(crate) enum Lookup<'a> {
     /// Only this triangle, with a margin from its edges.
     Single(u32),
-    /// Triangles that meet the cell: a point clear inside one of them is in
-    /// that one.
+    /// Every triangle that meets the cell, in increasing order: a point
+    /// clear inside one of them is in that one, and a point in none of them
+    /// is outside the triangles.
     Mixed(&'a [u16]),
+    /// The first few of the triangles that meet the cell (more do): a
+    /// point clear inside one of them is in that one.
+    Crowded(&'a [u16]),
     /// Outside the triangles: the nearest boundary point is on one of these
     /// boundary edges (edge k from boundary vertex k to k + 1), in order.
     Outside(&'a [u8]),
@@ -93,6 +97,7 @@ enum Kind {
     Single,
     Split,
     Mixed,
+    Crowded,
     Outside,
 }
 
@@ -218,6 +223,94 @@ struct Scratch {
     single: Option<u16>,
 }
 
+/// The table while it is being built: the geometry, the raster, the
+/// triangles' precomputed rows, and the records made so far, deduplicated.
+struct Builder<'a> {
+    g: &'a Geometry<'a>,
+    grid: Raster<'a>,
+    spans: Vec<(usize, usize)>,
+    rows: Vec<[Line; 3]>,
+    edge_slopes: Vec<[f64; 3]>,
+    cells: Cells,
+    seen_mixed: HashMap<([u16; KEEP], u8, bool), u16, Cheap>,
+    seen_split: HashMap<[u16; 2], u16, Cheap>,
+    /// Blocks of cells across, and each block's outside record once made.
+    blocks: usize,
+    block_record: Vec<Option<u16>>,
+}
+
+impl Builder<'_> {
+    /// What meets each cell of row j.
+    fn scan(&self, j: usize, scratch: &mut [Scratch]) {
+        scratch.fill(Scratch { meets: [0; KEEP], count: 0, single: None });
+        for (t, tri) in self.g.triangles.iter().enumerate() {
+            if j < self.spans[t].0 || j > self.spans[t].1 {
+                continue;
+            }
+            let Some((outer, inner)) = self.grid.scan_row(tri, &self.edge_slopes[t], &self.rows[t], j) else {
+                continue;
+            };
+            for s in &mut scratch[outer.0..=outer.1] {
+                if (s.count as usize) < KEEP {
+                    s.meets[s.count as usize] = t as u16;
+                }
+                s.count = s.count.saturating_add(1);
+            }
+            if let Some((a, b)) = inner {
+                for s in &mut scratch[a..=b] {
+                    s.single = Some(t as u16);
+                }
+            }
+        }
+    }
+
+    /// The record of cell (i, j), made or found.
+    fn record(&mut self, (i, j): (usize, usize), s: &Scratch) -> Option<u16> {
+        let count = (s.count as usize).min(KEEP);
+        if let Some(t) = s.single {
+            return Some(t);
+        }
+        if count == 0 {
+            return self.outside_record((i / BLOCK.0, j / BLOCK.1));
+        }
+        if let Some(record) = split_of(self.g, &self.rows, &self.grid.rectangle((i, j), (1, 1)), &s.meets[..count]) {
+            if let Some(&r) = self.seen_split.get(&record.pair) {
+                return Some(r);
+            }
+            let r = self.cells.push(record)?;
+            self.seen_split.insert(record.pair, r);
+            return Some(r);
+        }
+        // A list of every triangle that meets the cell, in increasing
+        // order, or (crowded) the first KEEP of them.
+        let complete = s.count as usize <= KEEP;
+        let mut meets = s.meets;
+        meets[..count].sort_unstable();
+        if let Some(&r) = self.seen_mixed.get(&(meets, count as u8, complete)) {
+            return Some(r);
+        }
+        self.cells.triangles.push(meets[..count].to_vec());
+        let kind = if complete { Kind::Mixed } else { Kind::Crowded };
+        let r = self.cells.push(Record::of_kind(kind, u16::try_from(self.cells.triangles.len() - 1).ok()?))?;
+        self.seen_mixed.insert((meets, count as u8, complete), r);
+        Some(r)
+    }
+
+    /// No triangle meets the enlarged cell: outside them all, with the
+    /// boundary edges of its block.
+    fn outside_record(&mut self, b: (usize, usize)) -> Option<u16> {
+        let k = b.1 * self.blocks + b.0;
+        if let Some(r) = self.block_record[k] {
+            return Some(r);
+        }
+        let list = outside_candidates(self.g.boundary, &self.grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
+        self.cells.lists.push(list);
+        let r = self.cells.push(Record::of_kind(Kind::Outside, u16::try_from(self.cells.lists.len() - 1).ok()?))?;
+        self.block_record[k] = Some(r);
+        Some(r)
+    }
+}
+
 impl Cells {
     /// The table, or None for a grid too large to encode (then every point
     /// takes the general path).
@@ -232,89 +325,31 @@ impl Cells {
         let columns = Columns::new(g.lo.0, g.hi.0)?;
         let ncols = columns.count();
         let widest = columns.bounds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-        let grid = Raster { columns: &columns, enlarge_u: ENLARGE * widest, lo_v: g.lo.1, size_v };
-        let spans: Vec<(usize, usize)> = g.triangles.iter().map(|t| grid.rows(t)).collect();
-        let rows: Vec<[Line; 3]> = g.triangles.iter().map(barycentric_rows).collect();
-        let edge_slopes: Vec<[f64; 3]> = g.triangles.iter().map(slopes).collect();
         let singles = (0..g.triangles.len() as u16).map(|t| Record { a: 1.0, b: 0.0, c: 0.0, margin: 0.0, pair: [t, t], kind: Kind::Single, list: 0 });
-        let mut cells = Cells {
-            columns: columns.clone(),
-            v0: g.lo.1,
-            v_scale: 1.0 / size_v,
-            cell: vec![0; MAX_COLUMNS * ROWS],
-            records: singles.collect(),
-            triangles: Vec::new(),
-            lists: Vec::new(),
+        let cells = Cells { columns: columns.clone(), v0: g.lo.1, v_scale: 1.0 / size_v, cell: vec![0; MAX_COLUMNS * ROWS], records: singles.collect(), triangles: Vec::new(), lists: Vec::new() };
+        let grid = Raster { columns: &columns, enlarge_u: ENLARGE * widest, lo_v: g.lo.1, size_v };
+        let blocks = ncols.div_ceil(BLOCK.0);
+        let mut b = Builder {
+            g,
+            spans: g.triangles.iter().map(|t| grid.rows(t)).collect(),
+            grid,
+            rows: g.triangles.iter().map(barycentric_rows).collect(),
+            edge_slopes: g.triangles.iter().map(slopes).collect(),
+            cells,
+            seen_mixed: HashMap::default(),
+            seen_split: HashMap::default(),
+            blocks,
+            block_record: vec![None; blocks * (ROWS / BLOCK.1)],
         };
-        let mut seen_mixed: HashMap<([u16; KEEP], u8), u16, Cheap> = HashMap::default();
-        let mut seen_split: HashMap<[u16; 2], u16, Cheap> = HashMap::default();
-        let blocks = (ncols.div_ceil(BLOCK.0), ROWS / BLOCK.1);
-        let mut block_record: Vec<Option<u16>> = vec![None; blocks.0 * blocks.1];
         // Row by row: what meets each cell of the row, then what each holds.
         let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; ncols];
         for j in 0..ROWS {
-            scratch.fill(Scratch { meets: [0; KEEP], count: 0, single: None });
-            for (t, tri) in g.triangles.iter().enumerate() {
-                if j < spans[t].0 || j > spans[t].1 {
-                    continue;
-                }
-                let Some((outer, inner)) = grid.scan_row(tri, &edge_slopes[t], &rows[t], j) else {
-                    continue;
-                };
-                for s in &mut scratch[outer.0..=outer.1] {
-                    if (s.count as usize) < KEEP {
-                        s.meets[s.count as usize] = t as u16;
-                    }
-                    s.count = s.count.saturating_add(1);
-                }
-                if let Some((a, b)) = inner {
-                    for s in &mut scratch[a..=b] {
-                        s.single = Some(t as u16);
-                    }
-                }
-            }
+            b.scan(j, &mut scratch);
             for (i, s) in scratch.iter().enumerate() {
-                let count = (s.count as usize).min(KEEP);
-                let entry = match (s.single, count) {
-                    (Some(t), _) => t,
-                    (None, 0) => {
-                        // No triangle meets the enlarged cell: outside them all.
-                        let b = (i / BLOCK.0, j / BLOCK.1);
-                        match block_record[b.1 * blocks.0 + b.0] {
-                            Some(r) => r,
-                            None => {
-                                let list = outside_candidates(g.boundary, &grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
-                                cells.lists.push(list);
-                                let r = cells.push(Record::of_kind(Kind::Outside, u16::try_from(cells.lists.len() - 1).ok()?))?;
-                                block_record[b.1 * blocks.0 + b.0] = Some(r);
-                                r
-                            }
-                        }
-                    }
-                    (None, _) => match split_of(g, &rows, &grid.rectangle((i, j), (1, 1)), &s.meets[..count]) {
-                        Some(record) => match seen_split.get(&record.pair) {
-                            Some(&r) => r,
-                            None => {
-                                let r = cells.push(record)?;
-                                seen_split.insert(record.pair, r);
-                                r
-                            }
-                        },
-                        None => match seen_mixed.get(&(s.meets, count as u8)) {
-                            Some(&r) => r,
-                            None => {
-                                cells.triangles.push(s.meets[..count].to_vec());
-                                let r = cells.push(Record::of_kind(Kind::Mixed, u16::try_from(cells.triangles.len() - 1).ok()?))?;
-                                seen_mixed.insert((s.meets, count as u8), r);
-                                r
-                            }
-                        },
-                    },
-                };
-                cells.cell[j * MAX_COLUMNS + i] = entry;
+                b.cells.cell[j * MAX_COLUMNS + i] = b.record((i, j), s)?;
             }
         }
-        Some(cells)
+        Some(b.cells)
     }
 
     /// Add a record; its index, or None past what a cell can hold.
@@ -375,6 +410,7 @@ impl Cells {
             Kind::Single => Lookup::Single(r.pair[0] as u32),
             Kind::Split => Lookup::Mixed(&r.pair),
             Kind::Mixed => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l)),
+            Kind::Crowded => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Crowded(l)),
             Kind::Outside => self.lists.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
         }
     }
@@ -405,7 +441,8 @@ impl Cells {
         let used = |k: &usize| k % MAX_COLUMNS < self.columns.count();
         let n = (0..self.cell.len()).filter(used).count() as f64;
         let count = |kind: Kind| (0..self.cell.len()).filter(used).filter(|&k| self.records[self.cell[k] as usize].kind == kind).count() as f64 / n;
-        [Kind::Single, Kind::Split, Kind::Mixed, Kind::Outside].map(count)
+        let [single, split, mixed, crowded, outside] = [Kind::Single, Kind::Split, Kind::Mixed, Kind::Crowded, Kind::Outside].map(count);
+        [single, split, mixed + crowded, outside]
     }
 }
 
@@ -593,7 +630,8 @@ impl Raster<'_> {
 fn slopes(t: &[(f64, f64); 3]) -> [f64; 3] {
     std::array::from_fn(|k| {
         let (a, b) = (t[k], t[(k + 1) % 3]);
-        (b.0 - a.0) / (b.1 - a.1)
+        // No division by zero (a caller may trap it): 0 for a horizontal edge.
+        if b.1 == a.1 { 0.0 } else { (b.0 - a.0) / (b.1 - a.1) }
     })
 }
 

@@ -202,6 +202,12 @@ fn parse_counts(file: &Arc<str>, line: &str) -> Result<Counts, Error> {
         }
     };
     let (depths, columns) = (count(0, "the number of depths")?, count(1, "the number of simulations")?);
+    if depths < 2 {
+        return Err(fail(format!("{depths} depth: at least 2 are needed")));
+    }
+    if columns < 3 {
+        return Err(fail(format!("{columns} simulations: at least three are needed to triangulate")));
+    }
     let rest = tokens[first + 2..].join(" ");
     Ok(Counts { depths, columns, title: (!rest.is_empty()).then_some(rest) })
 }
@@ -246,9 +252,6 @@ fn parse_header(content: &mut impl Iterator<Item = Line>, file: &Arc<str>, ncol:
         }
         header_lines[r] = n;
         header.push(values);
-    }
-    if ncol < 3 {
-        return Err(Error::parse(file, header_lines[0], format!("{ncol} simulations: at least three are needed to triangulate")));
     }
     let nodes: Vec<Node> = (0..ncol)
         .map(|k| Node { sim: None, teff: header[0][k], log_g: header[1][k], feh: header[2][k], alpha: header[3][k], sigma_alpha: header[4][k] })
@@ -304,9 +307,6 @@ fn parse_rows(content: impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize,
     if log_tau.len() < depths {
         let message = format!("file ends after {} rows of q(tau); line 1 counts {depths}", log_tau.len());
         return Err(Error::parse(file, last_line + 1, message));
-    }
-    if depths < 2 {
-        return Err(Error::parse(file, 1, format!("{depths} row of q(tau): at least 2 depths are needed")));
     }
     Ok(HopfColumns { log_tau, q, lines: row_lines })
 }

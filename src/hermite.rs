@@ -19,13 +19,13 @@ pub(crate) fn slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
     }
     let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
     let s: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
-    let at = |(a, b): (f64, f64), s0: f64, s1: f64| a * s0 + b * s1;
     let mut m = vec![0.0; n];
     for i in 1..n - 1 {
-        m[i] = at(interior(s[i - 1], s[i], h[i] / (h[i - 1] + h[i])), s[i - 1], s[i]);
+        let w = h[i] / (h[i - 1] + h[i]);
+        m[i] = interior_slope(s[i - 1], s[i], (0.5 * w, 0.5 * (1.0 - w)));
     }
-    m[0] = at(end(s[0], s[1], h[0] / (h[0] + h[1])), s[0], s[1]);
-    m[n - 1] = at(end(s[n - 2], s[n - 3], h[n - 2] / (h[n - 2] + h[n - 3])), s[n - 2], s[n - 3]);
+    m[0] = end_slope(s[0], s[1], h[0] / (h[0] + h[1]));
+    m[n - 1] = end_slope(s[n - 2], s[n - 3], h[n - 2] / (h[n - 2] + h[n - 3]));
     m
 }
 
@@ -34,6 +34,29 @@ pub(crate) fn slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
 // the slope m = a s0 + b s1 on the slopes s0, s1 of the two intervals it
 // depends on, the same pick applies to any quantity that moves with the
 // data, such as the derivatives of q across the grid.
+
+/// Steffen's slope at an interior node from the slopes of the intervals
+/// before and after it, as MESA's `interp_pm` writes it:
+/// m = (sign s_before + sign s_after) min(|s_before|, |s_after|, |p|/2),
+/// p = w s_before + (1 - w) s_after, w = h_after/(h_before + h_after), with
+/// Fortran's sign (the sign of +0 is +1). `half` is (w/2, (1 - w)/2), so
+/// that |p|/2 is one dot product (halving is exact). Without a branch on
+/// which candidate is the least: that is not predictable from call to call.
+#[inline(always)]
+pub(crate) fn interior_slope(s_before: f64, s_after: f64, half: (f64, f64)) -> f64 {
+    let half_p = half.0 * s_before + half.1 * s_after;
+    // The sum of the signs is 2, -2 or 0 (at a local extremum of the data).
+    (1f64.copysign(s_before) + 1f64.copysign(s_after)) * s_before.abs().min(s_after.abs()).min(half_p.abs())
+}
+
+/// Steffen's end slope from the end interval's slope and the next's,
+/// r = h_end/(h_end + h_next): [`end`]'s rule, as a value.
+#[inline(always)]
+pub(crate) fn end_slope(s_end: f64, s_next: f64, r: f64) -> f64 {
+    let p = s_end * (1.0 + r) - s_next * r;
+    let limited = p.abs().min(2.0 * s_end.abs()).copysign(s_end);
+    if p * s_end > 0.0 { limited } else { 0.0 }
+}
 
 /// Steffen's slope at an interior node, as weights on the slopes of the
 /// interval before (`s_before`) and after (`s_after`) it: the parabola's
@@ -234,10 +257,12 @@ mod tests {
                     let want = (sign(s0) + sign(s1)) * s0.abs().min(s1.abs()).min(0.5 * p.abs());
                     let (a, b) = interior(s0, s1, w);
                     assert!((a * s0 + b * s1 - want).abs() <= 1e-15 * (1.0 + want.abs()), "{s0} {s1} {w}");
+                    assert!((interior_slope(s0, s1, (0.5 * w, 0.5 * (1.0 - w))) - want).abs() <= 1e-15 * (1.0 + want.abs()), "{s0} {s1} {w}");
                     let pe = s0 * (1.0 + w) - s1 * w;
                     let want = if pe * s0 <= 0.0 { 0.0 } else if pe.abs() > 2.0 * s0.abs() { 2.0 * s0 } else { pe };
                     let (a, b) = end(s0, s1, w);
                     assert!((a * s0 + b * s1 - want).abs() <= 1e-15 * (1.0 + want.abs()), "end {s0} {s1} {w}");
+                    assert!((end_slope(s0, s1, w) - want).abs() <= 1e-15 * (1.0 + want.abs()), "end {s0} {s1} {w}");
                     checked += 1;
                 }
             }

@@ -62,23 +62,22 @@ pub(crate) struct QGrad {
     pub dq_dv: f64,
 }
 
-/// What Steffen's rule needs of interval i = [x_i, x_i+1]: its start and
-/// width, the widths of its neighbours, and the parabolas' weights at its
-/// two ends (hermite::interior's w inside the table, hermite::end's r at
-/// its ends).
+/// What Steffen's rule needs of interval i = [x_i, x_i+1], in one cache
+/// line: its start, the inverse widths of it and of its neighbours (0 where
+/// there is none: at the table's ends), and the parabolas' weights at its
+/// two ends: inside the table (w/2, (1 - w)/2), w = h_after/(h_before +
+/// h_after), for the slope's value (hermite::interior_slope); at the
+/// table's first or last depth (r, 0), r = h_end/(h_end + h_next)
+/// (hermite::end_slope).
 #[derive(Clone, Copy, Debug)]
+#[repr(align(64))]
 struct Interval {
     x0: f64,
-    h: f64,
     inv_h: f64,
-    /// 1/h of the intervals before and after (0 where there is none).
     inv_h_before: f64,
     inv_h_after: f64,
-    w0: f64,
-    w1: f64,
-    /// Interval 0, the last interval.
-    first: bool,
-    last: bool,
+    at0: (f64, f64),
+    at1: (f64, f64),
 }
 
 /// The end slopes of an interval's cubic as weights on the slopes of the
@@ -91,6 +90,18 @@ struct Picks {
 }
 
 impl Interval {
+    /// Interval 0 (no interval before it).
+    #[inline(always)]
+    fn first(&self) -> bool {
+        self.inv_h_before == 0.0
+    }
+
+    /// The last interval.
+    #[inline(always)]
+    fn last(&self) -> bool {
+        self.inv_h_after == 0.0
+    }
+
     /// The interval slopes of a row [q_i-1, q_i, q_i+1, q_i+2] (the ends
     /// repeated where the table ends).
     #[inline(always)]
@@ -98,25 +109,54 @@ impl Interval {
         [(r[1] - r[0]) * self.inv_h_before, (r[2] - r[1]) * self.inv_h, (r[3] - r[2]) * self.inv_h_after]
     }
 
+    /// Steffen's slopes at the interval's ends for interval slopes
+    /// s = [before, this, after], as values.
+    #[inline(always)]
+    fn end_slopes(&self, s: &[f64; 3]) -> (f64, f64) {
+        let m0 = if !self.first() {
+            hermite::interior_slope(s[0], s[1], self.at0)
+        } else if !self.last() {
+            hermite::end_slope(s[1], s[2], self.at0.0)
+        } else {
+            s[1]
+        };
+        let m1 = if !self.last() {
+            hermite::interior_slope(s[1], s[2], self.at1)
+        } else if !self.first() {
+            hermite::end_slope(s[1], s[0], self.at1.0)
+        } else {
+            s[1]
+        };
+        (m0, m1)
+    }
+
+    /// The cubic of a row; x1 is the interval's end.
+    #[inline(always)]
+    fn cubic(&self, r: &[f64; 4], x1: f64) -> Cubic {
+        let (m0, m1) = self.end_slopes(&self.slopes(r));
+        Cubic { x0: self.x0, h: x1 - self.x0, inv_h: self.inv_h, y0: r[1], m0, y1: r[2], m1 }
+    }
+
     /// Steffen's picks for interval slopes s = [before, this, after].
     #[inline(always)]
     fn picks(&self, s: &[f64; 3]) -> Picks {
         // A table of two depths is one straight line.
         let line = [0.0, 1.0, 0.0];
-        let m0 = if !self.first {
-            let (a, b) = hermite::interior(s[0], s[1], self.w0);
+        // Doubling is exact: w = 2 (w/2).
+        let m0 = if !self.first() {
+            let (a, b) = hermite::interior(s[0], s[1], 2.0 * self.at0.0);
             [a, b, 0.0]
-        } else if !self.last {
-            let (a, b) = hermite::end(s[1], s[2], self.w0);
+        } else if !self.last() {
+            let (a, b) = hermite::end(s[1], s[2], self.at0.0);
             [0.0, a, b]
         } else {
             line
         };
-        let m1 = if !self.last {
-            let (a, b) = hermite::interior(s[1], s[2], self.w1);
+        let m1 = if !self.last() {
+            let (a, b) = hermite::interior(s[1], s[2], 2.0 * self.at1.0);
             [0.0, a, b]
-        } else if !self.first {
-            let (a, b) = hermite::end(s[1], s[0], self.w1);
+        } else if !self.first() {
+            let (a, b) = hermite::end(s[1], s[0], self.at1.0);
             [b, a, 0.0]
         } else {
             line
@@ -124,16 +164,20 @@ impl Interval {
         Picks { m0, m1 }
     }
 
-    /// The cubic of a row with given picks.
+    /// The cubic of a row with given picks: how the cubic moves when the row
+    /// moves by `r` and the picks stay.
     #[inline(always)]
-    fn cubic(&self, r: &[f64; 4], s: &[f64; 3], p: &Picks) -> Cubic {
+    fn cubic_with(&self, r: &[f64; 4], x1: f64, p: &Picks) -> Cubic {
+        let s = self.slopes(r);
         let dot = |c: &[f64; 3]| c[0] * s[0] + c[1] * s[1] + c[2] * s[2];
-        Cubic { x0: self.x0, h: self.h, inv_h: self.inv_h, y0: r[1], m0: dot(&p.m0), y1: r[2], m1: dot(&p.m1) }
+        Cubic { x0: self.x0, h: x1 - self.x0, inv_h: self.inv_h, y0: r[1], m0: dot(&p.m0), y1: r[2], m1: dot(&p.m1) }
     }
 }
 
-/// Tabulated q of every simulation, node-major: `q[k * n + i]` is node k
-/// at depth i, so that the four depths around any x are contiguous.
+/// Tabulated q of every simulation, node-major with the end depths
+/// repeated: `q[k * (n + 2) + 1 + i]` is node k at depth i, and the entries
+/// before and after a column are its first and last depth again, so that
+/// the four depths around any interval are four contiguous entries.
 #[derive(Clone, Debug)]
 pub(crate) struct HopfTable {
     log_tau: Vec<f64>,
@@ -222,30 +266,23 @@ impl HopfTable {
         let inv = |i: Option<usize>| i.and_then(|i| h.get(i)).map_or(0.0, |&h| 1.0 / h);
         let intervals = (0..n - 1)
             .map(|i| {
-                let (first, last) = (i == 0, i == n - 2);
-                // Interior weight at depth j: h_j/(h_j-1 + h_j); end ratio
-                // at depth 0: h_0/(h_0 + h_1), at depth n-1: h_n-2/(h_n-2 + h_n-3).
-                let w0 = if !first { h[i] / (h[i - 1] + h[i]) } else if !last { h[0] / (h[0] + h[1]) } else { 0.0 };
-                let w1 = if !last { h[i + 1] / (h[i] + h[i + 1]) } else if !first { h[n - 2] / (h[n - 2] + h[n - 3]) } else { 0.0 };
-                Interval {
-                    x0: x[i],
-                    h: h[i],
-                    inv_h: 1.0 / h[i],
-                    inv_h_before: inv(i.checked_sub(1)),
-                    inv_h_after: inv((i + 1 < n - 1).then_some(i + 1)),
-                    w0,
-                    w1,
-                    first,
-                    last,
-                }
+                let (first, last) = (i == 0, i == n - 1 - 1);
+                // The rule at depth j: interior (w/2, (1 - w)/2) with
+                // w = h_j/(h_j-1 + h_j); at depth 0 (r, 0) with
+                // r = h_0/(h_0 + h_1), at depth n-1 r = h_n-2/(h_n-2 + h_n-3).
+                let half = |w: f64| (0.5 * w, 0.5 * (1.0 - w));
+                let at0 = if !first { half(h[i] / (h[i - 1] + h[i])) } else if !last { (h[0] / (h[0] + h[1]), 0.0) } else { (0.0, 0.0) };
+                let at1 = if !last { half(h[i + 1] / (h[i] + h[i + 1])) } else if !first { (h[n - 2] / (h[n - 2] + h[n - 3]), 0.0) } else { (0.0, 0.0) };
+                Interval { x0: x[i], inv_h: 1.0 / h[i], inv_h_before: inv(i.checked_sub(1)), inv_h_after: inv((i + 1 < n - 1).then_some(i + 1)), at0, at1 }
             })
             .collect();
+        let padded = columns.q.iter().flat_map(|c| std::iter::once(c[0]).chain(c.iter().copied()).chain(std::iter::once(c[n - 1]))).collect();
         Ok(HopfTable {
             log_tau: x.clone(),
             ln_tau: x.iter().map(|v| v * LN_10).collect(),
             tau,
             n,
-            q: columns.q.concat(),
+            q: padded,
             intervals,
             index: IntervalIndex::new(x),
             monotone,
@@ -259,7 +296,7 @@ impl HopfTable {
 
     /// Tabulated q of node k.
     pub(crate) fn column(&self, k: usize) -> &[f64] {
-        &self.q[k * self.n..(k + 1) * self.n]
+        &self.q[k * (self.n + 2) + 1..][..self.n]
     }
 
     /// The interval i with x[i] <= x < x[i+1] (the last, for x at the end),
@@ -288,12 +325,12 @@ impl HopfTable {
     /// table (never, for what the callers pass: the fast path has no panic).
     #[inline(always)]
     fn rows(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<[f64; 4]> {
-        let depth = [i.saturating_sub(1), i, i + 1, (i + 2).min(self.n - 1)];
         let mut r = [0.0; 4];
         for k in 0..3 {
-            let col = self.q.get(nodes[k] * self.n..(nodes[k] + 1) * self.n)?;
-            for (rj, &d) in r.iter_mut().zip(&depth) {
-                *rj += weights[k] * *col.get(d)?;
+            // Padded depth i is depth i - 1: the four from there.
+            let c: &[f64; 4] = self.q.get(nodes[k] * (self.n + 2) + i..)?.first_chunk()?;
+            for j in 0..4 {
+                r[j] += weights[k] * c[j];
             }
         }
         Some(r)
@@ -302,18 +339,14 @@ impl HopfTable {
     /// One depth of a row.
     #[inline(always)]
     fn row(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<f64> {
-        let q = |k: usize| self.q.get(nodes[k] * self.n + i).copied();
+        let q = |k: usize| self.q.get(nodes[k] * (self.n + 2) + 1 + i).copied();
         Some(weights[0] * q(0)? + weights[1] * q(1)? + weights[2] * q(2)?)
     }
 
-    /// The cubic of interval i of a row, with its picks and interval slopes.
+    /// The cubic of interval i of a row.
     #[inline(always)]
-    fn cubic(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<(Cubic, Picks)> {
-        let int = self.intervals.get(i)?;
-        let r = self.rows(nodes, weights, i)?;
-        let s = int.slopes(&r);
-        let p = int.picks(&s);
-        Some((int.cubic(&r, &s, &p), p))
+    fn cubic(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<Cubic> {
+        Some(self.intervals.get(i)?.cubic(&self.rows(nodes, weights, i)?, *self.log_tau.get(i + 1)?))
     }
 }
 
@@ -381,7 +414,7 @@ impl<'a> HopfAt<'a> {
             let row = if x > last { t.n - 1 } else { 0 };
             return Some(Hopf { q: t.row(&self.nodes, &self.w, row)?, dq_dtau: 0.0 });
         }
-        let (q, dq_dx) = t.cubic(&self.nodes, &self.w, t.interval(x))?.0.eval(x);
+        let (q, dq_dx) = t.cubic(&self.nodes, &self.w, t.interval(x))?.eval(x);
         Some(Hopf { q, dq_dtau: dq_dx / (tau * LN_10) })
     }
 
@@ -412,13 +445,11 @@ impl<'a> HopfAt<'a> {
             return QGrad { q: at(&self.w, &self.nodes), dq_du: at(&g.du, &g.nodes), dq_dv: at(&g.dv, &g.nodes) };
         }
         let i = t.interval(x);
-        let (c, picks) = t.cubic(&self.nodes, &self.w, i).expect(NOT_IN_TABLE);
-        let int = &t.intervals[i];
-        let along = |d: &[f64; 3]| {
-            let r = t.rows(&g.nodes, d, i).expect(NOT_IN_TABLE);
-            int.cubic(&r, &int.slopes(&r), &picks).value(x)
-        };
-        QGrad { q: c.value(x), dq_du: along(&g.du), dq_dv: along(&g.dv) }
+        let (int, x1) = (&t.intervals[i], t.log_tau[i + 1]);
+        let r = t.rows(&self.nodes, &self.w, i).expect(NOT_IN_TABLE);
+        let picks = int.picks(&int.slopes(&r));
+        let along = |d: &[f64; 3]| int.cubic_with(&t.rows(&g.nodes, d, i).expect(NOT_IN_TABLE), x1, &picks).value(x);
+        QGrad { q: int.cubic(&r, x1).value(x), dq_du: along(&g.du), dq_dv: along(&g.dv) }
     }
 
     /// The row at depth i.
@@ -429,7 +460,7 @@ impl<'a> HopfAt<'a> {
     /// The cubic of interval i.
     fn interval_cubic(&self, i: usize) -> Cubic {
         match self.table.cubic(&self.nodes, &self.w, i) {
-            Some((c, _)) => c,
+            Some(c) => c,
             None => panic!("interval {i} or a node is not in the q(tau) table"),
         }
     }

@@ -140,6 +140,11 @@ impl Locator {
             Lookup::Single(t) => self.weights_in(t, u, v),
             Lookup::Mixed(candidates) => match self.clear_among(candidates, u, v) {
                 Some((t, w)) => Weights { nodes: self.tri.triangles()[t as usize].nodes(), w, outside: None, tri: t },
+                // Every triangle that meets the cell is a candidate.
+                None => self.exact_among(candidates.iter().map(|&t| t as u32), u, v),
+            },
+            Lookup::Crowded(candidates) => match self.clear_among(candidates, u, v) {
+                Some((t, w)) => Weights { nodes: self.tri.triangles()[t as usize].nodes(), w, outside: None, tri: t },
                 None => self.exact(u, v),
             },
             Lookup::Outside(edges) => self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)),
@@ -230,7 +235,7 @@ impl Locator {
     #[inline(never)]
     fn not_clear(&self, cells: &Cells, record: &Record, u: f64, v: f64) -> Option<Result<u32, Weights>> {
         match cells.kind(record) {
-            Lookup::Mixed(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
+            Lookup::Mixed(candidates) | Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
             Lookup::Outside(edges) => Some(Err(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)))),
             _ => None,
         }
@@ -240,7 +245,7 @@ impl Locator {
     #[inline(never)]
     fn clear_in_mixed(&self, cells: &Cells, record: &Record, u: f64, v: f64) -> Option<u32> {
         match cells.kind(record) {
-            Lookup::Mixed(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| t),
+            Lookup::Mixed(candidates) | Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| t),
             _ => None,
         }
     }
@@ -267,21 +272,34 @@ impl Locator {
     #[cold]
     #[inline(never)]
     pub(crate) fn exact(&self, u: f64, v: f64) -> Weights {
-        if self.in_box(u, v) {
-            let p = robust::Coord { x: u, y: v };
-            let points = self.tri.points();
-            for (t, tri) in self.tri.triangles().iter().enumerate() {
-                let [a, b, c] = tri.nodes().map(|i| robust::Coord { x: points[i].0, y: points[i].1 });
-                if robust::orient2d(a, b, p) >= 0.0 && robust::orient2d(b, c, p) >= 0.0 && robust::orient2d(c, a, p) >= 0.0 {
-                    // A node is reproduced exactly, not to rounding.
-                    if let Some(&i) = tri.nodes().iter().find(|&&i| points[i] == (u, v)) {
-                        return Weights { nodes: [i, i, i], w: [1.0, 0.0, 0.0], outside: None, tri: t as u32 };
-                    }
-                    return self.weights_in(t as u32, u, v);
-                }
-            }
+        if !self.in_box(u, v) {
+            // No triangle reaches beyond the box of the points.
+            return self.outside(u, v);
         }
-        self.outside(u, v)
+        self.exact_among(0..self.tri.triangles().len() as u32, u, v)
+    }
+
+    /// [`Locator::exact`] among `candidates`, which hold every triangle
+    /// that can hold (u, v): the lowest-numbered that does, by exact
+    /// orientation tests.
+    #[inline(never)]
+    fn exact_among(&self, candidates: impl Iterator<Item = u32>, u: f64, v: f64) -> Weights {
+        let p = robust::Coord { x: u, y: v };
+        let points = self.tri.points();
+        let corner = |i: usize| robust::Coord { x: points[i].0, y: points[i].1 };
+        let holds = |t: &Triangle| {
+            let [a, b, c] = t.nodes().map(corner);
+            robust::orient2d(a, b, p) >= 0.0 && robust::orient2d(b, c, p) >= 0.0 && robust::orient2d(c, a, p) >= 0.0
+        };
+        let Some(t) = candidates.filter(|&t| self.triangle(t).is_some_and(holds)).min() else {
+            return self.outside(u, v);
+        };
+        let tri = &self.tri.triangles()[t as usize];
+        // A node is reproduced exactly, not to rounding.
+        match tri.nodes().into_iter().find(|&i| points[i] == (u, v)) {
+            Some(i) => Weights { nodes: [i, i, i], w: [1.0, 0.0, 0.0], outside: None, tri: t },
+            None => self.weights_in(t, u, v),
+        }
     }
 
     /// Outside: the nearest point of the boundary, and linear weights along

@@ -138,11 +138,6 @@ impl<'a> Local<'a> {
         }
     }
 
-    /// q(tau -> 0): q at the top, where T(0) = Teff (3 q(0)/4)^(1/4).
-    pub(crate) fn q_top(&self) -> f64 {
-        self.hopf(f64::MIN_POSITIVE).q
-    }
-
     /// The tau > 0 with tau + q(tau) = r; `Err(q0)` when there is none.
     fn solve(&self, r: f64) -> Result<f64, f64> {
         match &self.source {

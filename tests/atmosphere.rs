@@ -261,13 +261,13 @@ fn every_error_of_the_atmosphere() {
     }
     assert_eq!(t.atmosphere().base(f64::NAN, log_g, 1.0, toy).unwrap_err().code(), -1);
     assert_eq!(t.atmosphere().tolerance(0.0).base(teff, log_g, 1.0, toy).unwrap_err().code(), -1);
-    // Outside the grid: values from the hull, flagged.
+    // Outside the grid: values from the boundary, flagged.
     let out = t.atmosphere().base(9000.0, 4.0, 1.0, toy).unwrap();
     assert!(!out.is_inside() && out.value.lnp.is_finite() && out.value.dlnp_dlng.is_finite());
     // No q(tau) table with the grid relation; the analytic ones need none.
-    let embedded = Grid::embedded();
-    assert_eq!(embedded.ttau(Relation::Grid).atmosphere().base(teff, log_g, 1.0, toy).unwrap_err().code(), -2);
-    assert!(embedded.ttau(Relation::Eddington).atmosphere().base(teff, log_g, 1.0, toy).is_ok());
+    let table1 = Grid::table1();
+    assert_eq!(table1.ttau(Relation::Grid).atmosphere().base(teff, log_g, 1.0, toy).unwrap_err().code(), -2);
+    assert!(table1.ttau(Relation::Eddington).atmosphere().base(teff, log_g, 1.0, toy).is_ok());
     // An integration that cannot reach the base: too few steps.
     let e = t.atmosphere().max_steps(2).base(teff, log_g, 100.0, toy).unwrap_err();
     assert_eq!(e.code(), -3);
@@ -275,4 +275,82 @@ fn every_error_of_the_atmosphere() {
     // An opacity that grows faster than P: no atmosphere from P = 0.
     let e = t.atmosphere().base(teff, log_g, 1.0, power_law(1e-3, -1.5, 0.0)).unwrap_err();
     assert_eq!(e.code(), -3, "{e}");
+}
+
+/// The radiation density constant, erg cm^-3 K^-4, from its definition
+/// a = 4 sigma / c (CODATA 2018 sigma, exact c).
+const A_RAD: f64 = 4.0 * 5.670374419e-5 / 2.99792458e10;
+
+/// The simple photosphere against its closed form for the analytic
+/// relations, q(0) and q(tau) written out here: P = tau g/kappa +
+/// (a/4) Teff^4 q(0), T^4 = 3/4 Teff^4 (tau + q(tau)), and the partials of
+/// those formulas.
+#[test]
+fn the_photosphere_has_its_closed_form() {
+    let grid = grid();
+    type Q = fn(f64) -> f64;
+    let cases: [(Relation, Q); 3] = [
+        (Relation::Eddington, |_| 2.0 / 3.0),
+        (Relation::ValC, |t| 1.0361 - 0.3134 * (-2.44799995 * t).exp() - 0.29589999 * (-30.0 * t).exp()),
+        (Relation::KrishnaSwamy, |t| 1.39 - 0.815 * (-2.54 * t).exp() - 0.025 * (-30.0 * t).exp()),
+    ];
+    for (r, q) in cases {
+        for &(teff, log_g) in &[SUN, GIANT, (6500.0, 4.0)] {
+            for (tau, kappa) in [(2.0 / 3.0, 0.3), (0.1, 1e-3), (5.0, 2.0)] {
+                let b = grid.ttau(r).photosphere(teff, log_g, tau, kappa).unwrap();
+                assert!(b.is_inside());
+                let b = b.value;
+                let (p0, pr) = (tau * 10f64.powf(log_g) / kappa, 0.25 * A_RAD * teff.powi(4) * q(0.0));
+                let p = p0 + pr;
+                let t = (0.75 * teff.powi(4) * (tau + q(tau))).powf(0.25);
+                assert!((b.lnp - p.ln()).abs() < 1e-14 && (b.lnt - t.ln()).abs() < 1e-14, "{}: {b:?}", r.name());
+                let close = |x: f64, y: f64| (x - y).abs() < 1e-14;
+                assert!(close(b.dlnp_dlnteff, 4.0 * pr / p) && close(b.dlnp_dlng, p0 / p) && close(b.dlnp_dlnkap, -p0 / p), "{}: {b:?}", r.name());
+                assert!(close(b.dlnt_dlnteff, 1.0) && b.dlnt_dlng == 0.0 && b.stats == trampedach::Stats::default(), "{b:?}");
+            }
+        }
+    }
+}
+
+/// On the grid relation the partials include how q moves with Teff and g:
+/// against centred differences of the photosphere itself, inside a
+/// triangle (where q is linear in log10 Teff and log g at fixed tau).
+#[test]
+fn the_photospheres_partials_match_finite_differences() {
+    let grids = [grid(), Grid::embedded()];
+    for grid in &grids {
+        let t = grid.ttau(Relation::Grid);
+        for &(teff, log_g) in &[(5777.0, 4.41), (4620.0, 2.71), (6280.0, 3.92)] {
+            for (tau, kappa) in [(0.52, 0.4), (1e-3, 1e-3), (3.0, 5.0)] {
+                let b = t.photosphere(teff, log_g, tau, kappa).unwrap().value;
+                let h = 1e-6;
+                let d = |f: &dyn Fn(f64) -> trampedach::AtmosphereBase| {
+                    let (up, down) = (f(h), f(-h));
+                    ((up.lnp - down.lnp) / (2.0 * h), (up.lnt - down.lnt) / (2.0 * h))
+                };
+                let (dp_te, dt_te) = d(&|e| t.photosphere(teff * e.exp(), log_g, tau, kappa).unwrap().value);
+                let (dp_g, dt_g) = d(&|e| t.photosphere(teff, log_g + e / std::f64::consts::LN_10, tau, kappa).unwrap().value);
+                let (dp_k, _) = d(&|e| t.photosphere(teff, log_g, tau, kappa * e.exp()).unwrap().value);
+                let near = |x: f64, y: f64| (x - y).abs() < 1e-7 * (1.0 + y.abs());
+                assert!(near(b.dlnp_dlnteff, dp_te) && near(b.dlnt_dlnteff, dt_te), "{}: {b:?} vs {dp_te} {dt_te}", grid.source());
+                assert!(near(b.dlnp_dlng, dp_g) && near(b.dlnt_dlng, dt_g), "{b:?} vs {dp_g} {dt_g}");
+                assert!(near(b.dlnp_dlnkap, dp_k), "{b:?} vs {dp_k}");
+                assert!(b.dlnt_dlng != 0.0, "q moves with g on the grid");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_photospheres_errors() {
+    let grid = grid();
+    let t = grid.ttau(Relation::Grid);
+    for (tau, kappa, name) in [(0.0, 0.3, "tau"), (-1.0, 0.3, "tau"), (f64::NAN, 0.3, "tau"), (0.5, 0.0, "kappa"), (0.5, -1.0, "kappa"), (0.5, f64::NAN, "kappa"), (0.5, f64::INFINITY, "kappa")] {
+        let e = t.photosphere(5774.0, 4.438, tau, kappa).unwrap_err();
+        assert!(matches!(e, Error::InvalidArgument { name: n, .. } if n == name), "{e:?}");
+    }
+    assert_eq!(t.photosphere(f64::NAN, 4.438, 0.5, 0.3).unwrap_err().code(), -1);
+    let out = t.photosphere(9000.0, 4.0, 0.5, 0.3).unwrap();
+    assert!(!out.is_inside() && out.value.lnp.is_finite());
+    assert_eq!(Grid::table1().ttau(Relation::Grid).photosphere(5774.0, 4.438, 0.5, 0.3).unwrap_err().code(), -2);
 }

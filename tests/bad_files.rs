@@ -138,7 +138,9 @@ fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
     let dir = Dir(std::env::temp_dir().join(format!("trampedach-bad-files-{}", std::process::id())));
     std::fs::create_dir_all(&dir.0).unwrap();
     let t = text();
-    let header_only = "title\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\n[Fe/H] 0 0 0\nalpha MLT 1.7 1.7 1.7\nsigma alpha 0.02 0.02 0.02\n";
+    let header_only = "Ntau, Nsims 2 3\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\n[Fe/H] 0 0 0\nalpha MLT 1.7 1.7 1.7\nsigma alpha 0.02 0.02 0.02\n";
+    let real = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/TtauFeH0.dat")).unwrap();
+    let row_deleted: String = real.lines().enumerate().filter(|&(i, _)| i != 40).map(|(_, l)| format!("{l}\n")).collect();
     let cases: Vec<(&str, Vec<u8>, Option<usize>, &str)> = vec![
         ("empty", Vec::new(), Some(1), "empty file"),
         ("cut", t.as_bytes()[..t.len() - 200].to_vec(), Some(88), "expected 38"),
@@ -156,7 +158,10 @@ fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
             "columns 2 and 3 are the same point",
         ),
         ("collinear", format!("{header_only}-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n").into_bytes(), Some(2), "on one line"),
-        ("two_points", b"t\nTeff 5000 6000\n".to_vec(), Some(2), "at least three simulations"),
+        ("two_points", b"Ntau, Nsims 2 2\nTeff 5000 6000\n".to_vec(), Some(1), "at least three are needed"),
+        ("no_counts", with_line(1, |_| "a title".into()).into_bytes(), Some(1), "no counts"),
+        ("real_count_81", real.replacen("          82", "          81", 1).into_bytes(), Some(88), "more than the 81 rows"),
+        ("real_row_deleted", row_deleted.into_bytes(), Some(88), "ends after 81 rows of q(tau); line 1 counts 82"),
         ("mixed_feh", with_line(5, |l| with_field(l, 9, "-0.50")).into_bytes(), Some(5), "mixed [Fe/H]"),
         ("garbage_50MB", garbage(50 << 20), Some(1), "not text"),
     ];

@@ -1,27 +1,28 @@
 //! The safe Rust core: grid nodes, triangulation, interpolation in the grid
 //! and in tau, T(tau) and its inverse. Synthetic grids are labelled so; the
-//! embedded Table 1 is the paper's.
+//! embedded TtauFeH0.dat and Table 1 are the paper's. The routine's numbers
+//! on the real file are checked in routine.rs.
 
 mod common;
 
 use common::synthetic::{self, Alpha, Form};
 use common::{Rng, points_inside};
-use trampedach::{Error, Grid, Location, same_simulation};
+use trampedach::{Error, Grid, Location, Topology, same_simulation};
 
 fn table1() -> Vec<(u32, f64, f64, f64, f64)> {
     synthetic::table1()
 }
 
 #[test]
-fn embedded_alpha_and_sigma_at_the_37_nodes_equal_table1_exactly() {
-    let grid = Grid::embedded();
+fn table1_alpha_and_sigma_at_the_37_nodes_equal_table1_exactly() {
+    let grid = Grid::table1();
     assert_eq!(grid.nodes().len(), 37);
     for (sim, teff, log_g, alpha, sigma) in table1() {
         let a = grid.alpha(teff, log_g).unwrap();
         let s = grid.sigma_alpha(teff, log_g).unwrap();
         assert_eq!(a.value, alpha, "alpha of simulation {sim}");
         assert_eq!(s.value, sigma, "sigma_alpha of simulation {sim}");
-        assert!(a.is_inside() && s.is_inside(), "simulation {sim} is a node, inside the hull");
+        assert!(a.is_inside() && s.is_inside(), "simulation {sim} is a node, inside");
     }
     // The Sun (simulation 30) and the published range of alpha.
     assert_eq!(grid.alpha(5774.0, 4.438).unwrap().value, 1.764);
@@ -30,15 +31,47 @@ fn embedded_alpha_and_sigma_at_the_37_nodes_equal_table1_exactly() {
     assert_eq!(values.iter().cloned().fold(0.0, f64::max), 2.050);
 }
 
+/// The embedded grid is the file: its header rows, read here from
+/// data/TtauFeH0.dat by their fixed columns (Fortran `12x,37f12.3`), at
+/// each node exactly; q at each tabulated depth is the file's row.
+#[test]
+fn the_embedded_grid_is_the_file_at_its_nodes() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/TtauFeH0.dat")).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let row = |k: usize| -> Vec<f64> { (0..37).map(|j| lines[k][12 + 12 * j..24 + 12 * j].trim().parse().unwrap()).collect() };
+    let (teff, log_g, alpha, sigma) = (row(1), row(2), row(4), row(5));
+    let grid = Grid::embedded();
+    assert_eq!(grid.nodes().len(), 37);
+    for j in 0..37 {
+        let n = &grid.nodes()[j];
+        assert_eq!((n.teff, n.log_g, n.alpha, n.sigma_alpha), (teff[j], log_g[j], alpha[j], sigma[j]), "column {}", j + 1);
+        assert_eq!(grid.alpha(teff[j], log_g[j]).unwrap().value, alpha[j]);
+        assert_eq!(grid.sigma_alpha(teff[j], log_g[j]).unwrap().value, sigma[j]);
+        assert!(n.sim.is_some(), "column {} is a simulation of Table 1", j + 1);
+    }
+    assert_eq!(grid.nodes()[1].sim, Some(30), "the Sun is the second column");
+    assert_eq!(grid.alpha(5774.501, 4.438).unwrap().value, 1.76738799);
+    // q at the tabulated depths (82 rows of 38 numbers after the header).
+    assert_eq!(lines.len(), 88);
+    let x = grid.log_tau().unwrap();
+    for i in 0..82 {
+        let f: Vec<f64> = lines[6 + i].split_whitespace().map(|v| v.parse().unwrap()).collect();
+        assert_eq!(x[i], f[0]);
+        for j in 0..37 {
+            assert_eq!(grid.q_column(j).unwrap()[i], f[1 + j]);
+        }
+    }
+}
+
 #[test]
 fn file_alpha_takes_precedence_and_matches_table1_by_teff_and_log_g() {
     // Synthetic file whose header carries the real Table 1 values, columns
     // reordered (the Sun second): each column is matched by (Teff, log g).
     let grid = common::synthetic(Form::Curved, Alpha::Table1);
     assert_eq!(grid.nodes()[1].sim, Some(30), "second column is the Sun");
-    let embedded = Grid::embedded();
+    let table = Grid::table1();
     for node in grid.nodes() {
-        let t = embedded.nodes().iter().find(|t| same_simulation(t, node)).expect("every column is a Table 1 simulation");
+        let t = table.nodes().iter().find(|t| same_simulation(t, node)).expect("every column is a Table 1 simulation");
         assert_eq!(node.sim, t.sim);
         assert_eq!((node.alpha * 1000.0).round(), (t.alpha * 1000.0).round(), "simulation {:?}", t.sim);
         assert_eq!(grid.alpha(node.teff, node.log_g).unwrap().value, node.alpha);
@@ -50,20 +83,13 @@ fn file_alpha_takes_precedence_and_matches_table1_by_teff_and_log_g() {
     assert_ne!(sun, 1.764);
 }
 
-#[test]
-fn triangulation_in_raw_log_coordinates_has_the_documented_shape() {
-    let grid = Grid::embedded();
-    let tris = grid.triangles();
-    // Measured once and recorded in docs/method.md: 59 triangles, 13 hull vertices, smallest angle ~0.013 deg.
-    assert_eq!(tris.len(), 59);
-    assert_eq!(grid.hull().len(), 13);
-    // Euler: T = 2n - 2 - h for a triangulated point set.
-    assert_eq!(tris.len(), 2 * 37 - 2 - grid.hull().len());
+/// The smallest angle of the triangles, in degrees, checking on the way
+/// that each is counter-clockwise in (log10 Teff, log g).
+fn smallest_angle(grid: &Grid) -> f64 {
     let p: Vec<(f64, f64)> = grid.nodes().iter().map(|n| (n.teff.log10(), n.log_g)).collect();
     let mut smallest = 180.0f64;
-    for t in &tris {
+    for t in &grid.triangles() {
         let [a, b, c] = t.map(|i| p[i]);
-        // Counter-clockwise, non-degenerate.
         let area = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
         assert!(area > 0.0, "triangle {t:?} not counter-clockwise");
         for (o, x, y) in [(a, b, c), (b, c, a), (c, a, b)] {
@@ -72,11 +98,28 @@ fn triangulation_in_raw_log_coordinates_has_the_documented_shape() {
             smallest = smallest.min(cos.clamp(-1.0, 1.0).acos().to_degrees());
         }
     }
-    eprintln!("smallest triangle angle: {smallest:.4} deg");
-    assert!(smallest > 0.005 && smallest < 0.02, "smallest angle {smallest} deg");
-    // Every node is a vertex of some triangle.
-    for k in 0..37 {
-        assert!(tris.iter().any(|t| t.contains(&k)), "node {k} unused");
+    smallest
+}
+
+#[test]
+fn the_triangulations_have_the_documented_shape() {
+    let routine = Grid::embedded();
+    let delaunay = routine.with_topology(Topology::Delaunay).unwrap();
+    // Delaunay in (log10 Teff, log g): 59 triangles, 13 hull vertices (Euler:
+    // T = 2n - 2 - h), slivers down to 0.013 degrees.
+    assert_eq!((delaunay.triangles().len(), delaunay.boundary().len()), (59, 13));
+    assert_eq!(delaunay.triangles().len(), 2 * 37 - 2 - delaunay.boundary().len());
+    // The routine's: 60 triangles around a boundary of 12 (Euler again), one
+    // of them folded over in (log10 Teff, log g); the 59 upright ones.
+    assert_eq!((routine.triangles().len(), routine.folded().len(), routine.boundary().len()), (59, 1, 12));
+    assert_eq!(routine.triangles().len() + routine.folded().len(), 2 * 37 - 2 - routine.boundary().len());
+    let (sd, sr) = (smallest_angle(&delaunay), smallest_angle(&routine));
+    eprintln!("smallest triangle angle: Delaunay {sd:.4} deg, routine {sr:.4} deg");
+    assert!(sd > 0.005 && sd < 0.02, "smallest angle {sd} deg");
+    for grid in [&routine, &delaunay] {
+        for k in 0..37 {
+            assert!(grid.triangles().iter().any(|t| t.contains(&k)), "node {k} unused");
+        }
     }
 }
 
@@ -274,10 +317,22 @@ fn tau_of_t_below_the_surface_temperature_has_no_solution() {
     }
 }
 
+/// Beyond each boundary edge, the value of the nearest boundary point. On
+/// the routine's triangles of the paper's points, the boundary edge between
+/// simulations 3 and 12 lies inside the triangles (beyond it is the fold,
+/// inside): points there are skipped, and counted.
 #[test]
-fn outside_points_are_flagged_and_take_the_nearest_hull_value() {
-    let grid = common::synthetic(Form::Curved, Alpha::Table1);
-    let hull = grid.hull().to_vec();
+fn outside_points_are_flagged_and_take_the_nearest_boundary_value() {
+    let routine = common::synthetic(Form::Curved, Alpha::Table1);
+    let delaunay = routine.with_topology(Topology::Delaunay).unwrap();
+    assert_eq!(outside_points_take_the_nearest_boundary_value(&delaunay), 0);
+    assert!(outside_points_take_the_nearest_boundary_value(&routine) > 0, "beyond the edge 3-12 is the fold, inside");
+}
+
+/// The check above on one grid: how many points beyond an edge were inside.
+fn outside_points_take_the_nearest_boundary_value(grid: &Grid) -> usize {
+    let hull = grid.boundary().to_vec();
+    let mut inside_beyond = 0;
     let p: Vec<(f64, f64)> = grid.nodes().iter().map(|n| (n.teff.log10(), n.log_g)).collect();
     for k in 0..hull.len() {
         let (a, b) = (p[hull[k]], p[hull[(k + 1) % hull.len()]]);
@@ -289,22 +344,32 @@ fn outside_points_are_flagged_and_take_the_nearest_hull_value() {
             for d in [1e-6, 1e-3, 0.05] {
                 let out = (on.0 + d * ev / len, on.1 - d * eu / len);
                 let a_out = grid.alpha(10f64.powf(out.0), out.1).unwrap();
-                let Location::Outside(o) = a_out.location else { panic!("{out:?} is outside edge {k}") };
+                let Location::Outside(o) = a_out.location else {
+                    inside_beyond += 1;
+                    continue;
+                };
                 // The nearest point may be on a neighbouring edge for the farthest points at acute corners.
-                let near = (o.nearest_teff.log10(), o.nearest_log_g);
+                let near = (o.nearest_teff().log10(), o.nearest_log_g());
                 let dist = ((near.0 - out.0).powi(2) + (near.1 - out.1).powi(2)).sqrt();
                 assert!(dist <= d * (1.0 + 1e-6), "nearest hull point farther than the edge point");
-                let a_near = grid.alpha(o.nearest_teff, o.nearest_log_g).unwrap();
-                assert!((a_out.value - a_near.value).abs() < 1e-12, "value is the hull point's");
-                let q_out = grid.hopf_q(10f64.powf(out.0), out.1, 0.3).unwrap();
-                let q_near = grid.hopf_q(o.nearest_teff, o.nearest_log_g, 0.3).unwrap();
-                assert!(!q_out.is_inside() && (q_out.value.q - q_near.value.q).abs() < 1e-12);
+                // The value: linear along the boundary edge the nearest point
+                // lies on, between its two nodes' values (alpha, and q at a
+                // tabulated depth, log10 tau = x[40]).
+                let (j, t) = on_boundary(&p, &hull, near);
+                let (i0, i1) = (hull[j], hull[(j + 1) % hull.len()]);
+                let along = |f0: f64, f1: f64| (1.0 - t) * f0 + t * f1;
+                let alpha = along(grid.nodes()[i0].alpha, grid.nodes()[i1].alpha);
+                assert!((a_out.value - alpha).abs() < 1e-12, "value is the boundary point's: {} vs {alpha}", a_out.value);
+                let x = grid.log_tau().unwrap()[40];
+                let q_out = grid.hopf_q(10f64.powf(out.0), out.1, 10f64.powf(x)).unwrap();
+                let q = along(grid.q_column(i0).unwrap()[40], grid.q_column(i1).unwrap()[40]);
+                assert!(!q_out.is_inside() && (q_out.value.q - q).abs() < 1e-12);
                 assert!(a_out.inside_only().is_err());
             }
             // On the hull is inside; a computed point may miss the edge by rounding.
             let a_on = grid.alpha(10f64.powf(on.0), on.1).unwrap();
             if let Location::Outside(o) = a_on.location {
-                let miss = ((o.nearest_teff.log10() - on.0).powi(2) + (o.nearest_log_g - on.1).powi(2)).sqrt();
+                let miss = ((o.nearest_teff().log10() - on.0).powi(2) + (o.nearest_log_g() - on.1).powi(2)).sqrt();
                 assert!(miss < 1e-14, "point on edge {k} reported outside by {miss}");
             }
         }
@@ -315,6 +380,24 @@ fn outside_points_are_flagged_and_take_the_nearest_hull_value() {
         assert!(!a.is_inside(), "({teff}, {log_g})");
         assert!(a.value.is_finite());
     }
+    inside_beyond
+}
+
+/// The boundary edge j (from boundary node j to j + 1) a point lies on, and
+/// where along it (0 to 1): the edge nearest to it.
+fn on_boundary(p: &[(f64, f64)], ring: &[usize], q: (f64, f64)) -> (usize, f64) {
+    let mut best = (f64::INFINITY, 0, 0.0);
+    for j in 0..ring.len() {
+        let (a, b) = (p[ring[j]], p[ring[(j + 1) % ring.len()]]);
+        let (eu, ev) = (b.0 - a.0, b.1 - a.1);
+        let t = (((q.0 - a.0) * eu + (q.1 - a.1) * ev) / (eu * eu + ev * ev)).clamp(0.0, 1.0);
+        let d = (q.0 - a.0 - t * eu).hypot(q.1 - a.1 - t * ev);
+        if d < best.0 {
+            best = (d, j, t);
+        }
+    }
+    assert!(best.0 < 1e-12, "{q:?} is on no boundary edge");
+    (best.1, best.2)
 }
 
 /// Gradient of the linear interpolant of `f` on triangle t in (log10 Teff, log g).
@@ -426,12 +509,12 @@ fn hopf_q_many_equals_hopf_q_at_each_depth() {
     bad[7] = f64::NAN;
     assert!(matches!(grid.hopf_q_many(5400.0, 4.1, &bad, &mut q, &mut d), Err(Error::InvalidArgument { name: "tau", .. })));
     assert!(grid.hopf_q_many(5400.0, 4.1, &tau, &mut q[..3], &mut d).is_err());
-    assert!(matches!(Grid::embedded().hopf_q_many(5400.0, 4.1, &tau, &mut q, &mut d), Err(Error::NoHopfTable { .. })));
+    assert!(matches!(Grid::table1().hopf_q_many(5400.0, 4.1, &tau, &mut q, &mut d), Err(Error::NoHopfTable { .. })));
 }
 
 #[test]
 fn a_non_uniform_depth_grid_is_read_and_interpolated_like_a_uniform_one() {
-    // The real file very likely has irregular log10 tau steps: the parser and
+    // Another layout than the real file's (uniform to 1e-8): the parser and
     // the per-depth search must not assume a uniform grid.
     let text = synthetic::grid_text_on(Form::Curved, Alpha::Table1, synthetic::Depths::NonUniform);
     let grid = Grid::parse(&text, "synthetic non-uniform").unwrap();

@@ -61,13 +61,14 @@ fn outside_as_an_error_when_asked_for_strict_interpolation() {
     let e = a.inside_only().unwrap_err();
     assert_eq!(e.code(), 1);
     let m = e.to_string();
-    assert!(m.contains("outside the grid") && m.contains("Teff = 8000 K") && m.contains("nearest hull point"), "{m}");
-    assert_eq!(grid.alpha(5774.0, 4.438).unwrap().inside_only(), Ok(1.764));
+    assert!(m.contains("outside the grid") && m.contains("Teff = 8000 K") && m.contains("nearest point of their boundary"), "{m}");
+    assert_eq!(grid.alpha(5774.501, 4.438).unwrap().inside_only(), Ok(1.76738799));
 }
 
 #[test]
-fn no_hopf_table_in_the_embedded_default() {
-    let grid = Grid::embedded();
+fn no_hopf_table_in_table1() {
+    assert!(Grid::embedded().has_hopf());
+    let grid = Grid::table1();
     assert!(!grid.has_hopf() && grid.log_tau().is_none());
     for e in [
         grid.hopf_q(5774.0, 4.438, 1.0).unwrap_err(),
@@ -77,9 +78,9 @@ fn no_hopf_table_in_the_embedded_default() {
     ] {
         assert_eq!(e.code(), -2);
         let m = e.to_string();
-        assert!(m.contains("no q(tau) table") && m.contains("TtauFeH0.dat") && m.contains(trampedach::error::DATA_URL), "{m}");
+        assert!(m.contains("no q(tau) table") && m.contains("Table 1") && m.contains("TtauFeH0.dat"), "{m}");
         // The Rust API's advice is its own; the C/Fortran wording is the ABI's.
-        assert!(m.contains("Grid::from_path") && !m.contains("TTAU_INIT"), "{m}");
+        assert!(m.contains("Grid::embedded()") && !m.contains("TTAU_INIT"), "{m}");
     }
 }
 
@@ -113,8 +114,12 @@ fn a_good_file_loads_from_disk_also_with_windows_line_endings() {
 fn header_errors() {
     assert_eq!(refused("").0, 1);
     let (line, m) = refused("title only\n");
+    assert!(line == 1 && m.contains("no counts") && m.contains("Ntau, Nsims"), "{m}");
+    let (line, m) = refused("Ntau, Nsims  81  x\n");
+    assert!(line == 1 && m.contains("'x' is not a whole number"), "{m}");
+    let (line, m) = refused("Ntau, Nsims  81  37\n");
     assert!(line == 2 && m.contains("before the Teff row"), "{m}");
-    // Lines: 1 title, 2 comment, 3 Teff, 4 log g, 5 [Fe/H], 6 alpha, 7 sigma, 8.. q rows.
+    // Lines: 1 counts, 2 comment, 3 Teff, 4 log g, 5 [Fe/H], 6 alpha, 7 sigma, 8.. q rows.
     let (line, m) = refused(&with_line(4, |l| l.rsplit_once(' ').unwrap().0.to_string()));
     assert!(line == 4 && m.contains("log g row has 36 values, expected 37"), "{m}");
     let (line, m) = refused(&with_line(6, |l| format!("{l} 1.7")));
@@ -129,8 +134,8 @@ fn header_errors() {
     assert!(line == 7 && m.contains("sigma_alpha of column 2: NaN"), "{m}");
     let (line, m) = refused(&with_line(5, |l| l.replacen("0.00", "0.50", 1)));
     assert!(line == 5 && m.contains("mixed [Fe/H]"), "{m}");
-    let (line, m) = refused("t\nTeff 5000 6000\n");
-    assert!(line == 2 && m.contains("at least three simulations"), "{m}");
+    let (line, m) = refused("Ntau, Nsims 2 2\nTeff 5000 6000\n");
+    assert!(line == 1 && m.contains("at least three are needed"), "{m}");
 }
 
 #[test]
@@ -144,7 +149,7 @@ fn duplicate_and_collinear_simulations() {
         .collect();
     let (line, m) = refused(&dup);
     assert!(line == 3 && m.contains("columns 2 and 3 are the same point"), "{m}");
-    let collinear = "t\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\nFe 0 0 0\nalpha a 1.7 1.7 1.7\nsigma a 0.02 0.02 0.02\n-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n";
+    let collinear = "Ntau, Nsims 2 3\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\nFe 0 0 0\nalpha a 1.7 1.7 1.7\nsigma a 0.02 0.02 0.02\n-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n";
     let (line, m) = refused(collinear);
     assert!(line == 2 && m.contains("on one line"), "{m}");
 }
@@ -172,10 +177,35 @@ fn table_errors() {
     // Header only, no q rows.
     let header: String = t.lines().take(7).map(|l| format!("{l}\n")).collect();
     let (line, m) = refused(&header);
-    assert!(m.contains("0 rows of q(tau)"), "line {line}: {m}");
+    assert!(line == 8 && m.contains("ends after 0 rows of q(tau); line 1 counts 81"), "line {line}: {m}");
     // Negative q at the surface: T(tau -> 0) would not be positive.
     let (line, m) = refused(&with_line(8, |l| with_field(l, 1, "-0.1")));
     assert!(line == 8 && m.contains("column 1") && m.contains("must be > 0"), "{m}");
+}
+
+/// Line 1's counts against the file: a depth row deleted, an extra row,
+/// the counts edited, a column too few.
+#[test]
+fn the_counts_of_line_1_are_checked() {
+    let t = text();
+    let lines: Vec<&str> = t.lines().collect();
+    let without = |k: usize| -> String { lines.iter().enumerate().filter(|&(i, _)| i + 1 != k).map(|(_, l)| format!("{l}\n")).collect() };
+    let (line, m) = refused(&without(50));
+    assert!(line == 88 && m.contains("ends after 80 rows of q(tau); line 1 counts 81"), "line {line}: {m}");
+    let (line, m) = refused(&format!("{t}{}\n", lines[87].replacen(" 3.00000000", " 3.10000000", 1)));
+    assert!(line == 89 && m.contains("more than the 81 rows"), "line {line}: {m}");
+    let (line, m) = refused(&with_line(1, |l| l.replacen("81", "80", 1)));
+    assert!(line == 88 && m.contains("more than the 80 rows"), "line {line}: {m}");
+    let (line, m) = refused(&with_line(1, |l| l.replacen("37", "36", 1)));
+    assert!(line == 3 && m.contains("Teff row has 37 values, expected 36 (line 1 counts)"), "line {line}: {m}");
+    // The real file, with its count edited and with a depth row deleted.
+    let real = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/TtauFeH0.dat")).unwrap();
+    assert!(Grid::parse(&real, "TtauFeH0.dat").is_ok());
+    let (line, m) = refused(&real.replacen("          82", "          81", 1));
+    assert!(line == 88 && m.contains("more than the 81 rows"), "line {line}: {m}");
+    let cut: String = real.lines().enumerate().filter(|&(i, _)| i != 40).map(|(_, l)| format!("{l}\n")).collect();
+    let (line, m) = refused(&cut);
+    assert!(line == 88 && m.contains("ends after 81 rows of q(tau); line 1 counts 82"), "line {line}: {m}");
 }
 
 #[test]

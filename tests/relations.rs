@@ -10,8 +10,8 @@ use common::{Rng, points_inside};
 use trampedach::{Error, Grid, Relation};
 
 #[test]
-fn analytic_relations_work_without_a_data_file() {
-    let grid = Grid::embedded();
+fn analytic_relations_work_without_a_q_table() {
+    let grid = Grid::table1();
     let (teff, log_g) = (5774.0, 4.438);
     // Eddington: q = 2/3, tau_eff = 2/3.
     let edd = grid.ttau(Relation::Eddington);
@@ -43,9 +43,11 @@ fn analytic_relations_work_without_a_data_file() {
     // The same value for any (Teff, log g): no grid involved, no IERR = 1.
     let far = ball.hopf_q(9000.0, 1.0, 1e-3).unwrap();
     assert!(far.is_inside() && far.value.q == ball.hopf_q(teff, log_g, 1e-3).unwrap().value.q);
-    // The grid-based ones need the file.
+    // The grid-based ones need a q(tau) table, which Table 1 has not and
+    // the embedded default has.
     for r in [Relation::Grid, Relation::GridSolar] {
         assert!(matches!(grid.ttau(r).hopf_q(teff, log_g, 1.0), Err(Error::NoHopfTable { .. })));
+        assert!(Grid::embedded().ttau(r).hopf_q(teff, log_g, 1.0).is_ok());
     }
 }
 

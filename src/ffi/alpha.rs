@@ -29,7 +29,7 @@ export! {
     fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
-            if !fast::alpha(teff, logg, alpha, ierr, Quantity::Alpha) {
+            if !fast::alpha(teff, logg, alpha, ierr, |g, t, l| g.value_if_clear(t, l, Quantity::Alpha)) {
                 fast::alpha_general(teff, logg, alpha, ierr, Quantity::Alpha)
             }
         }
@@ -48,7 +48,7 @@ export! {
     fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
-            if !fast::alpha(teff, logg, sigma, ierr, Quantity::Sigma) {
+            if !fast::alpha(teff, logg, sigma, ierr, |g, t, l| g.value_if_clear(t, l, Quantity::Sigma)) {
                 fast::alpha_general(teff, logg, sigma, ierr, Quantity::Sigma)
             }
         }

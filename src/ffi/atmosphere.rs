@@ -104,3 +104,48 @@ export! {
         }
     }
 }
+
+export! {
+    /// The simple photosphere, the cheap outer boundary condition: ln P and
+    /// ln T at optical depth TAU with a constant opacity KAPPA (cm^2 g^-1),
+    /// as MESA's `T_tau` with fixed opacity and MESA-contrib's hydro_Ttau
+    /// compute it. P = TAU g / KAPPA + a T(0)^4 / 3 (dyn cm^-2: hydrostatic
+    /// equilibrium from the radiation pressure at the top, T(0) the
+    /// relation's T at tau -> 0), T from the process's T(tau) relation at
+    /// TAU. Partials at fixed TAU and KAPPA, with ln Teff and ln g (g in cm
+    /// s^-2; LOGG is log10 g), including how q moves with Teff and g;
+    /// DLNP_DLNKAP is d ln P / d ln KAPPA.
+    ///
+    /// Fortran: `CALL TTAU_PHOTOSPHERE(TEFF, LOGG, TAU, KAPPA, LNP, LNT,
+    /// DLNP_DLNTEFF, DLNP_DLNG, DLNP_DLNKAP, DLNT_DLNTEFF, DLNT_DLNG, IERR)`.
+    /// IERR: 0, 1 (outside the grid: q(tau) of the nearest boundary point),
+    /// -1 bad argument (TAU <= 0, KAPPA <= 0, NaN), -2 no q(tau) table. On
+    /// IERR < 0 every real output is NaN.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [ttau_photosphere__, trampedach_photosphere]
+    fn ttau_photosphere_(
+        teff: *const f64,
+        logg: *const f64,
+        tau: *const f64,
+        kappa: *const f64,
+        lnp: *mut f64,
+        lnt: *mut f64,
+        dlnp_dlnteff: *mut f64,
+        dlnp_dlng: *mut f64,
+        dlnp_dlnkap: *mut f64,
+        dlnt_dlnteff: *mut f64,
+        dlnt_dlng: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [lnp, lnt, dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng], || {
+                let (t, l) = point(teff, logg)?;
+                let (tau, kappa) = (arg(tau, "tau")?, arg(kappa, "kappa")?);
+                ttau()?.photosphere(t, l, tau, kappa)
+            })
+        }
+    }
+}

@@ -65,14 +65,16 @@ unsafe fn short<const M: usize, const N: usize>(
 }
 
 /// ALPHA_INTERP or ALPHA_SIGMA at a point clear inside a triangle, from
-/// its triangle's plane: true when it answered.
+/// its triangle's plane (`value`, each export's own closure: one inlined
+/// copy per export, so that each keeps its short path without a call):
+/// true when it answered.
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) -> bool {
+pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, value: impl FnOnce(&Grid, f64, f64) -> Option<f64>) -> bool {
     // SAFETY: the pointers are null or valid (caller contract).
-    unsafe { short([teff, logg], [out], ierr, |g, [t, l]| Some(([g.value_if_clear(t, l, q)?], None))) }
+    unsafe { short([teff, logg], [out], ierr, |g, [t, l]| Some(([value(g, t, l)?], None))) }
 }
 
 /// ALPHA_INTERP or ALPHA_SIGMA where the short path did not answer: the
@@ -122,24 +124,15 @@ pub(super) unsafe fn depth<const N: usize>(
     grid_relation_fixed() && unsafe { short(inputs, outs, ierr, |g, x| f(g.ttau(Relation::Grid), x)) }
 }
 
-/// HOPF_Q, T_OF_TAU or TAU_OF_T clear inside a triangle: true when it answered.
+/// HOPF_Q or T_OF_TAU clear inside a triangle (`values`, each export's
+/// own closure, as for [`alpha`]): true when it answered.
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn depth_if_clear<const N: usize>(inputs: [*const f64; 3], outs: [*mut f64; N], ierr: *mut FInt, what: AtDepth) -> bool {
+pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, values: impl FnOnce(Ttau<'static>, f64, f64, f64) -> Option<[f64; 2]>) -> bool {
     // SAFETY: the pointers are null or valid (caller contract).
-    unsafe {
-        depth(inputs, outs, ierr, |r, [t, l, x]| {
-            let v = match what {
-                AtDepth::Hopf => r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]),
-                AtDepth::Temperature => r.t_of_tau_if_clear(t, l, x).map(|v| [v.t, v.dt_dtau]),
-                // TAU_OF_T has no path shorter than the cells'.
-                AtDepth::Tau => None,
-            }?;
-            Some((std::array::from_fn(|k| v[k]), None))
-        })
-    }
+    unsafe { depth(inputs, outs, ierr, |r, [t, l, x]| Some((values(r, t, l, x)?, None))) }
 }
 
 /// HOPF_Q, T_OF_TAU or TAU_OF_T where the short path did not answer: the

@@ -29,8 +29,8 @@ int main(int argc, char **argv) {
         lineno++;
         if (line[0] == '#' || sscanf(line, "%31s %15s %63s %d", routine, arg, token, &expected) != 4) continue;
         double value = strtod(token, NULL);
-        double in[3] = {5774.0, 4.438, strcmp(routine, "TAU_OF_T") == 0 ? 6000.0 : 0.5};
-        int k = strcmp(arg, "TEFF") == 0 ? 0 : strcmp(arg, "LOGG") == 0 ? 1 : 2;
+        double in[4] = {5774.0, 4.438, strcmp(routine, "TAU_OF_T") == 0 ? 6000.0 : 0.5, 0.3};
+        int k = strcmp(arg, "TEFF") == 0 ? 0 : strcmp(arg, "LOGG") == 0 ? 1 : strcmp(arg, "KAPPA") == 0 ? 3 : 2;
         in[k] = value;
         double out[7] = {12345.0, 12345.0, 12345.0, 12345.0, 12345.0, 12345.0, 12345.0};
         int nout = 1;
@@ -62,6 +62,10 @@ int main(int argc, char **argv) {
             ttau_atmosphere_(&in[0], &in[1], &in[2], constant_kap, NULL, &out[0], &out[1], &out[2], &out[3], &out[4],
                              &out[5], &out[6], &ierr);
             nout = 7;
+        } else if (strcmp(routine, "TTAU_PHOTOSPHERE") == 0) {
+            ttau_photosphere_(&in[0], &in[1], &in[2], &in[3], &out[0], &out[1], &out[2], &out[3], &out[4], &out[5],
+                              &out[6], &ierr);
+            nout = 7;
         } else {
             printf("FAIL: line %d: unknown routine %s\n", lineno, routine);
             nfail++;
@@ -79,5 +83,5 @@ int main(int argc, char **argv) {
     }
     fclose(f);
     printf("%d passed, %d failed\n", npass, nfail);
-    return nfail != 0 || npass < 250;
+    return nfail != 0 || npass < 280;
 }

@@ -80,8 +80,9 @@ pub fn log_tau_grid() -> Vec<f64> {
 }
 
 /// A NON-UNIFORM log10 tau grid, -5 to +3 in 81 depths, densest near
-/// log10 tau = -1 (steps from 0.03 to 0.17 dex), its values not round: the
-/// shape the real file very likely has. x = -1 + 4 (0.3 y + 0.7 y |y|) for
+/// log10 tau = -1 (steps from 0.03 to 0.17 dex), its values not round: a
+/// layout other than the real file's (uniform to 1e-8), for the parser and
+/// the interval search. x = -1 + 4 (0.3 y + 0.7 y |y|) for
 /// y uniform in [-1, 1], rounded to 8 decimals.
 pub fn log_tau_grid_nonuniform() -> Vec<f64> {
     (0..=80)
@@ -148,9 +149,13 @@ pub fn grid_text(form: Form, alpha: Alpha) -> String {
 pub fn grid_text_on(form: Form, alpha: Alpha, depths: Depths) -> String {
     let rows = table1();
     let cols: Vec<_> = column_order().into_iter().map(|k| rows[k]).collect();
+    // Line 1 holds the counts, as in TtauFeH0.dat (a Fortran reader of
+    // `12x,2I12` reads them too), then says what the file is.
     let mut s = format!(
-        "SYNTHETIC test grid, form {form:?}, alpha {alpha:?}, depths {depths:?}: written by tests/common/synthetic.rs; \
-         q(tau) is a closed form, NOT the data of Trampedach et al. (2014)\n"
+        "Ntau, Nsims {:>12}{:>12}  SYNTHETIC test grid, form {form:?}, alpha {alpha:?}, depths {depths:?}: written by \
+         tests/common/synthetic.rs; q(tau) is a closed form, NOT the data of Trampedach et al. (2014)\n",
+        depths.log_tau().len(),
+        cols.len()
     );
     s.push_str("# Layout of TtauFeH0.dat (CDS J/MNRAS/442/805): header rows, then log10(tau) and q per column\n");
     let row = |s: &mut String, label: &str, f: &dyn Fn(&Row) -> String| {

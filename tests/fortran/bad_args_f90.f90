@@ -29,7 +29,7 @@ program bad_args_f90
   character(len=512) :: table, grid
   character(len=256) :: line
   character(len=32) :: routine, arg, token
-  real(dp) :: in(3), out(7), value
+  real(dp) :: in(4), out(7), value
   integer :: expected, ierr, ios, k, nout, lineno = 0
   logical :: ok
 
@@ -48,11 +48,12 @@ program bad_args_f90
     if (line(1:1) == '#' .or. len_trim(line) == 0) cycle
     read (line, *) routine, arg, token, expected
     read (token, *) value
-    in = [5774.0_dp, 4.438_dp, 0.5_dp]
+    in = [5774.0_dp, 4.438_dp, 0.5_dp, 0.3_dp]
     if (routine == 'TAU_OF_T') in(3) = 6000.0_dp
     select case (arg)
     case ('TEFF'); k = 1
     case ('LOGG'); k = 2
+    case ('KAPPA'); k = 4
     case default; k = 3
     end select
     in(k) = value
@@ -73,6 +74,9 @@ program bad_args_f90
       call ttau_atmosphere(in(1), in(2), in(3), constant_kap, c_null_ptr, out(1), out(2), out(3), out(4), out(5), out(6), &
            out(7), ierr)
       nout = 7
+    case ('TTAU_PHOTOSPHERE')
+      call ttau_photosphere(in(1), in(2), in(3), in(4), out(1), out(2), out(3), out(4), out(5), out(6), out(7), ierr)
+      nout = 7
     case default; ierr = 12345
     end select
     ok = ierr == expected
@@ -88,5 +92,5 @@ program bad_args_f90
     call check(ok, 'tests/bad_args.txt')
   end do
   close (10)
-  call summary(250)
+  call summary(280)
 end program bad_args_f90

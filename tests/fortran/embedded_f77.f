@@ -1,15 +1,19 @@
-C     Fortran 77 harness for trampedach on the embedded default (Table 1
-C     of Trampedach et al. 2014, alpha only): fixed form, implicit typing,
-C     no module, plain CALLs, exactly as a legacy stellar code links it.
-C     Run from the repository root (reads data/trampedach2014_table1.dat).
-C     Built twice by the Makefile: as is (symbols alpha_interp_ ...) and
-C     with -fsecond-underscore (symbols alpha_interp__ ...).
+C     Fortran 77 harness for trampedach on the embedded default: the real
+C     TtauFeH0.dat of Trampedach et al. (2014), compiled in, with no file
+C     and no environment variable; fixed form, implicit typing, no module,
+C     plain CALLs, exactly as a legacy stellar code links it. Run from the
+C     repository root (reads data/TtauFeH0.dat with the formats of the
+C     routine distributed with the paper, as the reference). Built three
+C     times by the Makefile: as is (symbols alpha_interp_ ...), with
+C     -fsecond-underscore (alpha_interp__ ...) and statically.
       PROGRAM EMBF77
       IMPLICIT DOUBLE PRECISION (A-H,O-Z)
+      PARAMETER (NS = 37, NT = 82)
+      DIMENSION TEFFS(NS), GLOGS(NS), FEH(NS), ALPH(NS), SALPH(NS)
+      DIMENSION ROW(NS + 1)
       CHARACTER*256 MSG
       CHARACTER*10 SHORT
-      CHARACTER*120 LINE
-      CHARACTER*8 WORD, CTYPE
+      CHARACTER*8 WORD
       WORD = 'NaN'
       READ (WORD, *) XNAN
       WORD = 'Inf'
@@ -20,37 +24,50 @@ C     No error yet: the message is blank.
       CALL TTAU_ERRMSG(MSG)
       CALL CHECK(MSG .EQ. ' ', 'errmsg blank before any error')
 C
-C     The 37 nodes of Table 1: alpha and sigma exactly as published.
-      OPEN (UNIT=11, FILE='data/trampedach2014_table1.dat',
-     &      STATUS='OLD', IOSTAT=IOS)
-      CALL CHECK(IOS .EQ. 0, 'open Table 1')
-      NNODE = 0
+C     The file's header, read as the routine reads it.
+      OPEN (UNIT=11, FILE='data/TtauFeH0.dat', STATUS='OLD', IOSTAT=IOS)
+      CALL CHECK(IOS .EQ. 0, 'open data/TtauFeH0.dat')
+      READ (11, '(12X,2I12)') MT, MS
+      CALL CHECK(MT .EQ. NT .AND. MS .EQ. NS, 'counts 82 37 on line 1')
+      READ (11, '(12X,37F12.3)') TEFFS
+      READ (11, '(12X,37F12.3)') GLOGS
+      READ (11, '(12X,37F12.3)') FEH
+      READ (11, '(12X,37F12.3)') ALPH
+      READ (11, '(12X,37F12.3)') SALPH
+C     The 37 nodes: alpha and sigma exactly the file's, IERR 0.
       NBAD = 0
-   10 READ (11, '(A)', END=20) LINE
-      IF (LINE(1:1) .EQ. '#') GOTO 10
-      READ (LINE, *) ISIM, CTYPE, TEFF, STEFF, GLOG, XMASS,
-     &     ATAB, STAB
-      NNODE = NNODE + 1
-      CALL ALPHA_INTERP(TEFF, GLOG, ALPHA, IERR)
-      IF (IERR .NE. 0 .OR. ALPHA .NE. ATAB) NBAD = NBAD + 1
-      CALL ALPHA_SIGMA(TEFF, GLOG, SIGMA, IERR)
-      IF (IERR .NE. 0 .OR. SIGMA .NE. STAB) NBAD = NBAD + 1
-      GOTO 10
-   20 CLOSE (11)
-      CALL CHECK(NNODE .EQ. 37, '37 simulations in Table 1')
+      DO 10 K = 1, NS
+         CALL ALPHA_INTERP(TEFFS(K), GLOGS(K), ALPHA, IERR)
+         IF (IERR .NE. 0 .OR. ALPHA .NE. ALPH(K)) NBAD = NBAD + 1
+         CALL ALPHA_SIGMA(TEFFS(K), GLOGS(K), SIGMA, IERR)
+         IF (IERR .NE. 0 .OR. SIGMA .NE. SALPH(K)) NBAD = NBAD + 1
+   10 CONTINUE
       CALL CHECK(NBAD .EQ. 0, 'alpha and sigma exact at the 37 nodes')
+C     q at every tabulated depth of the Sun (column 2): the file's row,
+C     to the rounding of 10**x.
+      NBAD = 0
+      DO 20 I = 1, NT
+         READ (11, '(38F12.8)') ROW
+         TAU = 10D0**ROW(1)
+         CALL HOPF_Q(TEFFS(2), GLOGS(2), TAU, Q, DQ, IERR)
+         IF (IERR .NE. 0 .OR. ABS(Q - ROW(3)) .GT. 1D-14) NBAD = NBAD+1
+   20 CONTINUE
+      CLOSE (11)
+      CALL CHECK(NBAD .EQ. 0, 'q of the Sun at its 82 depths')
 C
-C     The Sun, simulation 30.
-      CALL ALPHA_INTERP(5774D0, 4.438D0, ALPHA, IERR)
-      CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.764D0, 'Sun alpha')
-      CALL ALPHA_SIGMA(5774D0, 4.438D0, SIGMA, IERR)
-      CALL CHECK(IERR .EQ. 0 .AND. SIGMA .EQ. 0.030D0, 'Sun sigma')
-C     Between nodes: inside, between the published extremes.
+C     The Sun, simulation 30: the file's alpha, and T = Teff at tau_eff.
+      CALL ALPHA_INTERP(5774.501D0, 4.438D0, ALPHA, IERR)
+      CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.76738799D0, 'Sun alpha')
+      CALL TAU_OF_T(5774.501D0, 4.438D0, 5774.501D0, TAU, IERR)
+      CALL T_OF_TAU(5774.501D0, 4.438D0, TAU, T, DT, IERR2)
+      CALL CHECK(IERR .EQ. 0 .AND. ABS(TAU - 0.5189D0) .LT. 1D-4
+     &     .AND. ABS(T - 5774.501D0) .LT. 1D-9, 'Sun tau_eff')
+C     Between nodes: inside, between the file's extremes.
       CALL ALPHA_INTERP(5500D0, 4.0D0, ALPHA, IERR)
-      CALL CHECK(IERR .EQ. 0 .AND. ALPHA .GT. 1.559D0
-     &     .AND. ALPHA .LT. 2.05D0, 'alpha between nodes')
+      CALL CHECK(IERR .EQ. 0 .AND. ALPHA .GT. 1.55D0
+     &     .AND. ALPHA .LT. 2.06D0, 'alpha between nodes')
 C
-C     Outside the hull: IERR = 1, a valid value, and a message.
+C     Outside the grid: IERR = 1, a valid value, and a message.
       CALL ALPHA_INTERP(8000D0, 4.4D0, ALPHA, IERR)
       CALL CHECK(IERR .EQ. 1, 'outside gives IERR = 1')
       CALL CHECK(ALPHA .GT. 1.5D0 .AND. ALPHA .LT. 2.1D0,
@@ -82,36 +99,27 @@ C     Invalid arguments: IERR = -1 and NaN outputs.
       CALL CHECK(IERR .EQ. -1 .AND. Q .NE. Q .AND. DQ .NE. DQ,
      &     'tau = 0')
 C
-C     Q without a Hopf table (the embedded default has alpha only).
-      Q = 0D0
-      DQ = 0D0
-      CALL HOPF_Q(5774D0, 4.438D0, 1D0, Q, DQ, IERR)
-      CALL CHECK(IERR .EQ. -2, 'HOPF_Q without table gives -2')
-      CALL CHECK(Q .NE. Q .AND. DQ .NE. DQ, 'HOPF_Q outputs are NaN')
-      CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(INDEX(MSG, 'TtauFeH0.dat') .GT. 0,
-     &     'errmsg says how to get TtauFeH0.dat')
-      T = 0D0
-      CALL T_OF_TAU(5774D0, 4.438D0, 1D0, T, DT, IERR)
-      CALL CHECK(IERR .EQ. -2 .AND. T .NE. T .AND. DT .NE. DT,
-     &     'T_OF_TAU without table')
-      TAU = 0D0
-      CALL TAU_OF_T(5774D0, 4.438D0, 6000D0, TAU, IERR)
-      CALL CHECK(IERR .EQ. -2 .AND. TAU .NE. TAU,
-     &     'TAU_OF_T without table')
-C
 C     A success leaves the last error's message in place.
       CALL ALPHA_INTERP(5774D0, 4.438D0, ALPHA, IERR)
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(IERR .EQ. 0 .AND. INDEX(MSG, 'no q(tau)') .GT. 0,
+      CALL CHECK(IERR .EQ. 0 .AND. INDEX(MSG, 'tau = 0') .GT. 0,
      &     'errmsg keeps the last non-zero IERR')
 C
-C     Too late to choose a file: the embedded grid is loaded.
+C     Too late to choose a file or triangles: the embedded grid is loaded.
       CALL TTAU_INIT('data/TtauFeH0.dat    ', IERR)
       CALL CHECK(IERR .EQ. -4, 'TTAU_INIT after first use gives -4')
       CALL TTAU_ERRMSG(MSG)
       CALL CHECK(INDEX(MSG, 'load data/TtauFeH0.dat:') .GT. 0,
      &     'TTAU_INIT path without trailing blanks')
+      CALL TTAU_SET_TRIANGULATION('routine', IERR)
+      CALL CHECK(IERR .EQ. 0, 'the triangulation in use: 0')
+      CALL TTAU_SET_TRIANGULATION('Delaunay  ', IERR)
+      CALL CHECK(IERR .EQ. -4, 'another triangulation after use: -4')
+      CALL TTAU_SET_TRIANGULATION('voronoi', IERR)
+      CALL CHECK(IERR .EQ. -1, 'unknown triangulation: -1')
+      CALL TTAU_ERRMSG(MSG)
+      CALL CHECK(INDEX(MSG, 'routine, delaunay') .GT. 0,
+     &     'the message lists the triangulations')
 C
       CALL SUMMARY(1)
       END

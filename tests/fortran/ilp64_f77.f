@@ -1,5 +1,5 @@
 C     A legacy code compiled with -fdefault-integer-8 (8-byte INTEGER),
-C     linked to libtrampedach_ilp64, on the embedded default (alpha only).
+C     linked to libtrampedach_ilp64, on the embedded default.
 C     Each check would fail against the LP64 library: it writes 4 bytes of
 C     an 8-byte IERR and reads 4 bytes of an 8-byte N.
       PROGRAM ILPF77
@@ -10,10 +10,10 @@ C     an 8-byte IERR and reads 4 bytes of an 8-byte N.
       CALL CHECK(KIND(IERR) .EQ. 8, 'compiled with 8-byte INTEGER')
 C     Success writes all 8 bytes of IERR: 0 over a preset -1.
       IERR = -1
-      CALL ALPHA_INTERP(5774D0, 4.438D0, ALPHA, IERR)
-      CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.764D0,
+      CALL ALPHA_INTERP(5774.501D0, 4.438D0, ALPHA, IERR)
+      CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.76738799D0,
      &     'success writes 0 over a preset -1')
-C     The grid has no q table here: an analytic relation, chosen first.
+C     An analytic relation, chosen first, for closed-form values.
       CALL TTAU_SET_RELATION('eddington', IERR)
       CALL CHECK(IERR .EQ. 0, 'TTAU_SET_RELATION')
 C     An error reads negative.

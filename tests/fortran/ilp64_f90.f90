@@ -9,12 +9,13 @@ program ilp64_f90
   real(dp) :: alpha, tau(2), q(2), dq(2)
   call check(ttau_int == 8 .and. kind(ierr) == ttau_int, 'ttau_int is the 8-byte default integer')
   ierr = -1
-  call alpha_interp(5774.0_dp, 4.438_dp, alpha, ierr)
-  call check(ierr == ttau_ok .and. alpha == 1.764_dp, 'alpha_interp: 0 over -1')
+  call alpha_interp(5774.501_dp, 4.438_dp, alpha, ierr)
+  call check(ierr == ttau_ok .and. alpha == 1.76738799_dp, 'alpha_interp: 0 over -1')
   tau = [0.1_dp, 1.0_dp]
   n = 2
+  ierr = -1
   call hopf_q_vec(5774.0_dp, 4.438_dp, n, tau, q, dq, ierr)
-  call check(ierr == ttau_no_data, 'hopf_q_vec: ttau_no_data')
+  call check(ierr == ttau_ok .and. q(2) > q(1) .and. q(1) > 0.5_dp, 'hopf_q_vec: the embedded q(tau), 0 over -1')
   n = 2 - 4294967296_8
   call hopf_q_vec(5774.0_dp, 4.438_dp, n, tau, q, dq, ierr)
   call check(ierr == ttau_invalid, 'n read as 8 bytes')

@@ -1,5 +1,5 @@
 C     Fortran 77 harness for the T(tau) relations and the derivative
-C     routines, on the embedded default (no data file). Usage:
+C     routines, on the embedded default (the real TtauFeH0.dat). Usage:
 C       relation_f77 set     TTAU_SET_RELATION('Eddington') before first use
 C       relation_f77 env     with TRAMPEDACH_TTAU=krishna_swamy in the environment
 C       relation_f77 badenv  with TRAMPEDACH_TTAU=milne in the environment
@@ -57,8 +57,8 @@ C        T_OF_TAU_D for a relation that does not depend on (Teff, log g).
          CALL TTAU_ERRMSG(MSG)
          CALL CHECK(INDEX(MSG, '''milne''') .GT. 0 .AND.
      &        INDEX(MSG, 'val_c') .GT. 0, 'message names it and lists')
-         CALL ALPHA_INTERP(TEFF, GLOG, ALPHA, IERR)
-         CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.764D0,
+         CALL ALPHA_INTERP(5774.501D0, GLOG, ALPHA, IERR)
+         CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.76738799D0,
      &        'alpha does not use the relation')
       ELSE
          CALL CHECK(.FALSE., 'mode set, env or badenv')
