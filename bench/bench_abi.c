@@ -485,13 +485,15 @@ int main(int argc, char **argv) {
     report_atmosphere("giant (4800 K, 2.5)", 4800.0, 2.5);
     report_atmosphere("F dwarf (6500 K, 4.3)", 6500.0, 4.3);
 
-    double base_p, base_i, emb_p, emb_i, file_p, file_i;
+    double base_p, base_i, emb_p, emb_i, file_p, file_i, tab_p, tab_i;
     cold(argv[3], "none", &base_p, &base_i);
     cold(argv[3], "embedded", &emb_p, &emb_i);
     cold(argv[3], argv[2], &file_p, &file_i);
+    cold(argv[3], "table1", &tab_p, &tab_i);
     printf("\n| cold start (min of 21 fresh processes) | main() to first ALPHA_INTERP | whole process minus an empty one |\n");
     printf("| -------------------------------------- | ---------------------------: | -------------------------------: |\n");
-    printf("| embedded Table 1                       | %25.3f ms | %29.3f ms |\n", emb_i / 1e6, (emb_p - base_p) / 1e6);
-    printf("| from the grid file (TTAU_INIT)         | %25.3f ms | %29.3f ms |\n", file_i / 1e6, (file_p - base_p) / 1e6);
+    printf("| embedded TtauFeH0.dat (the default)    | %25.3f ms | %29.3f ms |\n", emb_i / 1e6, (emb_p - base_p) / 1e6);
+    printf("| the grid file GRID (TTAU_INIT)         | %25.3f ms | %29.3f ms |\n", file_i / 1e6, (file_p - base_p) / 1e6);
+    printf("| table1 (TTAU_INIT, alpha only)         | %25.3f ms | %29.3f ms |\n", tab_i / 1e6, (tab_p - base_p) / 1e6);
     return 0;
 }

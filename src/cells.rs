@@ -174,17 +174,6 @@ impl Columns {
     fn of_x(&self, x: f64) -> usize {
         ((x.to_bits() >> self.shift).wrapping_sub(self.base)) as usize
     }
-
-    /// The column of u, from the boundaries (for callers without 10^u; a
-    /// point within rounding of a boundary may get either column, and both
-    /// hold it: cells are enlarged).
-    #[cfg(test)]
-    fn of_u(&self, u: f64) -> usize {
-        match self.bounds.partition_point(|&b| b <= u) {
-            0 => usize::MAX,
-            k => k - 1,
-        }
-    }
 }
 
 #[derive(Clone, Debug)]
@@ -365,12 +354,6 @@ impl Cells {
         self.columns.of_x(x)
     }
 
-    /// The column of a point from its u alone.
-    #[cfg(test)]
-    pub(crate) fn column_of_u(&self, u: f64) -> usize {
-        self.columns.of_u(u)
-    }
-
     /// The record of the cell in `column` at v, or None beyond the table
     /// (or NaN).
     #[inline(always)]
@@ -415,35 +398,6 @@ impl Cells {
         }
     }
 
-    /// 10^u where each column starts (and where the last ends), and v at
-    /// the row borders.
-    #[cfg(test)]
-    pub(crate) fn borders(&self) -> (Vec<f64>, Vec<f64>) {
-        let c = &self.columns;
-        let starts = (0..=c.count() as u64).map(|k| f64::from_bits((c.base + k) << c.shift)).collect();
-        let rows = (0..=ROWS).map(|j| self.v0 + j as f64 / self.v_scale).collect();
-        (starts, rows)
-    }
-
-    /// Bytes the table takes.
-    #[cfg(test)]
-    pub(crate) fn memory(&self) -> usize {
-        let vec = std::mem::size_of::<Vec<u8>>();
-        self.cell.len() * 2
-            + self.records.len() * std::mem::size_of::<Record>()
-            + self.triangles.iter().map(|l| 2 * l.len() + vec).sum::<usize>()
-            + self.lists.iter().map(|l| l.len() + vec).sum::<usize>()
-    }
-
-    /// Fractions of single-triangle, split, mixed and outside cells.
-    #[cfg(test)]
-    pub(crate) fn census(&self) -> [f64; 4] {
-        let used = |k: &usize| k % MAX_COLUMNS < self.columns.count();
-        let n = (0..self.cell.len()).filter(used).count() as f64;
-        let count = |kind: Kind| (0..self.cell.len()).filter(used).filter(|&k| self.records[self.cell[k] as usize].kind == kind).count() as f64 / n;
-        let [single, split, mixed, crowded, outside] = [Kind::Single, Kind::Split, Kind::Mixed, Kind::Crowded, Kind::Outside].map(count);
-        [single, split, mixed + crowded, outside]
-    }
 }
 
 /// A multiplicative hash for the build's small integer keys (SipHash, the
@@ -718,4 +672,47 @@ fn point_rectangle2(q: (f64, f64), corners: &[(f64, f64); 4]) -> f64 {
     let du = (lo.0 - q.0).max(q.0 - hi.0).max(0.0);
     let dv = (lo.1 - q.1).max(q.1 - hi.1).max(0.0);
     du * du + dv * dv
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    //! What the tests of point location read of the table.
+    use super::*;
+
+    /// The column of u, from the boundaries (for callers without 10^u; a
+    /// point within rounding of a boundary may get either column, and both
+    /// hold it: cells are enlarged).
+    pub(crate) fn column_of_u(cells: &Cells, u: f64) -> usize {
+        match cells.columns.bounds.partition_point(|&b| b <= u) {
+            0 => usize::MAX,
+            k => k - 1,
+        }
+    }
+
+    /// 10^u where each column starts (and where the last ends), and v at
+    /// the row borders.
+    pub(crate) fn borders(cells: &Cells) -> (Vec<f64>, Vec<f64>) {
+        let c = &cells.columns;
+        let starts = (0..=c.count() as u64).map(|k| f64::from_bits((c.base + k) << c.shift)).collect();
+        let rows = (0..=ROWS).map(|j| cells.v0 + j as f64 / cells.v_scale).collect();
+        (starts, rows)
+    }
+
+    /// Bytes the table takes.
+    pub(crate) fn memory(cells: &Cells) -> usize {
+        let vec = std::mem::size_of::<Vec<u8>>();
+        cells.cell.len() * 2
+            + cells.records.len() * std::mem::size_of::<Record>()
+            + cells.triangles.iter().map(|l| 2 * l.len() + vec).sum::<usize>()
+            + cells.lists.iter().map(|l| l.len() + vec).sum::<usize>()
+    }
+
+    /// Fractions of single-triangle, split, mixed (crowded included) and outside cells.
+    pub(crate) fn census(cells: &Cells) -> [f64; 4] {
+        let used = |k: &usize| k % MAX_COLUMNS < cells.columns.count();
+        let n = (0..cells.cell.len()).filter(used).count() as f64;
+        let count = |kind: Kind| (0..cells.cell.len()).filter(used).filter(|&k| cells.records[cells.cell[k] as usize].kind == kind).count() as f64 / n;
+        let [single, split, mixed, crowded, outside] = [Kind::Single, Kind::Split, Kind::Mixed, Kind::Crowded, Kind::Outside].map(count);
+        [single, split, mixed + crowded, outside]
+    }
 }

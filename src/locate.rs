@@ -129,7 +129,7 @@ impl Locator {
     #[cfg(test)]
     pub(crate) fn locate_u(&self, u: f64, v: f64) -> Weights {
         match &self.cells {
-            Some(cells) => self.in_cell(cells.lookup(cells.column_of_u(u), v), u, v),
+            Some(cells) => self.in_cell(cells.lookup(crate::cells::tests::column_of_u(cells, u), v), u, v),
             None => self.exact(u, v),
         }
     }
@@ -480,7 +480,7 @@ mod tests {
             let grid = crate::Grid::embedded().with_topology(topology).unwrap();
             let t = grid.locator();
             let cells = t.cells().expect("the real grid has a cell table");
-            let [single, split, mixed, outside] = cells.census();
+            let [single, split, mixed, outside] = crate::cells::tests::census(cells);
             eprintln!(
                 "{}: cells {:.1} % single, {:.1} % split, {:.1} % mixed, {:.1} % outside; {} bytes",
                 topology.name(),
@@ -488,7 +488,7 @@ mod tests {
                 100.0 * split,
                 100.0 * mixed,
                 100.0 * outside,
-                cells.memory()
+                crate::cells::tests::memory(cells)
             );
             assert!(single > 0.4 && outside > 0.2, "{single} {outside}");
             let mut rng = Rng(0x1234_5678_9ABC_DEF1);
@@ -528,7 +528,7 @@ mod tests {
         // Column borders: the Teff where a column starts and the double
         // below it (the column before), whose log10 may round to the same
         // u; row borders at every column border, and between.
-        let (starts, rows) = t.cells().expect("cells").borders();
+        let (starts, rows) = crate::cells::tests::borders(t.cells().expect("cells"));
         let teffs: Vec<f64> = starts.iter().flat_map(|&x| [x, f64::from_bits(x.to_bits() - 1)]).collect();
         let mut checked = 0;
         for &teff in &teffs {

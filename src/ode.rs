@@ -62,6 +62,23 @@ pub(crate) struct Dense<const N: usize> {
 }
 
 impl<const N: usize> Dense<N> {
+    /// Shampine's continuous extension of the step from (x0, y) to
+    /// (x0 + h, y_new), from the stages k1, k3 .. k7.
+    fn of_step(x0: f64, h: f64, y: &[f64; N], y_new: &[f64; N], k: [&[f64; N]; 6]) -> Dense<N> {
+        let [k1, _, _, _, _, k7] = k;
+        Dense {
+            x0,
+            h,
+            r: [
+                *y,
+                std::array::from_fn(|i| y_new[i] - y[i]),
+                std::array::from_fn(|i| h * k1[i] - (y_new[i] - y[i])),
+                std::array::from_fn(|i| (y_new[i] - y[i]) - h * k7[i] - (h * k1[i] - (y_new[i] - y[i]))),
+                combine(&[0.0; N], h, [D1, D3, D4, D5, D6, D7], k),
+            ],
+        }
+    }
+
     /// The solution at x in [x0, x0 + h], to the order of the extension.
     pub(crate) fn at(&self, x: f64) -> [f64; N] {
         let t = (x - self.x0) / self.h;
@@ -180,18 +197,7 @@ pub(crate) fn integrate<const N: usize, E>(
             continue;
         }
         if err <= 1.0 {
-            let dense = Dense {
-                x0: x,
-                h,
-                r: [
-                    y,
-                    std::array::from_fn(|i| y_new[i] - y[i]),
-                    std::array::from_fn(|i| h * k1[i] - (y_new[i] - y[i])),
-                    std::array::from_fn(|i| (y_new[i] - y[i]) - h * k7[i] - (h * k1[i] - (y_new[i] - y[i]))),
-                    combine(&[0.0; N], h, [D1, D3, D4, D5, D6, D7], [&k1, &k3, &k4, &k5, &k6, &k7]),
-                ],
-            };
-            on_step(&dense).map_err(Stop::Rhs)?;
+            on_step(&Dense::of_step(x, h, &y, &y_new, [&k1, &k3, &k4, &k5, &k6, &k7])).map_err(Stop::Rhs)?;
             stats.steps += 1;
             x = x_new;
             y = y_new;
