@@ -41,9 +41,8 @@ LDLIBS64 := -L$(LIBDIR) -ltrampedach_ilp64 -Wl,-rpath,$(LIBDIR)
 # static library of this toolchain (the crate's dependencies add none).
 NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
-CDS_URL := https://cdsarc.cds.unistra.fr/ftp/J/MNRAS/442/805
 
-.PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo data \
+.PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo check-data \
         install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau
 
 all: lib
@@ -85,7 +84,7 @@ check-header:
 prereqs:
 	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
 
-test: prereqs cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example
+test: prereqs check-data cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example
 
 # --features tool: the ttau tool and its tests (the library never needs it).
 cargo-test:
@@ -237,12 +236,23 @@ install-test: lib
 
 # The MESA example against stand-ins of the MESA modules it uses.
 MESA := examples/mesa
+MESA_STANDIN := $(BUILD)/mesa-dir
+MESA_WORK := $(BUILD)/mesa-work
 mesa-example: lib | $(BUILD)
-	@echo "== examples/mesa: run_star_extras.f90 against stand-in MESA modules"
+	@echo "== examples/mesa: the work directory's run_star_extras.f90 against stand-in MESA modules"
 	@mkdir -p $(BUILD)/mesa
 	@$(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa -o $(BUILD)/mesa/standin \
-	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/run_star_extras.f90 $(MESA)/standin/check_hooks.f90 $(CHECK) $(LDLIBS)
-	$(call run_quiet,MESA hooks on a stand-in star,$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(BUILD)/mesa/standin)
+	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/src/run_star_extras.f90 $(MESA)/standin/check_hooks.f90 $(CHECK) $(LDLIBS)
+	$(call run_quiet,MESA hooks on stand-in stars against hydro_Ttau's numbers,$(QUIET) $(BUILD)/mesa/standin)
+	@# The work directory as shipped: its make/makefile, ./mk and ./rn on a stand-in MESA_DIR.
+	@rm -rf $(MESA_WORK) $(MESA_STANDIN) && mkdir -p $(MESA_STANDIN)/lib $(MESA_STANDIN)/include $(MESA_STANDIN)/obj
+	@cp -R $(MESA)/standin/mesa_dir/. $(MESA_STANDIN)/
+	@cd $(MESA_STANDIN)/obj && $(FC) -O2 -J ../include -c $(CURDIR)/$(MESA)/standin/mesa_standin.f90 \
+	  ../star/job/run_star_support.f90 $(CURDIR)/$(CHECK) && ar rcs ../lib/libstandin_star.a *.o
+	@mkdir -p $(MESA_WORK) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean $(MESA)/make $(MESA)/src $(MESA_WORK)/
+	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
+	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
+	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
 
 # The ASTEC T(tau) routine, and its tests against stand-in common blocks.
 ASTEC := examples/astec
@@ -286,6 +296,11 @@ bench: lib $(BUILD)/synthetic_nonuniform.dat
 	@echo
 	@$(QUIET) $(BUILD)/bench_abi depths $(BUILD)/synthetic_nonuniform.dat
 	@echo
+	@mkdir -p $(BUILD)/mesa-bench
+	@$(FC) -O2 -Wno-unused-dummy-argument -J $(BUILD)/mesa-bench -o $(BUILD)/mesa-bench/time_hooks \
+	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/src/run_star_extras.f90 $(MESA)/standin/time_hooks.f90 $(LDLIBS)
+	@$(QUIET) $(BUILD)/mesa-bench/time_hooks
+	@echo
 	@if [ ! -x $(BENCH_VENV)/bin/python ] || ! $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
 	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
 	if $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then $(BENCH_VENV)/bin/python bench/scipy_alpha.py; \
@@ -314,16 +329,13 @@ demo-c: | $(BUILD)
 	@$(CC) $(CFLAGS) -Iinclude -o $(BUILD)/alpha_demo_c demo/alpha_demo.c $(LDLIBS)
 	@$(QUIET) $(BUILD)/alpha_demo_c
 
-data: data/TtauFeH0.dat
-
-data/TtauFeH0.dat:
-	@command -v curl >/dev/null || { echo "make data needs curl"; exit 1; }
-	@curl -fsSL --max-time 60 -o $@.part $(CDS_URL)/TtauFeH0.dat \
-	  || { curl -fsSL --max-time 60 -o $@.part.gz $(CDS_URL)/TtauFeH0.dat.gz && gunzip -c $@.part.gz > $@.part; } \
-	  || { rm -f $@.part $@.part.gz; \
-	       echo "make data: could not download TtauFeH0.dat from $(CDS_URL) (offline?)."; \
-	       echo "Fetch it by hand from the CDS catalogue J/MNRAS/442/805 into data/TtauFeH0.dat."; exit 1; }
-	@rm -f $@.part.gz; mv $@.part $@; echo "data/TtauFeH0.dat: use it with TRAMPEDACH_DATA=$(CURDIR)/$@"
+# The shipped data file is the CDS one, byte for byte (J/MNRAS/442/805).
+TTAU_FEH0_MD5 := 61de9b75fc094f601cb811113b6e10f9
+check-data:
+	@test "$$(wc -c < data/TtauFeH0.dat)" -eq 39796 \
+	  || { echo "data/TtauFeH0.dat: not 39796 bytes: not the CDS file"; exit 1; }
+	@echo "$(TTAU_FEH0_MD5)  data/TtauFeH0.dat" | md5sum -c --quiet - \
+	  || { echo "data/TtauFeH0.dat: md5 is not the CDS file's $(TTAU_FEH0_MD5)"; exit 1; }
 
 # Installs what `make` built; builds nothing (sudo's PATH has no cargo).
 install:

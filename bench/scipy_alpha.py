@@ -1,4 +1,4 @@
-"""make bench: SciPy's LinearNDInterpolator on the same Delaunay points
+"""make bench: SciPy's LinearNDInterpolator on the Delaunay triangles of the same points
 (log10 Teff, log g of Table 1) for alpha, vectorised, per point: what a
 modeller might otherwise reach for. Benchmark-only; never needed by make test."""
 import pathlib

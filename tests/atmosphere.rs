@@ -1,15 +1,14 @@
 //! The atmosphere integration (Ttau::atmosphere) against closed forms, an
 //! independent quadrature, and finite differences of its own results. Grid
-//! relations run on the SYNTHETIC curved grid (not the paper's q(tau)).
+//! relations run on the embedded TtauFeH0.dat (the paper's q(tau)).
 
 mod common;
 
 use common::opacity::{power_law, toy};
-use common::synthetic::{Alpha, Form};
 use trampedach::{Error, Grid, Opacity, Relation};
 
 fn grid() -> Grid {
-    common::synthetic(Form::Curved, Alpha::Table1)
+    Grid::embedded()
 }
 
 const SUN: (f64, f64) = (5774.0, 4.438);
@@ -89,9 +88,10 @@ fn temperature_power_law_against_an_independent_quadrature() {
         for b in [3.0, -4.0] {
             for tau_b in [2.0 / 3.0, 10.0f64] {
                 let k0 = 1e-3 * 5000f64.powf(-b);
-                // integral_0^1e-5 ((3/4)(t + q0))^(-b/4) Teff^-b dt, closed form.
-                let c = 1.0 - b / 4.0;
-                let top = teff.powf(-b) * 0.75f64.powf(-b / 4.0) * ((1e-5 + q0).powf(c) - q0.powf(c)) / c;
+                // Above the table q = q0: integral_0^tau_top ((3/4)(t + q0))^(-b/4) Teff^-b dt,
+                // a closed form.
+                let (c, tau_top) = (1.0 - b / 4.0, 10f64.powf(x[0]));
+                let top = teff.powf(-b) * 0.75f64.powf(-b / 4.0) * ((tau_top + q0).powf(c) - q0.powf(c)) / c;
                 let tt = |s: f64| {
                     let tau = s.exp();
                     tau * t.t_of_tau(teff, log_g, tau).unwrap().value.t.powf(-b)
@@ -165,9 +165,11 @@ fn the_result_does_not_depend_on_where_the_integration_starts() {
                     let other = at(trampedach::DEFAULT_START_FACTOR * factor);
                     assert!((other - reference).abs() < 1e-9, "{} ({teff}, {log_g}), tau {tau_b}: start x{factor} moves ln P by {:e}", r.name(), other - reference);
                 }
-                // A start ten times deeper than the default still agrees to a few 1e-8.
+                // Ten times deeper than the default the start is inside the table, where q
+                // (so T) already varies and the start's isothermal layer is no longer exact:
+                // ln P moves by about 1e-5, so the default's independence above is no accident.
                 let deeper = at(trampedach::DEFAULT_START_FACTOR * 10.0);
-                assert!((deeper - reference).abs() < 5e-8, "start x10: {:e}", deeper - reference);
+                assert!((deeper - reference).abs() < 1e-4, "start x10: {:e}", deeper - reference);
             }
         }
     }

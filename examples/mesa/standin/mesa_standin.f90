@@ -1,8 +1,9 @@
 ! Stand-ins for the MESA modules examples/mesa/run_star_extras.f90 uses, so
 ! that `make test` can compile and run it without MESA. They declare exactly
 ! the names, types and interfaces the example uses, as MESA's public source
-! has them (MESAHub/mesa on GitHub, commit 0725f630: const/public/const_def,
-! star_data/public/star_data.inc, star/public/star_lib.f90,
+! has them in MESA release 26.4.1 (MESAHub/mesa on GitHub, tag 26.4.1:
+! const/public/const_def.f90, star_data/public/star_data_def.f90 and .inc,
+! star_data/private/star_controls.inc, star/public/star_lib.f90,
 ! eos/public/eos_def.f90, kap/public/kap_def.f90). The values behind them are
 ! NOT MESA's: an ideal gas with radiation, and the toy opacity of
 ! tests/README.md, on a stand-in star. Nothing here is MESA code.
@@ -32,7 +33,8 @@ module star_def
   use const_def, only: dp
   implicit none
   integer, parameter :: maxlen_history_column_name = 80, maxlen_profile_column_name = 80
-  integer, parameter :: keep_going = 0, terminate = 2
+  integer, parameter :: keep_going = 0, terminate = 3, t_extras_check_model = 20
+  integer, parameter :: max_star_handles = 10, num_x_ctrls = 100
 
   abstract interface
     subroutine other_id_ierr(id, ierr)
@@ -49,21 +51,53 @@ module star_def
            lnP_surf, dlnP_dL, dlnP_dlnR, dlnP_dlnM, dlnP_dlnkap
       integer, intent(out) :: ierr
     end subroutine other_surface_pt_iface
+    subroutine extras_startup_interface(id, restart, ierr)
+      integer, intent(in) :: id
+      integer, intent(out) :: ierr
+      logical, intent(in) :: restart
+    end subroutine extras_startup_interface
+    integer function extras_id_function(id)
+      integer, intent(in) :: id
+    end function extras_id_function
+    subroutine data_for_extra_history_columns_interface(id, n, names, vals, ierr)
+      import :: dp
+      integer, intent(in) :: id, n
+      character(len=80) :: names(n)
+      real(dp) :: vals(n)
+      integer, intent(out) :: ierr
+    end subroutine data_for_extra_history_columns_interface
+    subroutine data_for_extra_profile_columns_interface(id, n, nz, names, vals, ierr)
+      import :: dp
+      integer, intent(in) :: id, n, nz
+      character(len=80) :: names(n)
+      real(dp) :: vals(nz, n)
+      integer, intent(out) :: ierr
+    end subroutine data_for_extra_profile_columns_interface
   end interface
 
-  ! The fields of star_info the example reads and writes.
+  ! The fields of star_info the example reads and writes, with MESA's names.
   type star_info
-    integer :: id = 1, nz = 0, species = 0
+    integer :: id = 1, nz = 0, species = 0, termination_code = 0
     real(dp), pointer :: L(:) => null(), r(:) => null(), m(:) => null(), cgrav(:) => null()
     real(dp), pointer :: tau(:) => null(), alpha_mlt(:) => null(), gradr_factor(:) => null()
-    real(dp), pointer :: xa(:, :) => null(), zbar(:) => null()
-    real(dp) :: Teff = 0, tau_base = 2 / 3d0, tau_factor = 1, mixing_length_alpha = 2
+    real(dp), pointer :: opacity(:) => null(), xa(:, :) => null(), zbar(:) => null()
+    real(dp) :: Teff = -1, photosphere_logg = 0, tau_base = 2 / 3d0, tau_factor = 1, mixing_length_alpha = 2
+    real(dp) :: x_ctrl(num_x_ctrls) = 0
+    integer :: x_integer_ctrl(num_x_ctrls) = 0
+    logical :: report_ierr = .false.
     logical :: use_other_alpha_mlt = .false., use_other_surface_PT = .false., use_other_gradr_factor = .false.
     procedure(other_id_ierr), pointer, nopass :: other_alpha_mlt => null(), other_gradr_factor => null()
     procedure(other_surface_pt_iface), pointer, nopass :: other_surface_PT => null()
+    procedure(extras_startup_interface), pointer, nopass :: extras_startup => null()
+    procedure(extras_id_function), pointer, nopass :: extras_check_model => null(), extras_finish_step => null()
+    procedure(other_id_ierr), pointer, nopass :: extras_after_evolve => null()
+    procedure(extras_id_function), pointer, nopass :: how_many_extra_history_columns => null()
+    procedure(data_for_extra_history_columns_interface), pointer, nopass :: data_for_extra_history_columns => null()
+    procedure(extras_id_function), pointer, nopass :: how_many_extra_profile_columns => null()
+    procedure(data_for_extra_profile_columns_interface), pointer, nopass :: data_for_extra_profile_columns => null()
   end type star_info
 
-  type(star_info), target, save :: standin_star
+  type(star_info), target, save :: star_handles(max_star_handles)
 
 contains
 
@@ -71,8 +105,10 @@ contains
     integer, intent(in) :: id
     type(star_info), pointer :: s
     integer, intent(out) :: ierr
-    s => standin_star
-    ierr = merge(0, -1, id == standin_star%id)
+    ierr = -1
+    if (id < 1 .or. id > max_star_handles) return
+    s => star_handles(id)
+    ierr = 0
   end subroutine star_ptr
 end module star_def
 
