@@ -266,7 +266,12 @@ astec-example: astec-ttau | $(BUILD)
 	@$(FC) $(FFLAGS) -std=legacy -o $(BUILD)/astec_check $(ASTEC)/test/check_ttau.f target/astec/ttau.o $(CHECK) $(LDLIBS)
 	$(call run_quiet,ASTEC ttau with val_c (ASTEC's own q),$(QUIET) TRAMPEDACH_TTAU=val_c $(BUILD)/astec_check val_c)
 	$(call run_quiet,ASTEC ttau with eddington,$(QUIET) TRAMPEDACH_TTAU=eddington $(BUILD)/astec_check eddington)
-	$(call run_quiet,ASTEC ttau with the grid (synthetic),$(QUIET) TRAMPEDACH_TTAU=grid TRAMPEDACH_DATA=$(CURVED) $(BUILD)/astec_check grid)
+	$(call run_quiet,ASTEC ttau with the grid,$(QUIET) TRAMPEDACH_TTAU=grid $(BUILD)/astec_check grid)
+	$(call run_quiet,ASTEC ttau: alfa per model with TRAMPEDACH_ASTEC_ALPHA,$(QUIET) TRAMPEDACH_ASTEC_ALPHA=1.0355 $(BUILD)/astec_check alpha > $(BUILD)/astec_alpha.txt; rc=$$?; cat $(BUILD)/astec_alpha.txt; grep -c 'is outside the grid' $(BUILD)/astec_alpha.txt | grep -qx 1 && exit $$rc)
+	@echo "== ASTEC ttau: a TRAMPEDACH_ASTEC_ALPHA that is not a positive number stops the run"
+	@for bad in abc -1 0; do if $(QUIET) TRAMPEDACH_ASTEC_ALPHA=$$bad $(BUILD)/astec_check alpha > /dev/null 2> $(BUILD)/astec_bad.txt; then \
+	  echo "TRAMPEDACH_ASTEC_ALPHA=$$bad: not stopped"; exit 1; fi; \
+	  grep -q 'TRAMPEDACH_ASTEC_ALPHA must be a positive number' $(BUILD)/astec_bad.txt || { cat $(BUILD)/astec_bad.txt; exit 1; }; done; echo "3 passed, 0 failed"
 
 # valgrind: no invalid reads or writes, no leaks but the grid and the
 # thread-local state that live as long as the process.

@@ -29,10 +29,20 @@ c  ars <= 0: ASTEC's interior asks only for q, dq/dtau and d2q/dtau2 (the
 c  radiative-gradient factor 1 + dq/dtau and its derivatives). Such a call
 c  does not say which star it is for: the (Teff, log g) of the latest call
 c  with ars > 0 is used; before any such call, the solar simulation's
-c  (5774 K, 4.438). tau < 0 is taken as tau = 0, as ASTEC does.
+c  (5774.501 K, 4.438). tau < 0 is taken as tau = 0, as ASTEC does.
+c
+c  The mixing length, optional: with the environment variable
+c  TRAMPEDACH_ASTEC_ALPHA = f (a positive number), every call with
+c  ars > 0 sets ASTEC's alfa (common/mxlcn/, which s/r mixlng reads at
+c  each call) to f * ALPHA_INTERP(Teff, log g): f = 1 is the calibration,
+c  another f a scale (from a solar calibration, say). Unset, ASTEC's input
+c  alfa stands. Inside a Newton iteration alfa follows the iterate's Teff
+c  and log g, as q does. The first model outside the grid (IERR = 1: the
+c  values of its nearest boundary point) is reported once on unit 6.
 c
 c  An error of the library (IERR < 0: no q(tau) table for the grid
-c  relation, say) stops the run with the library's message on unit 0.
+c  relation, say), or a TRAMPEDACH_ASTEC_ALPHA that is not a positive
+c  number, stops the run with a message on unit 0.
 c
       implicit double precision (a-h,o-z)
       common/cqhopf/ d2qhpf
@@ -40,9 +50,28 @@ c
      *  cgrav, amsun, echar, ergev, syear
       common/consts/ av,ah,ahe,az,avda,avd1,ck1,ck2,exh,exhe,exhep,
      .  ct,crho,cpe,che,ca03,caa,ckh,car,ergev1,exhm
+      common/mxlcn/ c1,c2,etac,phc,alfa,tprfct,iconcs,imxlng,iturpr
       character*300 msg
-      save teffs,gloggs
-      data teffs,gloggs /5774.d0,4.438d0/
+      character*64 env
+      logical init, outsd
+      save teffs,gloggs,init,outsd,falfa
+      data teffs,gloggs /5774.501d0,4.438d0/
+      data init,outsd,falfa /.false.,.false.,0.d0/
+c
+      if(.not.init) then
+        init=.true.
+        call get_environment_variable('TRAMPEDACH_ASTEC_ALPHA',env,
+     *    length=lenv)
+        if(lenv.gt.0) then
+          read(env,*,iostat=ios) falfa
+          if(ios.ne.0.or..not.(falfa.gt.0)) then
+            write(0,'(3a)') ' ttau (trampedach): ',
+     *        'TRAMPEDACH_ASTEC_ALPHA must be a positive number, not ',
+     *        env(1:max(1,lenv))
+            stop 2
+          end if
+        end if
+      end if
 c
       if(tau.le.0) then
         taul=0.d0
@@ -63,6 +92,19 @@ c
       if(ierr.lt.0) go to 90
       if(ars.le.0) return
 c
+      if(falfa.gt.0) then
+        call alpha_interp(teffs,gloggs,alpha,ierr)
+        if(ierr.lt.0) go to 90
+        alfa=falfa*alpha
+      end if
+      if(ierr.eq.1.and..not.outsd) then
+        outsd=.true.
+        write(6,'(a,f9.1,a,f7.3,a)') ' ttau (trampedach): Teff =',
+     *    teffs,' K, log g =',gloggs,' is outside the grid of '//
+     *    'simulations: q(tau) and alpha are its nearest boundary '//
+     *    'point''s (reported once)'
+      end if
+c
       call t_of_tau_d(teffs,gloggs,tauq,t,dtdtau,dtdtef,dtdlgg,ierr)
       if(ierr.lt.0) go to 90
       dlntef=teffs*dtdtef/t
@@ -75,5 +117,5 @@ c
    90 call ttau_errmsg(msg)
       write(0,'(a,i3,a/a)') ' ttau (trampedach): IERR =', ierr, ':',
      *  msg(1:len_trim(msg))
-      stop 'ttau'
+      stop 2
       end

@@ -4,7 +4,10 @@ C     the command line, the same one TRAMPEDACH_TTAU names:
 C       val_c, eddington: T, q, dq/dtau, d2q/dtau2, dtrs, dtls, dttau
 C         against closed forms (VAL-C with MESA's and ASTEC's coefficients);
 C       grid: dtrs and dtls against centred differences in ln R and ln L
-C         (SYNTHETIC curved grid), and the ars <= 0 path.
+C         (the embedded TtauFeH0.dat), and the ars <= 0 path;
+C       alpha (with TRAMPEDACH_ASTEC_ALPHA = 1.0355): alfa in common/mxlcn/
+C         is that factor times ALPHA_INTERP at each star's Teff and log g,
+C         untouched by ars <= 0; in the other modes alfa is never touched.
       PROGRAM CHKTTA
       IMPLICIT DOUBLE PRECISION (A-H,O-Z)
       COMMON/CQHOPF/ D2QHPF
@@ -12,6 +15,7 @@ C         (SYNTHETIC curved grid), and the ars <= 0 path.
      *  CGRAV, AMSUN, ECHAR, ERGEV, SYEAR
       COMMON/CONSTS/ AV,AH,AHE,AZ,AVDA,AVD1,CK1,CK2,EXH,EXHE,EXHEP,
      .  CT,CRHO,CPE,CHE,CA03,CAA,CKH,CAR,ERGEV1,EXHM
+      COMMON/MXLCN/ C1,C2,ETAC,PHC,ALFA,TPRFCT,ICONCS,IMXLNG,ITURPR
       CHARACTER*16 REL
       DIMENSION TAUS(6)
       DATA TAUS /1D-4, 0.01D0, 0.3D0, 0.6667D0, 2D0, 20D0/
@@ -20,12 +24,14 @@ C         (SYNTHETIC curved grid), and the ars <= 0 path.
       CGRAV = 6.67232D-8
       AMSUN = 1.989D33
       CAR = 7.56591D-15
+      ALFA = 1.8D0
       CALL GET_COMMAND_ARGUMENT(1, REL)
+      IF (REL .EQ. 'alpha') GO TO 50
 C
 C     Before any call with ars > 0, ars = 0 gives q at the Sun's point.
       CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, 0.02D0, T, Q0, DQ0,
      *  DTRS, DTLS, DTTAU)
-      CALL HOPF_Q(5774D0, 4.438D0, 0.3D0, Q, DQ, IERR)
+      CALL HOPF_Q(5774.501D0, 4.438D0, 0.3D0, Q, DQ, IERR)
       CALL CHECK(Q0 .EQ. Q .AND. DQ0 .EQ. DQ,
      *  'ars = 0 before any star: the solar point')
 C
@@ -101,5 +107,42 @@ C     tau < 0 is tau = 0, as in ASTEC.
       TX = (CTEFF*ALS*QN/ARS**2)**0.25D0
       CALL CHECK(DTTAU .EQ. 0 .AND. ABS(T/TX - 1) .LT. 1D-14,
      *  'tau < 0 taken as 0')
-      CALL SUMMARY(4)
+      CALL CHECK(ALFA .EQ. 1.8D0,
+     *  'without TRAMPEDACH_ASTEC_ALPHA the input alfa stands')
+      CALL SUMMARY(5)
+      STOP
+C
+C     alfa per model: the factor times ALPHA_INTERP at (Teff, log g).
+   50 CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, 0.02D0, T, Q0, DQ0,
+     *  DTRS, DTLS, DTTAU)
+      CALL CHECK(ALFA .EQ. 1.8D0, 'ars = 0 leaves alfa')
+      CTEFF = 0.75/(PI*CLIGHT*CAR)
+      DO 60 K = 1, 3
+C       the Sun, a K dwarf, and a star outside the grid (IERR = 1)
+        IF (K .EQ. 1) THEN
+          TEFF = 5772D0
+          GLOG = 4.438D0
+        ELSE IF (K .EQ. 2) THEN
+          TEFF = 4500D0
+          GLOG = 4.6D0
+        ELSE
+          TEFF = 3700D0
+          GLOG = 4.8D0
+        END IF
+        AMS = AMSUN
+        ARS = SQRT(CGRAV*AMS/10D0**GLOG)
+        ALS = 0.75D0*TEFF**4*ARS**2/CTEFF
+        CALL TTAU(0.5D0, AMS, ARS, ALS, 0.7D0, 0.02D0, T, QH, DQH,
+     *    DTRS, DTLS, DTTAU)
+        CALL ALPHA_INTERP(TEFF, GLOG, ALPHA, IERR)
+        CALL CHECK(ABS(ALFA/(1.0355D0*ALPHA) - 1) .LT. 1D-12 .AND.
+     *    IERR .EQ. MERGE(1, 0, K .EQ. 3),
+     *    'alfa = 1.0355 ALPHA_INTERP(Teff, log g)')
+C       The interior's calls (ars = 0) leave it.
+        A1 = ALFA
+        CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, 0.02D0, T, Q0, DQ0,
+     *    DTRS, DTLS, DTTAU)
+        CALL CHECK(ALFA .EQ. A1, 'ars = 0 leaves alfa')
+   60 CONTINUE
+      CALL SUMMARY(7)
       END
