@@ -43,7 +43,7 @@ NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
 .PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo check-data \
-        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau python-test
 
 all: lib
 
@@ -84,7 +84,7 @@ check-header:
 prereqs:
 	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
 
-test: prereqs check-data cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example
+test: prereqs check-data cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example python-test
 
 # --features tool: the ttau tool and its tests (the library never needs it).
 cargo-test:
@@ -92,7 +92,8 @@ cargo-test:
 
 clippy:
 	@if $(CARGO) clippy --version >/dev/null 2>&1; then \
-	  $(CARGO) clippy --quiet --all-targets --all-features -- -D warnings && echo "cargo clippy: clean"; \
+	  $(CARGO) clippy --quiet --all-targets --all-features -- -D warnings && echo "cargo clippy: clean" \
+	  && (cd python && $(CARGO) clippy --quiet --all-targets -- -D warnings) && echo "cargo clippy (python/): clean"; \
 	else echo "(cargo clippy not installed: lints skipped)"; fi
 
 docs:
@@ -234,6 +235,16 @@ install-test: lib
 	@cmp -s $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt && echo "make uninstall left the prefix as it was: 1 passed, 0 failed" \
 	  || { echo "make uninstall left:"; diff $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt; exit 1; }
 
+# The Python package (python/): pip install into a throwaway venv, then pytest
+# against the C ABI of the same library.
+PY_VENV := target/py-venv
+python-test: lib $(CURVED)
+	@echo "== python: pip install ./python into a fresh venv (compiles the extension)"
+	@rm -rf $(PY_VENV) && python3 -m venv $(PY_VENV)
+	@$(PY_VENV)/bin/pip install --quiet ./python pytest > $(BUILD)/pip.log 2>&1 || { cat $(BUILD)/pip.log; exit 1; }
+	$(call run_quiet,python: pytest python/tests,TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
+	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(QUIET) $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
+
 # The MESA example against stand-ins of the MESA modules it uses.
 MESA := examples/mesa
 MESA_STANDIN := $(BUILD)/mesa-dir
@@ -310,6 +321,10 @@ bench: lib $(BUILD)/synthetic_nonuniform.dat
 	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
 	if $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then $(BENCH_VENV)/bin/python bench/scipy_alpha.py; \
 	else echo "(SciPy not available: pip could not install it; the comparison row is skipped)"; fi
+	@echo
+	@if $(BENCH_VENV)/bin/pip install --quiet ./python >/dev/null 2>&1 && $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
+	  $(BENCH_VENV)/bin/python bench/python_alpha.py; \
+	else echo "(the Python package or SciPy could not be installed: the Python rows are skipped)"; fi
 
 # cargo fuzz needs nightly-only compiler flags; RUSTC_BOOTSTRAP=1 lets the
 # stable toolchain accept them (no nightly toolchain is needed).

@@ -466,11 +466,21 @@ int main(int argc, char **argv) {
     report_hopf_vec();
     report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);
 
-    /* The alpha cost for the SciPy comparison, read by bench/scipy_alpha.py. */
+    /* The alpha cost for the SciPy comparison, read by bench/scipy_alpha.py and bench/python_alpha.py. */
     {
         double ns[REPS];
         time_workload(run_alpha, teff_a, logg_a, NULL, ns);
         FILE *f = fopen("target/harness/bench_alpha_min_ns.txt", "w");
+        if (f) {
+            fprintf(f, "%.3f\n", ns[0]);
+            fclose(f);
+        }
+    }
+    /* ALPHA_INTERP_VEC per point, for the Python comparison (bench/python_alpha.py). */
+    {
+        double ns[REPS];
+        time_workload(run_alpha_vec, teff_a, logg_a, NULL, ns);
+        FILE *f = fopen("target/harness/bench_alpha_vec_min_ns.txt", "w");
         if (f) {
             fprintf(f, "%.3f\n", ns[0]);
             fclose(f);

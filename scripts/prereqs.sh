@@ -1,6 +1,8 @@
 #!/bin/sh
 # What `make test` needs beyond what builds the library (cargo and a C
-# compiler): gfortran and pkg-config; cbindgen (pinned) to check the header.
+# compiler): gfortran and pkg-config; python3 with venv (the Python package's
+# tests; pip fetches maturin, NumPy and pytest into a throwaway venv);
+# cbindgen (pinned) to check the header.
 # Checked first, in seconds. As root with apt-get or dnf, missing packages
 # are installed (saying so); otherwise the exact command is printed.
 # Usage: scripts/prereqs.sh CBINDGEN_VERSION
@@ -16,6 +18,8 @@ missing_dnf=""
 command -v cc >/dev/null 2>&1 || { missing_apt="$missing_apt gcc"; missing_dnf="$missing_dnf gcc"; }
 command -v gfortran >/dev/null 2>&1 || { missing_apt="$missing_apt gfortran"; missing_dnf="$missing_dnf gcc-gfortran"; }
 command -v pkg-config >/dev/null 2>&1 || { missing_apt="$missing_apt pkg-config"; missing_dnf="$missing_dnf pkgconf-pkg-config"; }
+# The Python package's tests: python3 with venv and ensurepip (pip itself comes into the venv).
+python3 -c 'import venv, ensurepip' >/dev/null 2>&1 || { missing_apt="$missing_apt python3-venv"; missing_dnf="$missing_dnf python3"; }
 
 root=no
 [ "$(id -u)" = 0 ] && root=yes

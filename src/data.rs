@@ -102,9 +102,10 @@ fn header_numbers(file: &Arc<str>, line_no: usize, line: &str, what: &str) -> Re
         match number(t) {
             Some(v) => values.push(v),
             None => {
-                return Err(Error::parse(
+                return Err(Error::parse_at(
                     file,
                     line_no,
+                    field_column(line, first + k),
                     format!("{what} row: token '{}' after value {k} is not a number", Clip(t)),
                 ));
             }
@@ -227,6 +228,25 @@ pub(crate) fn parse_cds(lines: impl Iterator<Item = Line>, file: &Arc<str>) -> R
     Ok((nodes, columns, HeaderLines { title: counts.title, teff: header_lines[0] }))
 }
 
+/// The 1-based character column where whitespace-separated field `k`
+/// (0-based) of `line` starts.
+fn field_column(line: &str, k: usize) -> usize {
+    let mut fields = 0;
+    let mut in_field = false;
+    for (column, c) in line.chars().enumerate() {
+        if c.is_whitespace() {
+            in_field = false;
+        } else if !in_field {
+            if fields == k {
+                return column + 1;
+            }
+            fields += 1;
+            in_field = true;
+        }
+    }
+    line.chars().count() + 1
+}
+
 /// The five header rows (Teff, log g, [Fe/H], alpha, sigma_alpha), each of
 /// `ncol` values; the nodes and the line of each row.
 fn parse_header(content: &mut impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize) -> Result<(Vec<Node>, [usize; 5]), Error> {
@@ -248,7 +268,10 @@ fn parse_header(content: &mut impl Iterator<Item = Line>, file: &Arc<str>, ncol:
             return Err(Error::parse(file, n, format!("{} row has {} values, expected {ncol} ({source})", row.what, values.len())));
         }
         if let Some((k, v)) = values.iter().enumerate().find(|(_, v)| !(v.is_finite() && (row.ok)(**v))) {
-            return Err(Error::parse(file, n, format!("{} of column {}: {}, expected {}", row.what, k + 1, Number(*v), row.expected)));
+            // The labels come first: value k is field (labels + k) of the line.
+            let labels = line.split_whitespace().count() - values.len();
+            let at = field_column(&line, labels + k);
+            return Err(Error::parse_at(file, n, at, format!("{} of column {}: {}, expected {}", row.what, k + 1, Number(*v), row.expected)));
         }
         header_lines[r] = n;
         header.push(values);
@@ -284,11 +307,11 @@ fn parse_rows(content: impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize,
         let mut count = 0;
         for (k, t) in line.split_whitespace().enumerate() {
             let Some(v) = number(t) else {
-                return Err(Error::parse(file, n, format!("token '{}' (field {}) is not a number", Clip(t), k + 1)));
+                return Err(Error::parse_at(file, n, field_column(&line, k), format!("token '{}' (field {}) is not a number", Clip(t), k + 1)));
             };
             if !v.is_finite() {
                 let what = if k == 0 { "log10 tau".to_string() } else { format!("q of column {k}") };
-                return Err(Error::parse(file, n, format!("{what} is {v}, expected a finite number")));
+                return Err(Error::parse_at(file, n, field_column(&line, k), format!("{what} is {v}, expected a finite number")));
             }
             if k == 0 {
                 check_log_tau(file, n, v, log_tau.last().copied())?;

@@ -126,6 +126,9 @@ pub enum Error {
         file: Arc<str>,
         /// 1-based line number.
         line: usize,
+        /// 1-based character column where the offending field starts, when
+        /// the error is about one field of the line.
+        column: Option<usize>,
         /// What was wrong and what was expected.
         message: Arc<str>,
     },
@@ -192,11 +195,12 @@ impl Error {
     }
 
     pub(crate) fn parse(file: &Arc<str>, line: usize, message: impl Into<String>) -> Error {
-        Error::Parse {
-            file: Arc::clone(file),
-            line,
-            message: message.into().into(),
-        }
+        Error::Parse { file: Arc::clone(file), line, column: None, message: message.into().into() }
+    }
+
+    /// A parse error about one field of the line, at 1-based character column `column`.
+    pub(crate) fn parse_at(file: &Arc<str>, line: usize, column: usize, message: impl Into<String>) -> Error {
+        Error::Parse { file: Arc::clone(file), line, column: Some(column), message: message.into().into() }
     }
 }
 
@@ -256,7 +260,8 @@ impl fmt::Display for Description<'_> {
                 Number(*t)
             ),
             Error::Io { file, message } => write!(f, "cannot read data file {file}: {message}"),
-            Error::Parse { file, line, message } => write!(f, "{file}, line {line}: {message}"),
+            Error::Parse { file, line, column: None, message } => write!(f, "{file}, line {line}: {message}"),
+            Error::Parse { file, line, column: Some(column), message } => write!(f, "{file}, line {line}, column {column}: {message}"),
             Error::AlreadyLoaded { requested, loaded } => {
                 write!(f, "too late to load {requested}: the grid is already loaded from {loaded}")
             }

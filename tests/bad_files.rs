@@ -118,7 +118,18 @@ fn assert_refused(path: &Path, by_init: bool, line: Option<usize>, reason: &str)
     assert_eq!(*first_code, -2, "{name}: {first_msg}");
     assert!(first_msg.contains(&name), "message names the file: {first_msg}");
     if let Some(n) = line {
-        assert!(first_msg.contains(&format!("{name}, line {n}: ")), "message names line {n}: {first_msg}");
+        let named = first_msg.contains(&format!("{name}, line {n}: ")) || first_msg.contains(&format!("{name}, line {n}, column "));
+        assert!(named, "message names line {n}: {first_msg}");
+        // A column, when named, is where the offending token starts on that line.
+        if let Some(at) = first_msg.strip_prefix(&format!("{name}, line {n}, column ")) {
+            let column: usize = at.split(':').next().unwrap().parse().unwrap();
+            let text = std::fs::read_to_string(path).unwrap();
+            let row = text.lines().nth(n - 1).unwrap();
+            let token = row[column - 1..].split_whitespace().next().unwrap();
+            assert!(column == 1 || row.as_bytes()[column - 2].is_ascii_whitespace(), "column {column} starts a token: {row}");
+            let (msg, tok) = (first_msg.to_lowercase(), token.to_lowercase());
+            assert!(msg.contains(&tok) || msg.contains(tok.trim_start_matches('+')), "column {column} is the token named: {first_msg}");
+        }
     }
     assert!(first_msg.contains(reason), "message says '{reason}': {first_msg}");
     let (last, before) = results.split_last().unwrap();

@@ -1,0 +1,305 @@
+//! The compiled half of the Python package `trampedach`: the safe Rust core
+//! (not the C ABI) over one-dimensional float64 arrays. Broadcasting,
+//! shapes, warnings and records are the Python half's (`trampedach/__init__.py`).
+//!
+//! Every loop returns its outputs and two counts: points whose arguments
+//! were invalid (their outputs are NaN) and points outside the grid (their
+//! values are those of the nearest boundary point). Errors that concern the
+//! whole call (a grid without q(tau), a bug) raise.
+
+use numpy::{IntoPyArray, PyReadonlyArray1};
+use pyo3::create_exception;
+use pyo3::exceptions::{PyException, PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+use trampedach::{Error, Grid, Interp, Opacity, Relation, Topology};
+
+create_exception!(
+    _core,
+    DataError,
+    PyException,
+    "A data file that cannot be read or parsed, or a grid without the data asked for (q(tau) from Table 1). Attributes: file, line, column (None when not known)."
+);
+
+/// One grid with one T(tau) relation: immutable, shared by threads.
+#[pyclass(frozen, name = "Core", module = "trampedach._core")]
+struct Core {
+    grid: Grid,
+    relation: Relation,
+}
+
+/// What one point's evaluation gave.
+type Point<const K: usize> = Result<Interp<[f64; K]>, Error>;
+
+/// The outputs of a loop and its two counts.
+struct Filled<const K: usize> {
+    out: [Vec<f64>; K],
+    invalid: usize,
+    outside: usize,
+}
+
+/// Evaluates `f` at every point, NaN where the arguments are invalid (or no
+/// tau has the temperature asked for); any other error stops the loop.
+fn fill<const K: usize>(n: usize, mut f: impl FnMut(usize) -> Point<K>) -> Result<Filled<K>, Error> {
+    let mut out: [Vec<f64>; K] = std::array::from_fn(|_| Vec::with_capacity(n));
+    let (mut invalid, mut outside) = (0, 0);
+    for i in 0..n {
+        match f(i) {
+            Ok(v) => {
+                outside += usize::from(!v.is_inside());
+                for (o, x) in out.iter_mut().zip(v.value) {
+                    o.push(x);
+                }
+            }
+            Err(Error::InvalidArgument { .. } | Error::NoSolution { .. }) => {
+                invalid += 1;
+                out.iter_mut().for_each(|o| o.push(f64::NAN));
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(Filled { out, invalid, outside })
+}
+
+/// The library's error as the Python exception its kind calls for.
+fn to_py(py: Python<'_>, e: Error) -> PyErr {
+    let message = e.to_string();
+    match e {
+        Error::UnknownName { .. } | Error::InvalidArgument { .. } => PyValueError::new_err(message),
+        Error::Parse { file, line, column, .. } => data_error(py, message, Some(file.to_string()), Some(line), column),
+        Error::Io { file, .. } => data_error(py, message, Some(file.to_string()), None, None),
+        Error::NoHopfTable { .. } | Error::NoSolarSimulation { .. } => data_error(py, message, None, None, None),
+        _ => PyRuntimeError::new_err(message),
+    }
+}
+
+fn data_error(py: Python<'_>, message: String, file: Option<String>, line: Option<usize>, column: Option<usize>) -> PyErr {
+    let err = DataError::new_err(message);
+    let value = err.value(py);
+    // Attributes on a fresh exception instance cannot fail.
+    let _ = value.setattr("file", file);
+    let _ = value.setattr("line", line);
+    let _ = value.setattr("column", column);
+    err
+}
+
+/// The K outputs as arrays, then the two counts.
+fn result<'py, const K: usize>(py: Python<'py>, filled: Result<Filled<K>, Error>) -> PyResult<Bound<'py, PyTuple>> {
+    let filled = filled.map_err(|e| to_py(py, e))?;
+    let mut items: Vec<Bound<'py, PyAny>> = Vec::with_capacity(K + 2);
+    for o in filled.out {
+        items.push(o.into_pyarray(py).into_any());
+    }
+    items.push(filled.invalid.into_pyobject(py)?.into_any());
+    items.push(filled.outside.into_pyobject(py)?.into_any());
+    PyTuple::new(py, items)
+}
+
+/// The slices of equal length that a loop runs over.
+fn slices<'a, const N: usize>(arrays: [&'a PyReadonlyArray1<'_, f64>; N]) -> PyResult<[&'a [f64]; N]> {
+    let mut out: [&[f64]; N] = [&[]; N];
+    for (o, a) in out.iter_mut().zip(arrays) {
+        *o = a.as_slice()?;
+    }
+    if out.iter().any(|s| s.len() != out[0].len()) {
+        return Err(PyValueError::new_err("arrays of different lengths"));
+    }
+    Ok(out)
+}
+
+#[pymethods]
+impl Core {
+    /// path: a grid file in the layout of TtauFeH0.dat, "table1" for Table 1
+    /// of Paper II (alpha and sigma only), or None for the embedded
+    /// TtauFeH0.dat; triangulation: "routine" or "delaunay"; relation: a
+    /// T(tau) relation's name.
+    #[new]
+    #[pyo3(signature = (path=None, triangulation="routine", relation="grid"))]
+    fn new(py: Python<'_>, path: Option<&str>, triangulation: &str, relation: &str) -> PyResult<Self> {
+        let topology = Topology::from_name(triangulation).map_err(|e| to_py(py, e))?;
+        let relation = Relation::from_name(relation).map_err(|e| to_py(py, e))?;
+        let grid = py
+            .detach(|| {
+                let grid = match path {
+                    None => Grid::embedded(),
+                    Some("table1") => Grid::table1(),
+                    Some(p) => Grid::from_path(p)?,
+                };
+                if grid.topology() == topology { Ok(grid) } else { grid.with_topology(topology) }
+            })
+            .map_err(|e| to_py(py, e))?;
+        Ok(Core { grid, relation })
+    }
+
+    /// The data source, as the library describes it.
+    #[getter]
+    fn source(&self) -> String {
+        self.grid.source().to_string()
+    }
+
+    /// The T(tau) relation's name.
+    #[getter]
+    fn relation(&self) -> &'static str {
+        self.relation.name()
+    }
+
+    /// The triangulation's name.
+    #[getter]
+    fn triangulation(&self) -> &'static str {
+        self.grid.topology().name()
+    }
+
+    /// (Teff, log g, alpha, sigma_alpha) of the grid's simulations.
+    fn nodes(&self) -> Vec<(f64, f64, f64, f64)> {
+        self.grid.nodes().iter().map(|n| (n.teff, n.log_g, n.alpha, n.sigma_alpha)).collect()
+    }
+
+    fn alpha<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g] = slices([&teff, &logg])?;
+        result(py, py.detach(|| fill(t.len(), |i| self.grid.alpha(t[i], g[i]).map(|v| v.map(|a| [a])))))
+    }
+
+    fn sigma_alpha<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g] = slices([&teff, &logg])?;
+        result(py, py.detach(|| fill(t.len(), |i| self.grid.sigma_alpha(t[i], g[i]).map(|v| v.map(|a| [a])))))
+    }
+
+    /// 1 outside the grid, 0 inside, NaN for invalid points.
+    fn outside<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g] = slices([&teff, &logg])?;
+        result(py, py.detach(|| fill(t.len(), |i| self.grid.alpha(t[i], g[i]).map(|v| { let o = f64::from(u8::from(!v.is_inside())); v.map(|_| [o]) }))))
+    }
+
+    fn hopf_q<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>, tau: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.hopf_q(t[i], g[i], x[i]).map(|v| v.map(|h| [h.q, h.dq_dtau])))))
+    }
+
+    fn hopf_q2<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>, tau: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.hopf_q2(t[i], g[i], x[i]).map(|v| v.map(|h| [h.q, h.dq_dtau, h.d2q_dtau2])))))
+    }
+
+    fn t_of_tau<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>, tau: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.t_of_tau(t[i], g[i], x[i]).map(|v| v.map(|r| [r.t, r.dt_dtau])))))
+    }
+
+    fn t_of_tau_d<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>, tau: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.t_of_tau_d(t[i], g[i], x[i]).map(|v| v.map(|r| [r.t, r.dt_dtau, r.dt_dteff, r.dt_dlog_g])))))
+    }
+
+    fn tau_of_t<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>, temp: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &temp])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.tau_of_t(t[i], g[i], x[i]).map(|v| v.map(|r| [r])))))
+    }
+
+    fn tau_eff<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g] = slices([&teff, &logg])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.tau_eff(t[i], g[i]).map(|v| v.map(|r| [r])))))
+    }
+
+    fn gradr_factor<'py>(&self, py: Python<'py>, teff: PyReadonlyArray1<'py, f64>, logg: PyReadonlyArray1<'py, f64>, tau: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.gradr_factor(t[i], g[i], x[i]).map(|v| v.map(|r| [r])))))
+    }
+
+    fn photosphere<'py>(
+        &self,
+        py: Python<'py>,
+        teff: PyReadonlyArray1<'py, f64>,
+        logg: PyReadonlyArray1<'py, f64>,
+        tau: PyReadonlyArray1<'py, f64>,
+        kappa: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x, k] = slices([&teff, &logg, &tau, &kappa])?;
+        let tt = self.grid.ttau(self.relation);
+        result(py, py.detach(|| fill(t.len(), |i| tt.photosphere(t[i], g[i], x[i], k[i]).map(|v| v.map(boundary)))))
+    }
+
+    /// The atmosphere integrated with the opacity kappa(lnP, lnT) ->
+    /// (kappa, dlnkap_dlnP, dlnkap_dlnT), a Python callable (so the loop
+    /// holds the GIL). Its exception propagates as itself, with attributes
+    /// lnP and lnT where it was raised.
+    #[pyo3(signature = (teff, logg, tau_base, kappa, tolerance=None))]
+    fn atmosphere<'py>(
+        &self,
+        py: Python<'py>,
+        teff: PyReadonlyArray1<'py, f64>,
+        logg: PyReadonlyArray1<'py, f64>,
+        tau_base: PyReadonlyArray1<'py, f64>,
+        kappa: Bound<'py, PyAny>,
+        tolerance: Option<f64>,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau_base])?;
+        if !kappa.is_callable() {
+            return Err(PyTypeError::new_err("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)"));
+        }
+        let mut atmosphere = self.grid.ttau(self.relation).atmosphere();
+        if let Some(tol) = tolerance {
+            atmosphere = atmosphere.tolerance(tol);
+        }
+        let mut raised: Option<(PyErr, f64, f64)> = None;
+        let filled = fill(t.len(), |i| {
+            atmosphere.base(t[i], g[i], x[i], |lnp, lnt| match call_kappa(&kappa, lnp, lnt) {
+                Ok(o) => Ok(o),
+                Err(e) => {
+                    raised = Some((e, lnp, lnt));
+                    Err(1)
+                }
+            })
+            .map(|v| v.map(boundary))
+        });
+        if let Some((e, lnp, lnt)) = raised.take() {
+            let value = e.value(py);
+            let _ = value.setattr("lnP", lnp);
+            let _ = value.setattr("lnT", lnt);
+            if value.hasattr("add_note").unwrap_or(false) {
+                let _ = value.call_method1("add_note", (format!("raised by kappa at ln P = {lnp}, ln T = {lnt} (trampedach.atmosphere)"),));
+            }
+            return Err(e);
+        }
+        result(py, filled)
+    }
+}
+
+/// kappa(lnP, lnT) as an Opacity, or the exception it raised (or why its
+/// return value is not three numbers).
+fn call_kappa(kappa: &Bound<'_, PyAny>, lnp: f64, lnt: f64) -> PyResult<Opacity> {
+    let r = kappa.call1((lnp, lnt))?;
+    let (k, dp, dt): (f64, f64, f64) = r
+        .extract()
+        .map_err(|_| PyTypeError::new_err(format!("kappa(lnP, lnT) must return three numbers (kappa, dlnkap_dlnP, dlnkap_dlnT), not {r}")))?;
+    if !(k.is_finite() && k > 0.0 && dp.is_finite() && dt.is_finite()) {
+        return Err(PyValueError::new_err(format!("kappa(lnP, lnT) returned ({k}, {dp}, {dt}): kappa must be finite and > 0, its derivatives finite")));
+    }
+    Ok(Opacity { kappa: k, dlnkap_dlnp: dp, dlnkap_dlnt: dt })
+}
+
+/// lnP, lnT and the five partials, in the C routine's order.
+fn boundary(b: trampedach::AtmosphereBase) -> [f64; 7] {
+    [b.lnp, b.lnt, b.dlnp_dlnteff, b.dlnp_dlng, b.dlnp_dlnkap, b.dlnt_dlnteff, b.dlnt_dlng]
+}
+
+/// The library's version, "major.minor.patch".
+#[pyfunction]
+fn version() -> &'static str {
+    env!("CARGO_PKG_VERSION")
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Core>()?;
+    m.add("DataError", m.py().get_type::<DataError>())?;
+    m.add_function(wrap_pyfunction!(version, m)?)?;
+    Ok(())
+}
