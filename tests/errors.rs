@@ -10,10 +10,21 @@ use trampedach::{Error, Grid};
 /// Parse `text` and return the error, its line and its message.
 fn refused(text: &str) -> (usize, String) {
     match Grid::parse(text, "bad.dat") {
-        Err(e @ Error::Parse { line, .. }) => {
+        Err(e @ Error::Parse { line, column, .. }) => {
             assert_eq!(e.code(), -2);
             let m = e.to_string();
-            assert!(m.starts_with(&format!("bad.dat, line {line}: ")), "message names file and line: {m}");
+            let at = match column {
+                None => format!("bad.dat, line {line}: "),
+                Some(c) => {
+                    // The column is where a field starts on that line.
+                    let row = text.lines().nth(line - 1).unwrap();
+                    assert!(c >= 1 && c <= row.len(), "column {c} on line {line}: {row}");
+                    assert!(!row.as_bytes()[c - 1].is_ascii_whitespace(), "column {c} starts a field: {row}");
+                    assert!(c == 1 || row.as_bytes()[c - 2].is_ascii_whitespace(), "column {c} starts a field: {row}");
+                    format!("bad.dat, line {line}, column {c}: ")
+                }
+            };
+            assert!(m.starts_with(&at), "message names file and line: {m}");
             (line, m)
         }
         Err(e) => panic!("expected a parse error, got {e:?}"),
