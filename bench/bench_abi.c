@@ -197,6 +197,17 @@ static void report(const char *routine, const char *what, workload w, const doub
     row(routine, what, ns);
 }
 
+/* The minimum of a workload's runs, in ns per call, into a file for the Python benches. */
+static void write_min(const char *path, workload w, const double *teff, const double *logg) {
+    double ns[REPS];
+    time_workload(w, teff, logg, NULL, ns);
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fprintf(f, "%.3f\n", ns[0]);
+        fclose(f);
+    }
+}
+
 /* Two threads at once, each its own 1e6 calls: ns per call per thread. */
 struct job {
     workload w;
@@ -466,26 +477,9 @@ int main(int argc, char **argv) {
     report_hopf_vec();
     report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);
 
-    /* The alpha cost for the SciPy comparison, read by bench/scipy_alpha.py and bench/python_alpha.py. */
-    {
-        double ns[REPS];
-        time_workload(run_alpha, teff_a, logg_a, NULL, ns);
-        FILE *f = fopen("target/harness/bench_alpha_min_ns.txt", "w");
-        if (f) {
-            fprintf(f, "%.3f\n", ns[0]);
-            fclose(f);
-        }
-    }
-    /* ALPHA_INTERP_VEC per point, for the Python comparison (bench/python_alpha.py). */
-    {
-        double ns[REPS];
-        time_workload(run_alpha_vec, teff_a, logg_a, NULL, ns);
-        FILE *f = fopen("target/harness/bench_alpha_vec_min_ns.txt", "w");
-        if (f) {
-            fprintf(f, "%.3f\n", ns[0]);
-            fclose(f);
-        }
-    }
+    /* The alpha costs for bench/scipy_alpha.py and bench/python_alpha.py. */
+    write_min("target/harness/bench_alpha_min_ns.txt", run_alpha, teff_a, logg_a);
+    write_min("target/harness/bench_alpha_vec_min_ns.txt", run_alpha_vec, teff_a, logg_a);
 
     printf("\nTTAU_ATMOSPHERE with partials, default tolerance, tau_base = 2/3, toy opacity (min of %d runs):\n\n",
            REPS);
