@@ -319,12 +319,9 @@ bench: lib $(BUILD)/synthetic_nonuniform.dat
 	@echo
 	@if [ ! -x $(BENCH_VENV)/bin/python ] || ! $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
 	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
+	$(BENCH_VENV)/bin/pip install --quiet ./python >/dev/null 2>&1 || echo "(pip could not install ./python)"; \
 	if $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then $(BENCH_VENV)/bin/python bench/scipy_alpha.py; \
-	else echo "(SciPy not available: pip could not install it; the comparison row is skipped)"; fi
-	@echo
-	@if $(BENCH_VENV)/bin/pip install --quiet ./python >/dev/null 2>&1 && $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
-	  $(BENCH_VENV)/bin/python bench/python_alpha.py; \
-	else echo "(the Python package or SciPy could not be installed: the Python rows are skipped)"; fi
+	else echo "(SciPy not available: pip could not install it; the comparison rows are skipped)"; fi
 
 # cargo fuzz needs nightly-only compiler flags; RUSTC_BOOTSTRAP=1 lets the
 # stable toolchain accept them (no nightly toolchain is needed).

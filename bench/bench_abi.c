@@ -477,7 +477,7 @@ int main(int argc, char **argv) {
     report_hopf_vec();
     report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);
 
-    /* The alpha costs for bench/scipy_alpha.py and bench/python_alpha.py. */
+    /* The alpha costs for bench/scipy_alpha.py. */
     write_min("target/harness/bench_alpha_min_ns.txt", run_alpha, teff_a, logg_a);
     write_min("target/harness/bench_alpha_vec_min_ns.txt", run_alpha_vec, teff_a, logg_a);
 

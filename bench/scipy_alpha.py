@@ -1,6 +1,8 @@
 """make bench: SciPy's LinearNDInterpolator on the Delaunay triangles of the same points
 (log10 Teff, log g of Table 1) for alpha, vectorised, per point: what a
-modeller might otherwise reach for. Benchmark-only; never needed by make test."""
+modeller might otherwise reach for; and, when it is installed in the venv,
+the Python package's trampedach.alpha on the same points against
+ALPHA_INTERP_VEC through the C ABI. Benchmark-only; never needed by make test."""
 import pathlib
 import sys
 import time
@@ -42,3 +44,28 @@ ours = root / "target/harness/bench_alpha_min_ns.txt"
 if ours.exists():
     a = float(ours.read_text())
     print(f"ALPHA_INTERP (a) min {a:.1f} ns: SciPy is {vec[0] / a:.1f}x slower vectorised, {single[0] / a:.0f}x one point per call")
+
+try:
+    import trampedach
+except ImportError:
+    print("(the Python package is not installed in this venv: its row is skipped)")
+    sys.exit(0)
+import warnings
+
+# Table 1's Teff are whole kelvin: a few hull points fall just outside the file's grid.
+warnings.simplefilter("ignore", trampedach.OutsideGridWarning)
+teff, logg = 10 ** xy[:, 0], xy[:, 1].copy()
+py = []
+for _ in range(7):
+    t = time.perf_counter()
+    trampedach.alpha(teff, logg)
+    py.append((time.perf_counter() - t) / len(teff) * 1e9)
+py.sort()
+print()
+print(f"| Python package {trampedach.__version__} | workload | min ns | median | max |")
+print("| --- | --- | ---: | ---: | ---: |")
+print(f"| | trampedach.alpha, the same 1e6 points in one call, per point | {py[0]:6.1f} | {py[3]:6.1f} | {py[-1]:6.1f} |")
+vec_file = root / "target/harness/bench_alpha_vec_min_ns.txt"
+if vec_file.exists():
+    c = float(vec_file.read_text())
+    print(f"ALPHA_INTERP_VEC (a) per point min {c:.1f} ns: trampedach.alpha is {py[0] / c:.2f}x that; SciPy vectorised {vec[0] / py[0]:.1f}x trampedach.alpha")

@@ -85,6 +85,9 @@ impl std::fmt::Debug for Grid {
     }
 }
 
+/// The source name of the compiled-in Table 1 (see [`Grid::load`]).
+const TABLE1_SOURCE: &str = "table1";
+
 impl Grid {
     /// The grid file of Trampedach et al. (2014), `TtauFeH0.dat`, compiled
     /// into the library: alpha, sigma_alpha and q(tau) of the 37
@@ -116,6 +119,20 @@ impl Grid {
     /// Parse text in the layout of `TtauFeH0.dat`; `name` appears in messages.
     pub fn parse(text: &str, name: &str) -> Result<Grid, Error> {
         Grid::build(data::text_lines(text), Source::Text(name.into()))
+    }
+
+    /// The grid of a data source by its name, on the triangles of
+    /// `topology`: None for the embedded `TtauFeH0.dat`, `table1`
+    /// (case-insensitive, blanks around it ignored) for Table 1 of Paper II,
+    /// anything else a file's path (a file named `table1` is `./table1`).
+    /// The one rule for TTAU_INIT, TRAMPEDACH_DATA, the tool and Python.
+    pub fn load(source: Option<&str>, topology: Topology) -> Result<Grid, Error> {
+        let grid = match source {
+            None => Grid::embedded(),
+            Some(s) if s.trim().eq_ignore_ascii_case(TABLE1_SOURCE) => Grid::table1(),
+            Some(path) => Grid::from_path(path)?,
+        };
+        if grid.topology() == topology { Ok(grid) } else { grid.with_topology(topology) }
     }
 
     /// The same grid on the triangles of another topology.

@@ -119,16 +119,7 @@ impl Core {
     fn new(py: Python<'_>, path: Option<&str>, triangulation: &str, relation: &str) -> PyResult<Self> {
         let topology = Topology::from_name(triangulation).map_err(|e| to_py(py, e))?;
         let relation = Relation::from_name(relation).map_err(|e| to_py(py, e))?;
-        let grid = py
-            .detach(|| {
-                let grid = match path {
-                    None => Grid::embedded(),
-                    Some("table1") => Grid::table1(),
-                    Some(p) => Grid::from_path(p)?,
-                };
-                if grid.topology() == topology { Ok(grid) } else { grid.with_topology(topology) }
-            })
-            .map_err(|e| to_py(py, e))?;
+        let grid = py.detach(|| Grid::load(path, topology)).map_err(|e| to_py(py, e))?;
         Ok(Core { grid, relation })
     }
 

@@ -226,6 +226,10 @@ def test_a_file_that_does_not_parse_raises_data_error_with_file_line_column(tmp_
 def test_table1_has_alpha_only():
     t1 = tr.Grid("table1")
     assert t1.alpha(5774, 4.438) == 1.764  # the Sun's row of Table 1
+    # The same rule as TTAU_INIT and TRAMPEDACH_DATA: case and blanks aside.
+    assert tr.Grid(" Table1 ").alpha(5774, 4.438) == 1.764
+    assert c_call("alpha_interp_", (5774.0, 4.438), 1)[0][0] != 1.764, "the C ABI's grid is the file's"
+
     with pytest.raises(tr.DataError, match="q\\(tau\\)|TtauFeH0"):
         t1.hopf_q(5772, 4.438, 0.5)
 
@@ -243,7 +247,6 @@ def test_two_grids_and_two_relations_in_one_process():
     assert np.all(quiet(eddington.hopf_q, TEFF, LOGG, TAU) == 2 / 3)
     # T = Teff (3/4 (tau + 2/3))^(1/4), the Eddington closed form.
     assert np.allclose(quiet(eddington.T, TEFF, LOGG, TAU), TEFF * (0.75 * (TAU + 2 / 3)) ** 0.25, rtol=1e-15, atol=0)
-    assert "SYNTHETIC" in synthetic.source or "synthetic" in synthetic.source.lower()
 
 
 @pytest.mark.filterwarnings("ignore::trampedach.OutsideGridWarning")

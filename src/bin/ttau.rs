@@ -111,12 +111,7 @@ fn load(o: &Options) -> Result<Grid, Exit> {
         Some(n) => Topology::from_name(&n).map_err(|e| Exit::Usage(format!("IERR {}: {e}", e.code())))?,
         None => Topology::Routine,
     };
-    let grid = match chosen(&o.data, "TRAMPEDACH_DATA") {
-        Some(p) if p.trim().eq_ignore_ascii_case("table1") => Grid::table1(),
-        Some(p) => Grid::from_path(&p).map_err(fail)?,
-        None => Grid::embedded(),
-    };
-    if grid.topology() == topology { Ok(grid) } else { grid.with_topology(topology).map_err(fail) }
+    Grid::load(chosen(&o.data, "TRAMPEDACH_DATA").as_deref(), topology).map_err(fail)
 }
 
 fn relation(o: &Options) -> Result<Relation, String> {

@@ -33,22 +33,11 @@ pub(super) static LOADED: OnceCell<Loaded> = OnceCell::new();
 /// thread tests count it).
 pub(super) static LOADS: AtomicI32 = AtomicI32::new(0);
 
-/// The source name of the compiled-in Table 1 (case-insensitive); a file of
-/// that name is reached as `./table1`.
-const TABLE1: &str = "table1";
-
 fn load(path: Option<String>) -> Loaded {
     LOADS.fetch_add(1, Ordering::SeqCst);
     install_quiet_panic_hook();
     let path = path.or_else(|| std::env::var("TRAMPEDACH_DATA").ok().filter(|p| !p.trim().is_empty()));
-    let grid = topology().and_then(|topology| {
-        let grid = match &path {
-            None => Grid::embedded(),
-            Some(p) if p.trim().eq_ignore_ascii_case(TABLE1) => Grid::table1(),
-            Some(p) => Grid::from_path(p)?,
-        };
-        if topology == grid.topology() { Ok(grid) } else { grid.with_topology(topology) }
-    });
+    let grid = topology().and_then(|topology| Grid::load(path.as_deref(), topology));
     Loaded { path, grid }
 }
 
