@@ -30,6 +30,20 @@ pub const IERR_INTERNAL: i32 = -5;
 /// kappa that is not finite and positive (or non-finite derivatives).
 pub const IERR_OPACITY: i32 = -6;
 
+/// The physical window of (Teff, log g), K and log10(g / cm s^-2): every
+/// routine refuses a point outside it with IERR -1, since no star a stellar
+/// code models with this boundary has such values and they are what a wrong
+/// argument (single precision passed for double, a unit slip) looks like.
+/// Inside it but outside the grid the answer is IERR 1 and the nearest
+/// boundary value. The README argues for the bounds.
+pub const TEFF_MIN: f64 = 100.0;
+/// Upper end of the Teff window, K (see [`TEFF_MIN`]).
+pub const TEFF_MAX: f64 = 1.0e6;
+/// Lower end of the log g window (see [`TEFF_MIN`]).
+pub const LOG_G_MIN: f64 = -3.0;
+/// Upper end of the log g window (see [`TEFF_MIN`]).
+pub const LOG_G_MAX: f64 = 10.0;
+
 /// Every IERR code, in the order of the documentation.
 pub const IERR_CODES: [i32; 8] = [IERR_OK, IERR_OUTSIDE, IERR_INVALID, IERR_NO_DATA, IERR_NO_SOLUTION, IERR_ALREADY_LOADED, IERR_INTERNAL, IERR_OPACITY];
 
