@@ -29,6 +29,8 @@ VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
 MAJOR   := $(firstword $(subst ., ,$(VERSION)))
 
 FFLAGS ?= -O2 -Wall
+# The project's own Fortran test sources compile without a warning.
+FWERROR := -Werror
 CFLAGS ?= -O2 -std=c99 -Wall -Wextra -Werror
 
 LIBDIR  := $(CURDIR)/target/release
@@ -42,7 +44,7 @@ LDLIBS64 := -L$(LIBDIR) -ltrampedach_ilp64 -Wl,-rpath,$(LIBDIR)
 NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
-.PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo check-data \
+.PHONY: all lib tool header check-header test test-summary fpe-test check-readme prereqs cargo-test clippy docs harness symbols demo check-data \
         install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau python-test
 
 all: lib
@@ -79,12 +81,26 @@ check-header:
 	  $(CBINDGEN) > target/trampedach.h.fresh && cmp -s target/trampedach.h.fresh include/trampedach.h \
 	    && echo "include/trampedach.h is what cbindgen $(CBINDGEN_VERSION) generates" \
 	    || { echo "include/trampedach.h is stale: run 'make header' and commit it"; diff target/trampedach.h.fresh include/trampedach.h | head -20; exit 1; }; \
-	else echo "(cbindgen $(CBINDGEN_VERSION) not installed: header freshness not checked)"; fi
+	else $(call skip,the header check,cbindgen $(CBINDGEN_VERSION) not installed (cargo install --locked cbindgen --version $(CBINDGEN_VERSION))); fi
+
+# Every step that cannot run adds one line "what: why" to $(SKIPS), and the
+# summary, last, prints them: a skip is never silent.
+SKIPS := $(BUILD)/skipped.txt
+define skip
+echo "($(1) skipped: $(2))"; mkdir -p $(BUILD); echo "$(1): $(2)" >> $(SKIPS)
+endef
 
 prereqs:
+	@mkdir -p $(BUILD) && rm -f $(SKIPS)
 	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
 
-test: prereqs check-data cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example python-test
+test: prereqs check-data cargo-test clippy docs lib check-header symbols harness fpe-test install-test \
+      check-readme mesa-example astec-example python-test test-summary
+
+test-summary:
+	@n=$$(cat $(SKIPS) 2>/dev/null | wc -l); \
+	  echo "== make test: every step passed; $$n skipped"; \
+	  if [ $$n -gt 0 ]; then sed 's/^/   skipped: /' $(SKIPS); fi
 
 # --features tool: the ttau tool and its tests (the library never needs it).
 cargo-test:
@@ -94,7 +110,7 @@ clippy:
 	@if $(CARGO) clippy --version >/dev/null 2>&1; then \
 	  $(CARGO) clippy --quiet --all-targets --all-features -- -D warnings && echo "cargo clippy: clean" \
 	  && (cd python && $(CARGO) clippy --quiet --all-targets -- -D warnings) && echo "cargo clippy (python/): clean"; \
-	else echo "(cargo clippy not installed: lints skipped)"; fi
+	else $(call skip,cargo clippy,not installed (rustup component add clippy)); fi
 
 docs:
 	@RUSTDOCFLAGS="-D warnings" $(CARGO) doc --quiet --no-deps && echo "cargo doc: no warnings"
@@ -121,37 +137,37 @@ CHECK := tests/fortran/check.f
 MODULE := fortran/trampedach.F90
 
 $(BUILD)/embedded_f77: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
 $(BUILD)/embedded_f77_us2: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -fsecond-underscore -o $@ $< $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -fsecond-underscore -o $@ $< $(CHECK) $(LDLIBS)
 
 # The same program against the static library, as codes without rpath link it.
 $(BUILD)/embedded_f77_static: tests/fortran/embedded_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LIBDIR)/libtrampedach.a $(NATIVE_LIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -o $@ $< $(CHECK) $(LIBDIR)/libtrampedach.a $(NATIVE_LIBS)
 
 $(BUILD)/table1_f77: tests/fortran/table1_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
 $(BUILD)/relation_f77: tests/fortran/relation_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
 $(BUILD)/atmosphere_f77: tests/fortran/atmosphere_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -o $@ $< $(CHECK) $(LDLIBS)
 
 # A legacy code compiled with -fdefault-integer-8, linked to the ILP64 twin.
 $(BUILD)/ilp64_f77: tests/fortran/ilp64_f77.f $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -std=legacy -fdefault-integer-8 -o $@ $< $(CHECK) $(LDLIBS64)
+	$(FC) $(FFLAGS) $(FWERROR) -std=legacy -fdefault-integer-8 -o $@ $< $(CHECK) $(LDLIBS64)
 
 $(BUILD)/ilp64_f90: $(MODULE) tests/fortran/ilp64_f90.f90 $(CHECK) lib | $(BUILD)
 	mkdir -p $(BUILD)/ilp64
-	$(FC) $(FFLAGS) -fdefault-integer-8 -DTRAMPEDACH_ILP64 -J $(BUILD)/ilp64 -o $@ $(MODULE) tests/fortran/ilp64_f90.f90 $(CHECK) $(LDLIBS64)
+	$(FC) $(FFLAGS) $(FWERROR) -fdefault-integer-8 -DTRAMPEDACH_ILP64 -J $(BUILD)/ilp64 -o $@ $(MODULE) tests/fortran/ilp64_f90.f90 $(CHECK) $(LDLIBS64)
 
 $(BUILD)/%_f90: $(MODULE) tests/fortran/%_f90.f90 $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -J $(BUILD) -o $@ $(MODULE) tests/fortran/$*_f90.f90 $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -J $(BUILD) -o $@ $(MODULE) tests/fortran/$*_f90.f90 $(CHECK) $(LDLIBS)
 
 $(BUILD)/threads_omp: $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) lib | $(BUILD)
-	$(FC) $(FFLAGS) -fopenmp -J $(BUILD) -o $@ $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) $(LDLIBS)
+	$(FC) $(FFLAGS) $(FWERROR) -fopenmp -J $(BUILD) -o $@ $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) $(LDLIBS)
 
 $(BUILD)/%: tests/c/%.c include/trampedach.h lib | $(BUILD)
 	$(CC) $(CFLAGS) -Iinclude -o $@ $< $(LDLIBS) -lm
@@ -211,6 +227,13 @@ harness: $(HARNESS)
 	  && cmp -s $(BUILD)/demo_c.cmp $(BUILD)/demo_f.cmp && echo "1 passed, 0 failed" \
 	  || { diff $(BUILD)/demo_c.cmp $(BUILD)/demo_f.cmp; echo "0 passed, 1 failed"; exit 1; }
 
+# No floating-point trap on any input: the harness runs with the traps of a
+# debug build (MESA's FCtrapNANs) switched on for the whole process.
+fpe-test: lib | $(BUILD)
+	@mkdir -p $(BUILD)/fpe
+	@$(FC) $(FFLAGS) $(FWERROR) -g -ffpe-trap=invalid,zero,overflow -J $(BUILD)/fpe -o $(BUILD)/fpe/fpe_f90 $(MODULE) tests/fortran/fpe_f90.f90 $(CHECK) $(LDLIBS)
+	$(call run_quiet,every routine under -ffpe-trap=invalid+zero+overflow: extreme and NaN inputs end normally,$(QUIET) $(BUILD)/fpe/fpe_f90)
+
 # make install into a scratch prefix, then a C program built against the
 # installed copy through pkg-config (shared and static) and through CMake;
 # make uninstall must leave the prefix as it was.
@@ -229,7 +252,8 @@ install-test: lib
 	  cmake -S tests/cmake -B $(INSTALL_TEST)/cmake -DCMAKE_PREFIX_PATH=$(INSTALL_TEST)/prefix > $(INSTALL_TEST)/cmake.log 2>&1 \
 	  && cmake --build $(INSTALL_TEST)/cmake >> $(INSTALL_TEST)/cmake.log 2>&1 \
 	  && $(QUIET) $(INSTALL_TEST)/cmake/installed cmake || { cat $(INSTALL_TEST)/cmake.log; exit 1; }; \
-	else echo "(cmake not installed: the find_package(trampedach) test is skipped)"; fi
+	  $(QUIET) sh tests/cmake/versions.sh $(INSTALL_TEST) $(VERSION); \
+	else $(call skip,the CMake checks (find_package and its version rule),cmake not installed); fi
 	@$(MAKE) --no-print-directory uninstall PREFIX=$(INSTALL_TEST)/prefix > /dev/null
 	@(cd $(INSTALL_TEST)/prefix && find . | sort) > $(INSTALL_TEST)/after.txt
 	@cmp -s $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt && echo "make uninstall left the prefix as it was: 1 passed, 0 failed" \

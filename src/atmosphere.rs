@@ -183,7 +183,7 @@ impl<'a> Atmosphere<'a> {
     ) -> Result<Interp<AtmosphereBase>, Error> {
         self.check_settings()?;
         Self::check_point(teff, log_g)?;
-        let tau_base = error::positive("tau_base", tau_base)?;
+        let tau_base = error::depth("tau_base", tau_base)?;
         let local = self.ttau.local(teff, log_g, true)?;
         let p = Problem::new(&local, log_g);
         let mut evals = 0;
@@ -232,8 +232,8 @@ impl<'a> Atmosphere<'a> {
         if lnp.len() != tau.len() || lnt.len() != tau.len() {
             return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
         }
-        if let Some(&bad) = tau.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
-            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a finite number > 0 at every depth" });
+        if let Some(&bad) = tau.iter().find(|t| !(**t >= error::TAU_MIN && **t <= error::TAU_MAX)) {
+            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a depth in [1e-100, 1e100] at every depth" });
         }
         if let Some(k) = (1..tau.len()).find(|&k| !(tau[k] > tau[k - 1])) {
             return Err(Error::InvalidArgument { name: "tau", value: tau[k], expected: "depths in ascending order, tau(k) > tau(k-1)" });
@@ -312,7 +312,7 @@ impl<'a> Ttau<'a> {
     /// Teff and g (`stats` is zero: nothing is integrated).
     pub fn photosphere(&self, teff: f64, log_g: f64, tau: f64, kappa: f64) -> Result<Interp<AtmosphereBase>, Error> {
         Atmosphere::check_point(teff, log_g)?;
-        let tau = error::positive("tau", tau)?;
+        let tau = error::depth("tau", tau)?;
         let kappa = error::positive("kappa", kappa)?;
         let local = self.local(teff, log_g, true)?;
         // q(0): q at the smallest positive tau (q is held or flat there).

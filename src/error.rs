@@ -13,7 +13,8 @@ pub const IERR_OK: i32 = 0;
 /// Outside the grid's triangles: the value was taken at the nearest point of
 /// their boundary. It is valid, but extrapolated.
 pub const IERR_OUTSIDE: i32 = 1;
-/// Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, or an unknown name.
+/// Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a point outside
+/// the physical window ([`TEFF_MIN`]), a null pointer, or an unknown name.
 pub const IERR_INVALID: i32 = -1;
 /// Data not available: no Hopf-function table loaded, or the data file could
 /// not be read or parsed.
@@ -43,6 +44,14 @@ pub const TEFF_MAX: f64 = 1.0e6;
 pub const LOG_G_MIN: f64 = -3.0;
 /// Upper end of the log g window (see [`TEFF_MIN`]).
 pub const LOG_G_MAX: f64 = 10.0;
+
+/// The optical depths every routine takes, [`TAU_MIN`, `TAU_MAX`]: far
+/// above any atmosphere's top and below any star's centre (the Sun's is
+/// about 1e12 deep); a tau outside is a wrong argument. Inside, every
+/// formula of the relations and the atmosphere stays within the doubles.
+pub const TAU_MIN: f64 = 1.0e-100;
+/// The deepest optical depth any routine takes (see [`TAU_MIN`]).
+pub const TAU_MAX: f64 = 1.0e100;
 
 /// Every IERR code, in the order of the documentation.
 pub const IERR_CODES: [i32; 8] = [IERR_OK, IERR_OUTSIDE, IERR_INVALID, IERR_NO_DATA, IERR_NO_SOLUTION, IERR_ALREADY_LOADED, IERR_INTERNAL, IERR_OPACITY];
@@ -84,6 +93,29 @@ pub enum Error {
         /// The value passed.
         value: f64,
         /// What was required, e.g. `"a finite number > 0"`.
+        expected: &'static str,
+    },
+    /// A point outside the physical window ([`TEFF_MIN`]..[`TEFF_MAX`] K,
+    /// [`LOG_G_MIN`]..[`LOG_G_MAX`]): no star has it, and it is what a wrong
+    /// argument looks like (single precision passed for double, a unit slip).
+    Unphysical {
+        /// Argument name as the caller knows it (`"teff"` or `"log_g"`).
+        name: &'static str,
+        /// The value passed.
+        value: f64,
+    },
+    /// A required pointer argument (an array, an output, a routine) is null.
+    NullArgument {
+        /// Argument name as the caller knows it.
+        name: &'static str,
+        /// What it must point to.
+        expected: &'static str,
+    },
+    /// A text argument that is blank where a name is needed.
+    BlankArgument {
+        /// Argument name as the caller knows it (`"path"`, ...).
+        name: &'static str,
+        /// What was required.
         expected: &'static str,
     },
     /// The point is outside the grid's triangles. Values are still available
@@ -196,7 +228,9 @@ impl Error {
     /// The IERR code of this error (see the `IERR_*` constants).
     pub fn code(&self) -> i32 {
         match self {
-            Error::InvalidArgument { .. } | Error::UnknownName { .. } => IERR_INVALID,
+            Error::InvalidArgument { .. } | Error::Unphysical { .. } | Error::NullArgument { .. } | Error::BlankArgument { .. } | Error::UnknownName { .. } => {
+                IERR_INVALID
+            }
             Error::NoSolarSimulation { .. } => IERR_NO_DATA,
             Error::Outside { .. } => IERR_OUTSIDE,
             Error::NoHopfTable { .. } | Error::Io { .. } | Error::Parse { .. } => IERR_NO_DATA,
@@ -224,11 +258,10 @@ impl Error {
         Description(self)
     }
 
-    /// How to fix it, in the words of the Rust API (the C/Fortran boundary
-    /// gives its own).
+    /// How to fix it, in words true for every caller (the C/Fortran
+    /// boundary adds its own for the choices made through it).
     fn hint(&self) -> Option<&'static str> {
         match self {
-            Error::NoHopfTable { .. } => Some("use Grid::embedded() or Grid::from_path"),
             Error::Internal { .. } => Some("please report it"),
             _ => None,
         }
@@ -244,6 +277,20 @@ impl fmt::Display for Description<'_> {
             Error::InvalidArgument { name, value, expected } => {
                 write!(f, "invalid argument: {name} = {}, expected {expected}", Number(*value))
             }
+            Error::Unphysical { name, value } => {
+                let (unit, low, high) = if *name == "teff" { (" K", TEFF_MIN, TEFF_MAX) } else { ("", LOG_G_MIN, LOG_G_MAX) };
+                write!(
+                    f,
+                    "invalid argument: {name} = {}{unit} is outside [{}, {}]{unit}, where every star is: \
+                     this looks like a wrong argument (single precision passed for double precision, \
+                     the arguments swapped, or a unit slip)",
+                    Number(*value),
+                    Number(low),
+                    Number(high)
+                )
+            }
+            Error::NullArgument { name, expected } => write!(f, "invalid argument: {name} is a null pointer, expected {expected}"),
+            Error::BlankArgument { name, expected } => write!(f, "invalid argument: {name} is blank, expected {expected}"),
             Error::Outside { teff, log_g, nearest_teff, nearest_log_g } => write!(
                 f,
                 "outside the grid: (Teff = {} K, log g = {}) is outside the triangles \
@@ -354,10 +401,36 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
     }
 }
 
-/// Check a point of the HR plane: Teff finite and > 0 (K), log g finite.
+/// Check a point of the HR plane: Teff finite and > 0 (K), log g finite,
+/// and both inside the physical window.
 #[inline(always)]
 pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
-    Ok((positive("teff", teff)?, finite("log_g", log_g)?))
+    let (teff, log_g) = (positive("teff", teff)?, finite("log_g", log_g)?);
+    if !(TEFF_MIN..=TEFF_MAX).contains(&teff) {
+        return Err(Error::Unphysical { name: "teff", value: teff });
+    }
+    if !(LOG_G_MIN..=LOG_G_MAX).contains(&log_g) {
+        return Err(Error::Unphysical { name: "log_g", value: log_g });
+    }
+    Ok((teff, log_g))
+}
+
+/// Check an optical depth: finite, > 0, and in [`TAU_MIN`, `TAU_MAX`].
+pub(crate) fn depth(name: &'static str, tau: f64) -> Result<f64, Error> {
+    if (TAU_MIN..=TAU_MAX).contains(&tau) {
+        Ok(tau)
+    } else if tau > 0.0 && tau.is_finite() {
+        Err(Error::InvalidArgument { name, value: tau, expected: "an optical depth in [1e-100, 1e100] (no star's is outside)" })
+    } else {
+        Err(Error::InvalidArgument { name, value: tau, expected: "a finite number > 0" })
+    }
+}
+
+/// (Teff, log g) inside the physical window, NaN refused: the test the
+/// short paths make before any arithmetic on the point.
+#[inline(always)]
+pub(crate) fn in_window(teff: f64, log_g: f64) -> bool {
+    teff >= TEFF_MIN && teff <= TEFF_MAX && log_g >= LOG_G_MIN && log_g <= LOG_G_MAX
 }
 
 /// Check that `value` is finite and strictly positive.

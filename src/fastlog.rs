@@ -44,11 +44,18 @@ struct Entry {
 
 static TABLE: [Entry; 257] = table();
 
+/// 2^64 and its log10, for [`log10`] of a subnormal.
+const SUBNORMAL_SCALE: f64 = 18446744073709551616.0;
+const SUBNORMAL_LOG10: f64 = 19.265919722494797;
+
 /// log10 x (libm's outside the fast range).
 #[inline(always)]
 pub(crate) fn log10(x: f64) -> f64 {
     match log10_fast(x) {
         Some(y) => y,
+        // A subnormal is scaled into the normals first: some libms raise a
+        // division by zero on it, a trap in a debug build.
+        None if x > 0.0 && x < f64::MIN_POSITIVE => (x * SUBNORMAL_SCALE).log10() - SUBNORMAL_LOG10,
         None => x.log10(),
     }
 }

@@ -262,6 +262,10 @@ impl Grid {
     /// NaN, Inf and Teff <= 0 included.
     #[inline(always)]
     pub(crate) fn value_if_clear(&self, teff: f64, log_g: f64, q: Quantity) -> Option<f64> {
+        // The window first: no arithmetic on a point outside it (FP traps).
+        if !error::in_window(teff, log_g) {
+            return None;
+        }
         let u = crate::fastlog::log10_fast(teff)?;
         let t = self.locator.clear_triangle(teff, u, log_g)?;
         Some(self.planes.get(t as usize)?.get(q as usize)?.at(u, log_g))
@@ -274,6 +278,9 @@ impl Grid {
     /// point, NaN, Inf and Teff <= 0 included.
     #[inline(always)]
     pub(crate) fn value_by_cells(&self, teff: f64, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
+        if !error::in_window(teff, log_g) {
+            return None;
+        }
         let u = crate::fastlog::log10_fast(teff)?;
         match self.locator.locate_by_cells(teff, u, log_g)? {
             Ok(t) => Some((self.planes.get(t as usize)?.get(q as usize)?.at(u, log_g), None)),

@@ -206,7 +206,9 @@ pub(crate) fn integrate<const N: usize, E>(
                 brk = next_break(x);
             }
             // Grow by at most 5, and not at all just after a rejection.
-            let grow = (0.9 * err.powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
+            // (err = 0 is a step with no error: pow(0, -0.2) would divide by
+            // zero, a trap in a debug build, so err is floored first.)
+            let grow = (0.9 * err.max(1e-30).powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
             h = (h * grow).min(control.h_max);
             last_rejected = false;
         } else {

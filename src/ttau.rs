@@ -61,7 +61,12 @@ pub(crate) fn ln_temperature(ln_teff: f64, tau: f64, q: f64) -> f64 {
 #[inline(always)]
 fn tau_plus_q(teff: f64, t: f64) -> f64 {
     let ratio = t / teff;
-    4.0 / 3.0 * (ratio * ratio) * (ratio * ratio)
+    // Beyond 1e76 the fourth power would overflow, a trap in a debug build:
+    // infinity then, which the callers refuse. The power is taken of the
+    // clamped ratio, since the compiler may compute both sides of a branch.
+    let clamped = ratio.min(1e76);
+    let r = 4.0 / 3.0 * (clamped * clamped) * (clamped * clamped);
+    if ratio < 1e76 { r } else { f64::INFINITY }
 }
 
 /// Where q comes from at one point (Teff, log g).
@@ -199,7 +204,7 @@ impl<'a> Ttau<'a> {
     /// [`Ttau::hopf_q`] by the general path.
     #[inline(never)]
     pub(crate) fn hopf_q_general(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf>, Error> {
-        let tau = error::positive("tau", tau)?;
+        let tau = error::depth("tau", tau)?;
         let l = self.local(teff, log_g, false)?;
         Ok(Interp { value: l.hopf(tau), location: l.location })
     }
@@ -208,7 +213,10 @@ impl<'a> Ttau<'a> {
     /// cell: the shortest path (None for any other call).
     #[inline(always)]
     pub(crate) fn hopf_q_if_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
-        if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
+        if self.relation != Relation::Grid || !(tau >= error::TAU_MIN && tau <= error::TAU_MAX) {
+            return None;
+        }
+        if !error::in_window(teff, log_g) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
@@ -223,7 +231,10 @@ impl<'a> Ttau<'a> {
     /// included, which take the general path).
     #[inline(always)]
     pub(crate) fn hopf_q_by_cells(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
-        if self.relation != Relation::Grid || !(tau > 0.0 && tau < f64::INFINITY) {
+        if self.relation != Relation::Grid || !(tau >= error::TAU_MIN && tau <= error::TAU_MAX) {
+            return None;
+        }
+        if !error::in_window(teff, log_g) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
@@ -236,7 +247,7 @@ impl<'a> Ttau<'a> {
     /// log10 tau, converted to tau (at a tabulated depth, that of the interval
     /// above it: q is C1, not C2, there); beyond the table it is 0.
     pub fn hopf_q2(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<Hopf2>, Error> {
-        let tau = error::positive("tau", tau)?;
+        let tau = error::depth("tau", tau)?;
         let l = self.local(teff, log_g, false)?;
         Ok(Interp { value: l.hopf2(tau), location: l.location })
     }
@@ -248,8 +259,8 @@ impl<'a> Ttau<'a> {
         if q.len() != tau.len() || dq_dtau.len() != tau.len() {
             return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
         }
-        if let Some(&bad) = tau.iter().find(|t| !(t.is_finite() && **t > 0.0)) {
-            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a finite number > 0 at every depth" });
+        if let Some(&bad) = tau.iter().find(|t| !(**t >= error::TAU_MIN && **t <= error::TAU_MAX)) {
+            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a depth in [1e-100, 1e100] at every depth" });
         }
         let l = self.local(teff, log_g, false)?;
         for k in 0..tau.len() {
@@ -298,7 +309,7 @@ impl<'a> Ttau<'a> {
     /// [`Grid::alpha_d`] for which triangle is used on an edge); they are
     /// zero for the relations that do not depend on (Teff, log g).
     pub fn t_of_tau_d(&self, teff: f64, log_g: f64, tau: f64) -> Result<Interp<TemperatureD>, Error> {
-        let tau = error::positive("tau", tau)?;
+        let tau = error::depth("tau", tau)?;
         let l = self.local(teff, log_g, true)?;
         let h = l.hopf(tau);
         let t = temperature(teff, tau, h);
@@ -339,6 +350,9 @@ impl<'a> Ttau<'a> {
         if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
             return None;
         }
+        if !error::in_window(teff, log_g) {
+            return None;
+        }
         let table = self.grid.hopf_if_any()?;
         let w = self.grid.locator().weights_by_cells(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
         let r = tau_plus_q(teff, t);
@@ -355,7 +369,7 @@ impl<'a> Ttau<'a> {
         let r = tau_plus_q(teff, t);
         if !r.is_finite() {
             // tau would be about r: beyond the range of a double.
-            return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
+            return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e76, so that tau is finite" });
         }
         match l.solve(r) {
             Ok(tau) => Ok(Interp { value: tau, location: l.location }),

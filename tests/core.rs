@@ -235,15 +235,21 @@ fn beyond_the_table_q_is_held_and_its_derivative_is_zero() {
     let (teff, log_g) = (5000.0, 3.7);
     let top = grid.hopf_q(teff, log_g, 1e-5).unwrap().value;
     let bottom = grid.hopf_q(teff, log_g, 1e3).unwrap().value;
-    for tau in [1e-300, 1e-100, 1e-6, 9.999e-6] {
+    for tau in [1e-100, 1e-50, 1e-6, 9.999e-6] {
         let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
         assert_eq!((h.q, h.dq_dtau), (top.q, 0.0), "tau {tau}");
     }
-    for tau in [1000.0001, 1e4, 1e100, 1e300, f64::MAX] {
+    for tau in [1000.0001, 1e4, 1e50, 1e100] {
         let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
         assert_eq!((h.q, h.dq_dtau), (bottom.q, 0.0), "tau {tau}");
         let t = grid.t_of_tau(teff, log_g, tau).unwrap().value;
-        assert!(t.t.is_finite() || tau > 1e300, "T at tau {tau}: {}", t.t);
+        assert!(t.t.is_finite(), "T at tau {tau}: {}", t.t);
+    }
+    // Outside [1e-100, 1e100]: no star's optical depth, a wrong argument.
+    for tau in [1e-101, 1e-300, 5e-324, 1.0001e100, 1e300, f64::MAX] {
+        let e = grid.hopf_q(teff, log_g, tau).unwrap_err();
+        assert_eq!(e.code(), trampedach::error::IERR_INVALID, "tau {tau}");
+        assert!(grid.t_of_tau(teff, log_g, tau).is_err(), "tau {tau}");
     }
     assert!(bottom.q > top.q);
 }
@@ -375,10 +381,17 @@ fn outside_points_take_the_nearest_boundary_value(grid: &Grid) -> usize {
         }
     }
     // Far away, in every direction.
-    for (teff, log_g) in [(1e6, 4.4), (100.0, 4.4), (5000.0, -5.0), (5000.0, 12.0), (5e-324, 0.0)] {
+    // Far away, in every direction, to the physical window's edges.
+    for (teff, log_g) in [(1e6, 4.4), (100.0, 4.4), (5000.0, -3.0), (5000.0, 10.0), (100.0, -3.0), (1e6, 10.0)] {
         let a = grid.alpha(teff, log_g).unwrap();
         assert!(!a.is_inside(), "({teff}, {log_g})");
         assert!(a.value.is_finite());
+    }
+    // Beyond the window: what no star has is a wrong argument.
+    for (teff, log_g) in [(99.99, 4.4), (1.00001e6, 4.4), (5000.0, -3.0001), (5000.0, 10.0001), (5e-324, 0.0), (1.17e214, 6.3e27)] {
+        let e = grid.alpha(teff, log_g).unwrap_err();
+        assert_eq!(e.code(), trampedach::error::IERR_INVALID, "({teff}, {log_g})");
+        assert!(e.to_string().contains("looks like a wrong argument"), "{e}");
     }
     inside_beyond
 }

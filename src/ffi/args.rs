@@ -26,7 +26,7 @@ pub(super) unsafe fn put<T>(p: *mut T, v: T) {
 #[inline(always)]
 pub(super) unsafe fn arg(p: *const f64, name: &'static str) -> Result<f64, Error> {
     if p.is_null() {
-        return Err(Error::InvalidArgument { name, value: f64::NAN, expected: "a non-null pointer" });
+        return Err(Error::NullArgument { name, expected: "a variable holding the value" });
     }
     // SAFETY: non-null (checked) and valid for reads (caller contract).
     Ok(unsafe { *p })
@@ -53,11 +53,9 @@ pub(super) unsafe fn length(n: *const FInt, arrays: &[bool]) -> Result<usize, Er
     match len {
         Some(0) => Ok(0),
         Some(len) if len > 0 && arrays.iter().all(|&ok| ok) && usize::try_from(len).is_ok() => Ok(len as usize),
-        _ => Err(Error::InvalidArgument {
-            name: "n",
-            value: len.map_or(f64::NAN, |v| v as f64),
-            expected: "n >= 0, and non-null arrays of length n",
-        }),
+        None => Err(Error::NullArgument { name: "n", expected: "a variable holding the number of points" }),
+        Some(len) if len > 0 && !arrays.iter().all(|&ok| ok) => Err(Error::NullArgument { name: "an array", expected: "arrays of length n" }),
+        Some(len) => Err(Error::InvalidArgument { name: "n", value: len as f64, expected: "n >= 0" }),
     }
 }
 
@@ -113,7 +111,7 @@ pub(super) fn code_of(v: FInt) -> i32 {
 /// # Safety
 /// `kap` must be null or callable with its signature, and `kdata` whatever it expects.
 pub(super) unsafe fn opacity(kap: KapFn, kdata: *mut c_void) -> Result<impl FnMut(f64, f64) -> Result<Opacity, i64>, Error> {
-    let kap = kap.ok_or(Error::InvalidArgument { name: "kap", value: f64::NAN, expected: "an opacity routine (a non-null function pointer)" })?;
+    let kap = kap.ok_or(Error::NullArgument { name: "kap", expected: "an opacity routine" })?;
     Ok(move |lnp: f64, lnt: f64| {
         let (mut kappa, mut dp, mut dt, mut ierr) = (f64::NAN, f64::NAN, f64::NAN, 0 as FInt);
         // SAFETY: the caller vouches for kap and kdata; every pointer is to a live local.

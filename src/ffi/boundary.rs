@@ -190,7 +190,7 @@ impl fmt::Display for AbiMessage<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.0.description())?;
         let hint = match self.0 {
-            Error::NoHopfTable { .. } => "unset TRAMPEDACH_DATA=table1 (the default, the embedded TtauFeH0.dat, has q), or give a grid file",
+            Error::NoHopfTable { .. } => "name a grid file in TTAU_INIT (or TRAMPEDACH_DATA), or no source at all: the default, the embedded TtauFeH0.dat, has q",
             Error::AlreadyLoaded { .. } => "CALL TTAU_INIT before any other routine",
             Error::AlreadyFixed { what: "triangulation", .. } => "CALL TTAU_SET_TRIANGULATION before any other routine (TRAMPEDACH_TRIANGULATION also fixes it)",
             Error::AlreadyFixed { .. } => "CALL TTAU_SET_RELATION before the first routine that uses q (TRAMPEDACH_TTAU also fixes it)",
@@ -298,7 +298,7 @@ impl<const N: usize, T: Outputs<N>> Outputs<N> for Interp<T> {
 pub(super) unsafe fn scalar<const N: usize, T: Outputs<N>>(ierr: *mut FInt, outs: [*mut f64; N], body: impl FnOnce() -> Result<Interp<T>, Error>) {
     let outcome = panic_boundary(|| {
         if outs.iter().any(|p| p.is_null()) {
-            Err(Error::InvalidArgument { name: "output", value: f64::NAN, expected: "a non-null pointer" })
+            Err(Error::NullArgument { name: "output", expected: "a variable to write the result to" })
         } else {
             body()
         }

@@ -118,7 +118,7 @@ pub(super) fn set_triangulation(name: &[u8]) -> Result<(), Error> {
 
 pub(super) fn init(path: &[u8]) -> Result<(), Error> {
     if path.is_empty() {
-        return Err(Error::InvalidArgument { name: "path", value: f64::NAN, expected: "a non-blank file name" });
+        return Err(Error::BlankArgument { name: "path", expected: "a data file's name, or 'table1'" });
     }
     let requested = String::from_utf8_lossy(path).into_owned();
     let mut loaded_here = false;

@@ -2,7 +2,7 @@
 ! tests/bad_args.txt (expected IERR per case), on the SYNTHETIC linear grid
 ! loaded by TTAU_INIT. Usage: bad_args_f90 TABLE GRID
 module bad_args_kap
-  use, intrinsic :: iso_c_binding, only: c_double, c_ptr
+  use, intrinsic :: iso_c_binding, only: c_double, c_ptr, c_associated
   use trampedach, only: ttau_int
   implicit none
 contains
@@ -15,7 +15,9 @@ contains
     kappa = 0.3_c_double + 0 * (lnp + lnt)
     dlnkap_dlnp = 0
     dlnkap_dlnt = 0
+    ! It takes no KDATA: one given is a mistake of the caller.
     ierr = 0
+    if (c_associated(kdata)) ierr = 1
   end subroutine constant_kap
 end module bad_args_kap
 

@@ -4,7 +4,7 @@
 ! opacity routines integrate at once. Runs on the SYNTHETIC curved grid
 ! named by TRAMPEDACH_DATA (set by the Makefile).
 module omp_opacities
-  use, intrinsic :: iso_c_binding, only: c_double, c_ptr, c_f_pointer
+  use, intrinsic :: iso_c_binding, only: c_double, c_ptr, c_associated, c_f_pointer
   use trampedach, only: ttau_int
   implicit none
 contains
@@ -30,7 +30,9 @@ contains
     kappa = 1e-3_c_double * exp(3 * (lnt - log(5000.0_c_double))) + 0 * lnp
     dlnkap_dlnp = 0
     dlnkap_dlnt = 3
+    ! It takes no KDATA: one given is a mistake of the caller.
     ierr = 0
+    if (c_associated(kdata)) ierr = 1
   end subroutine t_kap
 end module omp_opacities
 
