@@ -234,6 +234,11 @@ fpe-test: lib | $(BUILD)
 	@$(FC) $(FFLAGS) $(FWERROR) -g -ffpe-trap=invalid,zero,overflow -J $(BUILD)/fpe -o $(BUILD)/fpe/fpe_f90 $(MODULE) tests/fortran/fpe_f90.f90 $(CHECK) $(LDLIBS)
 	$(call run_quiet,every routine under -ffpe-trap=invalid+zero+overflow: extreme and NaN inputs end normally,$(QUIET) $(BUILD)/fpe/fpe_f90)
 
+# The docs name the version and SONAME Cargo.toml builds.
+check-readme:
+	@echo "== the docs' version and SONAME"
+	@sh scripts/check_docs.sh $(VERSION)
+
 # make install into a scratch prefix, then a C program built against the
 # installed copy through pkg-config (shared and static) and through CMake;
 # make uninstall must leave the prefix as it was.

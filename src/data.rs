@@ -3,8 +3,10 @@
 //!
 //! Layout of the grid file (docs/method.md): line 1 the counts (`Ntau, Nsims
 //! 82 37`: depths, then simulations); a Teff row, a log g row, an [Fe/H]
-//! row, an alpha row and a sigma-alpha row, each a few label words followed
-//! by Nsims numbers; then Ntau rows, one per optical depth: log10 tau
+//! row, an alpha row and a sigma-alpha row, each its label (`Teff/[K]`,
+//! `log g`, `[Fe/H]`, `MLT alpha`, `sig alpha` in the real file; [`HEADER`]
+//! lists the spellings accepted), by which it is found, followed by Nsims
+//! numbers; then Ntau rows, one per optical depth: log10 tau
 //! followed by Nsims values of q. Columns are identified by their own
 //! (Teff, log g), never by position. Blank lines and lines starting with `#`
 //! or `!` after line 1 are comments. Fortran `D` exponents are accepted.
@@ -162,22 +164,51 @@ pub(crate) fn reader_lines<R: BufRead>(mut reader: R, file: Arc<str>) -> impl It
     })
 }
 
-/// One header row of the CDS file: what it holds, and which values it takes.
+/// One header row of the CDS file: what it holds, the labels it may carry,
+/// and which values it takes.
 struct HeaderRow {
     what: &'static str,
+    /// Its label in the real file, for messages.
+    label: &'static str,
+    /// The accepted labels, lower case, words joined by one blank.
+    labels: &'static [&'static str],
     ok: fn(f64) -> bool,
     expected: &'static str,
 }
 
-/// The header rows, in order. Teff and log g are also the triangulation's
+/// The header rows, in the real file's order (each is found by its label,
+/// in any order). Teff and log g are also the triangulation's
 /// coordinates: a stellar range keeps them of comparable size.
 const HEADER: [HeaderRow; 5] = [
-    HeaderRow { what: "Teff", ok: |v| (100.0..=1e6).contains(&v), expected: "a stellar Teff, 100 K to 1e6 K" },
-    HeaderRow { what: "log g", ok: |v| (-5.0..=15.0).contains(&v), expected: "a stellar log g, -5 to 15" },
-    HeaderRow { what: "[Fe/H]", ok: |_| true, expected: "a finite number" },
-    HeaderRow { what: "alpha", ok: |v| v > 0.0, expected: "a finite number > 0" },
-    HeaderRow { what: "sigma_alpha", ok: |v| v >= 0.0, expected: "a finite number >= 0" },
+    HeaderRow {
+        what: "Teff",
+        label: "Teff/[K]",
+        labels: &["teff/[k]", "teff", "teff/k", "teff [k]", "teff[k]"],
+        ok: |v| (100.0..=1e6).contains(&v),
+        expected: "a stellar Teff, 100 K to 1e6 K",
+    },
+    HeaderRow { what: "log g", label: "log g", labels: &["log g", "logg", "log_g", "log10 g"], ok: |v| (-5.0..=15.0).contains(&v), expected: "a stellar log g, -5 to 15" },
+    HeaderRow { what: "[Fe/H]", label: "[Fe/H]", labels: &["[fe/h]", "fe/h", "feh"], ok: |_| true, expected: "a finite number" },
+    HeaderRow { what: "alpha", label: "MLT alpha", labels: &["mlt alpha", "alpha mlt", "alpha", "alpha_mlt"], ok: |v| v > 0.0, expected: "a finite number > 0" },
+    HeaderRow {
+        what: "sigma_alpha",
+        label: "sig alpha",
+        labels: &["sig alpha", "sigma alpha", "sigma_alpha", "sig_alpha", "sigma"],
+        ok: |v| v >= 0.0,
+        expected: "a finite number >= 0",
+    },
 ];
+
+/// The labels line 1 may carry before its counts.
+const COUNT_LABELS: [&str; 3] = ["ntau, nsims", "ntau nsims", "ntau,nsims"];
+
+/// The label words of a row (the tokens before its first number), lower
+/// case, joined by one blank.
+fn label_of(line: &str) -> String {
+    let words: Vec<&str> = line.split_whitespace().take_while(|t| number(t).is_none()).collect();
+    words.join(" ").to_lowercase()
+}
+
 
 /// The counts of line 1, `Ntau, Nsims  82  37`: label words, then the
 /// number of depths and of simulations, then (optionally) a title.
@@ -195,6 +226,10 @@ fn parse_counts(file: &Arc<str>, line: &str) -> Result<Counts, Error> {
     let Some(first) = tokens.iter().position(|t| number(t).is_some()) else {
         return Err(fail("no counts".into()));
     };
+    let label = label_of(line);
+    if !COUNT_LABELS.contains(&label.as_str()) {
+        return Err(fail(format!("label '{}' is not 'Ntau, Nsims'", Clip(&label))));
+    }
     let count = |k: usize, what: &str| -> Result<usize, Error> {
         let t = tokens.get(first + k).copied().unwrap_or("");
         match t.parse::<usize>() {
@@ -247,25 +282,32 @@ fn field_column(line: &str, k: usize) -> usize {
     line.chars().count() + 1
 }
 
-/// The five header rows (Teff, log g, [Fe/H], alpha, sigma_alpha), each of
-/// `ncol` values; the nodes and the line of each row.
+/// The five header rows (Teff, log g, [Fe/H], alpha, sigma_alpha), each
+/// found by its label and of `ncol` values; the nodes and the line of each row.
 fn parse_header(content: &mut impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize) -> Result<(Vec<Node>, [usize; 5]), Error> {
-    let mut header: Vec<Vec<f64>> = Vec::with_capacity(HEADER.len());
+    let mut header: [Vec<f64>; 5] = Default::default();
     let mut header_lines = [0usize; 5];
     let mut last_line = 1;
-    for (r, row) in HEADER.iter().enumerate() {
+    for _ in 0..HEADER.len() {
+        let missing = || HEADER.iter().zip(header_lines).filter(|(_, n)| *n == 0).map(|(r, _)| r.what).collect::<Vec<_>>().join(", ");
         let Some((n, line)) = content.next().transpose()? else {
-            return Err(Error::parse(
-                file,
-                last_line + 1,
-                format!("file ends before the {} row (header rows: Teff, log g, [Fe/H], alpha, sigma_alpha)", row.what),
-            ));
+            return Err(Error::parse(file, last_line + 1, format!("file ends before the header rows {}", missing())));
         };
         last_line = n;
+        let label = label_of(&line);
+        let Some(r) = HEADER.iter().position(|row| row.labels.contains(&label.as_str())) else {
+            let found = if label.is_empty() { "a row without a label".to_string() } else { format!("the label '{}'", Clip(&label)) };
+            let due = HEADER.iter().zip(header_lines).find(|(_, n)| *n == 0).map_or(&HEADER[0], |(r, _)| r);
+            let message = format!("found {found} where a header row is due: missing {}? (the {} row is labelled '{}' in TtauFeH0.dat)", missing(), due.what, due.label);
+            return Err(Error::parse(file, n, message));
+        };
+        let row = &HEADER[r];
+        if header_lines[r] != 0 {
+            return Err(Error::parse(file, n, format!("a second {} row (the first is on line {})", row.what, header_lines[r])));
+        }
         let values = header_numbers(file, n, &line, row.what)?;
         if values.len() != ncol {
-            let source = if r == 0 { "line 1 counts".to_string() } else { format!("line 1 counts, as the Teff row on line {} has", header_lines[0]) };
-            return Err(Error::parse(file, n, format!("{} row has {} values, expected {ncol} ({source})", row.what, values.len())));
+            return Err(Error::parse(file, n, format!("{} row has {} values, expected {ncol} (line 1 counts)", row.what, values.len())));
         }
         if let Some((k, v)) = values.iter().enumerate().find(|(_, v)| !(v.is_finite() && (row.ok)(**v))) {
             // The labels come first: value k is field (labels + k) of the line.
@@ -274,7 +316,7 @@ fn parse_header(content: &mut impl Iterator<Item = Line>, file: &Arc<str>, ncol:
             return Err(Error::parse_at(file, n, at, format!("{} of column {}: {}, expected {}", row.what, k + 1, Number(*v), row.expected)));
         }
         header_lines[r] = n;
-        header.push(values);
+        header[r] = values;
     }
     let nodes: Vec<Node> = (0..ncol)
         .map(|k| Node { sim: None, teff: header[0][k], log_g: header[1][k], feh: header[2][k], alpha: header[3][k], sigma_alpha: header[4][k] })
@@ -304,6 +346,10 @@ fn parse_rows(content: impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize,
         if log_tau.len() == depths {
             return Err(Error::parse(file, n, format!("more than the {depths} rows of q(tau) that line 1 counts")));
         }
+        let label = label_of(&line);
+        if let Some(row) = HEADER.iter().find(|row| row.labels.contains(&label.as_str())) {
+            return Err(Error::parse(file, n, format!("a second {} row, after the header (which ends on line {last_header})", row.what)));
+        }
         let mut count = 0;
         for (k, t) in line.split_whitespace().enumerate() {
             let Some(v) = number(t) else {
@@ -328,10 +374,43 @@ fn parse_rows(content: impl Iterator<Item = Line>, file: &Arc<str>, ncol: usize,
         last_line = n;
     }
     if log_tau.len() < depths {
-        let message = format!("file ends after {} rows of q(tau); line 1 counts {depths}", log_tau.len());
-        return Err(Error::parse(file, last_line + 1, message));
+        let short = format!("file ends after {} rows of q(tau); line 1 counts {depths}", log_tau.len());
+        return Err(match gap(&log_tau) {
+            Some(k) => {
+                let (a, b) = (log_tau[k - 1], log_tau[k]);
+                let times = (b - a) / step_before(&log_tau, k);
+                Error::parse(file, row_lines[k], format!("log10 tau steps from {a} to {b}, {times:.1} times the step before: a row missing? ({short})"))
+            }
+            None => Error::parse(file, last_line + 1, short),
+        });
     }
     Ok(HopfColumns { log_tau, q, lines: row_lines })
+}
+
+/// The step into row k from its neighbours' side: the step before it, or
+/// for the second row the step after.
+fn step_before(x: &[f64], k: usize) -> f64 {
+    if k >= 2 { x[k - 1] - x[k - 2] } else { x[2] - x[1] }
+}
+
+/// The row after which a depth is missing: the one step of the depth grid
+/// at least 1.5 times both its neighbours (None where no step stands out,
+/// as on a grid that widens smoothly).
+fn gap(x: &[f64]) -> Option<usize> {
+    if x.len() < 3 {
+        return None;
+    }
+    let steps: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let outstanding: Vec<usize> = (0..steps.len())
+        .filter(|&i| {
+            let before = if i > 0 { steps[i - 1] } else { f64::INFINITY };
+            let after = steps.get(i + 1).copied().unwrap_or(f64::INFINITY);
+            let wide = |other: f64| other.is_infinite() || steps[i] >= 1.5 * other;
+            wide(before) && wide(after) && (i > 0 || i + 1 < steps.len())
+        })
+        .collect();
+    // Row i + 1 is the one after the gap.
+    if let [i] = outstanding[..] { Some(i + 1) } else { None }
 }
 
 /// log10 tau of a row: tau = 10^x a positive, finite double with room to
@@ -341,7 +420,8 @@ fn check_log_tau(file: &Arc<str>, line: usize, x: f64, previous: Option<f64>) ->
         return Err(Error::parse(file, line, format!("log10 tau = {} is out of range, expected -300 < log10 tau < 300", Number(x))));
     }
     match previous {
-        Some(prev) if x <= prev => Err(Error::parse(file, line, format!("log10 tau = {x} does not increase (previous row has {prev})"))),
+        Some(prev) if x == prev => Err(Error::parse(file, line, format!("log10 tau = {x} repeats the row before: a row duplicated?"))),
+        Some(prev) if x < prev => Err(Error::parse(file, line, format!("log10 tau = {x} does not increase (previous row has {prev})"))),
         _ => Ok(()),
     }
 }

@@ -151,7 +151,10 @@ fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
     let t = text();
     let header_only = "Ntau, Nsims 2 3\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\n[Fe/H] 0 0 0\nalpha MLT 1.7 1.7 1.7\nsigma alpha 0.02 0.02 0.02\n";
     let real = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/TtauFeH0.dat")).unwrap();
-    let row_deleted: String = real.lines().enumerate().filter(|&(i, _)| i != 40).map(|(_, l)| format!("{l}\n")).collect();
+    // The real file with line n (1-based) deleted, or doubled.
+    let deleted = |n: usize| -> String { real.lines().enumerate().filter(|&(i, _)| i + 1 != n).map(|(_, l)| format!("{l}\n")).collect() };
+    let doubled = |n: usize| -> String { real.lines().enumerate().map(|(i, l)| if i + 1 == n { format!("{l}\n{l}\n") } else { format!("{l}\n") }).collect() };
+    let relabelled = |from: &str, to: &str| real.replacen(from, to, 1);
     let cases: Vec<(&str, Vec<u8>, Option<usize>, &str)> = vec![
         ("empty", Vec::new(), Some(1), "empty file"),
         ("cut", t.as_bytes()[..t.len() - 200].to_vec(), Some(88), "expected 38"),
@@ -161,7 +164,8 @@ fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
         ("counts", with_line(4, |l| with_field(l, 38, "")).into_bytes(), Some(4), "log g row has 36 values, expected 37"),
         ("nan", with_line(20, |l| with_field(l, 3, "NaN")).into_bytes(), Some(20), "q of column 3 is NaN"),
         ("inf", with_line(21, |l| with_field(l, 4, "-Inf")).into_bytes(), Some(21), "q of column 4 is -inf"),
-        ("tau_order", with_line(30, |l| with_field(l, 0, "-2.9")).into_bytes(), Some(30), "does not increase"),
+        ("tau_order", with_line(30, |l| with_field(l, 0, "-3.5")).into_bytes(), Some(30), "does not increase"),
+        ("tau_repeat", with_line(30, |l| with_field(l, 0, "-2.9")).into_bytes(), Some(30), "repeats the row before: a row duplicated?"),
         (
             "duplicate",
             with_line(3, |l| with_field(l, 3, "5774")).lines().enumerate().map(|(i, l)| if i == 3 { with_field(l, 4, "4.438") } else { l.to_string() } + "\n").collect::<String>().into_bytes(),
@@ -172,7 +176,19 @@ fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
         ("two_points", b"Ntau, Nsims 2 2\nTeff 5000 6000\n".to_vec(), Some(1), "at least three are needed"),
         ("no_counts", with_line(1, |_| "a title".into()).into_bytes(), Some(1), "no counts"),
         ("real_count_81", real.replacen("          82", "          81", 1).into_bytes(), Some(88), "more than the 81 rows"),
-        ("real_row_deleted", row_deleted.into_bytes(), Some(88), "ends after 81 rows of q(tau); line 1 counts 82"),
+        // A q(tau) row missing: named where the depth grid breaks (line 40
+        // deleted, the row now on line 40 steps twice as far).
+        ("real_row_deleted", deleted(40).into_bytes(), Some(40), "steps from -1.93209887 to -1.77160501, 2.0 times the step before: a row missing?"),
+        // The first row missing leaves a grid that merely starts later:
+        // only the count tells.
+        ("real_first_row_deleted", deleted(7).into_bytes(), Some(88), "file ends after 81 rows of q(tau); line 1 counts 82"),
+        ("real_row_doubled", doubled(40).into_bytes(), Some(41), "repeats the row before: a row duplicated?"),
+        // The header rows by their labels.
+        ("real_alpha_deleted", deleted(5).into_bytes(), Some(6), "found a row without a label where a header row is due: missing alpha?"),
+        ("real_sigma_doubled", doubled(6).into_bytes(), Some(7), "a second sigma_alpha row, after the header (which ends on line 6)"),
+        ("real_logg_doubled", doubled(3).into_bytes(), Some(4), "a second log g row (the first is on line 3)"),
+        ("real_teff_label", relabelled("Teff/[K]", "Temp").into_bytes(), Some(2), "found the label 'temp' where a header row is due"),
+        ("real_count_label", relabelled("Ntau, Nsims", "Nsims, Ntau").into_bytes(), Some(1), "label 'nsims, ntau' is not 'Ntau, Nsims'"),
         ("mixed_feh", with_line(5, |l| with_field(l, 9, "-0.50")).into_bytes(), Some(5), "mixed [Fe/H]"),
         ("garbage_50MB", garbage(50 << 20), Some(1), "not text"),
     ];
@@ -211,7 +227,23 @@ fn windows_line_endings_load() {
 fn blank_path_is_an_invalid_argument() {
     // In this process nothing is loaded by a blank path: TTAU_INIT refuses it first.
     assert_eq!(init("        "), -1);
+    // Its message says what is wrong, in words, with no number for a path.
+    let mut buf = vec![b' '; 600];
+    unsafe { ffi::ttau_errmsg_(buf.as_mut_ptr().cast::<c_char>(), buf.len()) };
+    let msg = String::from_utf8_lossy(&buf).trim_end().to_string();
+    assert_eq!(msg, "invalid argument: path is blank, expected a data file's name, or 'table1'");
     let mut n = -1;
     unsafe { ffi::ttau_load_count_(&mut n) };
     assert_eq!(n, 0, "a refused TTAU_INIT loads nothing");
+}
+
+#[test]
+fn null_arguments_are_named_in_words() {
+    let (mut a, mut ierr) = (0.0, 99);
+    unsafe { ffi::alpha_interp_(std::ptr::null(), &4.438, &mut a, &mut ierr) };
+    assert_eq!(ierr, -1);
+    let mut buf = vec![b' '; 600];
+    unsafe { ffi::ttau_errmsg_(buf.as_mut_ptr().cast::<c_char>(), buf.len()) };
+    let msg = String::from_utf8_lossy(&buf).trim_end().to_string();
+    assert_eq!(msg, "invalid argument: teff is a null pointer, expected a variable holding the value");
 }

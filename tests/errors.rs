@@ -61,7 +61,9 @@ fn invalid_arguments() {
         assert!(matches!(file.tau_of_t(5000.0, 4.0, t).unwrap_err(), Error::InvalidArgument { name: "t", .. }));
     }
     // T so large that (T/Teff)^4 overflows: not a number we can solve with.
-    assert!(matches!(file.tau_of_t(1e-300, 4.0, 1e300).unwrap_err(), Error::InvalidArgument { name: "t", .. }));
+    assert!(matches!(file.tau_of_t(100.0, 4.0, 1e300).unwrap_err(), Error::InvalidArgument { name: "t", .. }));
+    // Teff outside the physical window: refused before anything is computed.
+    assert!(matches!(file.tau_of_t(1e-300, 4.0, 1e300).unwrap_err(), Error::Unphysical { name: "teff", .. }));
 }
 
 #[test]
@@ -90,8 +92,9 @@ fn no_hopf_table_in_table1() {
         assert_eq!(e.code(), -2);
         let m = e.to_string();
         assert!(m.contains("no q(tau) table") && m.contains("Table 1") && m.contains("TtauFeH0.dat"), "{m}");
-        // The Rust API's advice is its own; the C/Fortran wording is the ABI's.
-        assert!(m.contains("Grid::embedded()") && !m.contains("TTAU_INIT"), "{m}");
+        // Words true for every caller: no Rust names (Python reads them too),
+        // no Fortran routine.
+        assert!(!m.contains("Grid::") && !m.contains("TTAU_INIT") && !m.contains("TRAMPEDACH_DATA"), "{m}");
     }
 }
 
@@ -129,7 +132,7 @@ fn header_errors() {
     let (line, m) = refused("Ntau, Nsims  81  x\n");
     assert!(line == 1 && m.contains("'x' is not a whole number"), "{m}");
     let (line, m) = refused("Ntau, Nsims  81  37\n");
-    assert!(line == 2 && m.contains("before the Teff row"), "{m}");
+    assert!(line == 2 && m.contains("before the header rows Teff, log g"), "{m}");
     // Lines: 1 counts, 2 comment, 3 Teff, 4 log g, 5 [Fe/H], 6 alpha, 7 sigma, 8.. q rows.
     let (line, m) = refused(&with_line(4, |l| l.rsplit_once(' ').unwrap().0.to_string()));
     assert!(line == 4 && m.contains("log g row has 36 values, expected 37"), "{m}");
@@ -160,7 +163,7 @@ fn duplicate_and_collinear_simulations() {
         .collect();
     let (line, m) = refused(&dup);
     assert!(line == 3 && m.contains("columns 2 and 3 are the same point"), "{m}");
-    let collinear = "Ntau, Nsims 2 3\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\nFe 0 0 0\nalpha a 1.7 1.7 1.7\nsigma a 0.02 0.02 0.02\n-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n";
+    let collinear = "Ntau, Nsims 2 3\nTeff 4000 5000 6000\nlog g 3.0 3.0 3.0\nFeH 0 0 0\nalpha 1.7 1.7 1.7\nsigma 0.02 0.02 0.02\n-1.0 0.5 0.5 0.5\n0.0 0.7 0.7 0.7\n";
     let (line, m) = refused(collinear);
     assert!(line == 2 && m.contains("on one line"), "{m}");
 }
@@ -172,8 +175,10 @@ fn table_errors() {
     assert!(line == 9 && m.contains("row has 37 numbers, expected 38"), "{m}");
     let (line, m) = refused(&with_line(9, |l| format!("{l} 0.5")));
     assert!(line == 9 && m.contains("row has 39 numbers"), "{m}");
-    let (line, m) = refused(&with_line(10, |l| l.replacen("-4.8", "-4.9", 1)));
+    let (line, m) = refused(&with_line(10, |l| l.replacen("-4.8", "-4.95", 1)));
     assert!(line == 10 && m.contains("does not increase"), "{m}");
+    let (line, m) = refused(&with_line(10, |l| l.replacen("-4.8", "-4.9", 1)));
+    assert!(line == 10 && m.contains("repeats the row before: a row duplicated?"), "{m}");
     let (line, m) = refused(&with_line(88, |l| with_field(l, 0, "1.0D50")));
     assert!(line == 88 && m.contains("log10 tau = 1e50 is out of range"), "{m}");
     let (line, m) = refused(&with_line(12, |l| with_field(l, 1, "inf")));
@@ -201,8 +206,10 @@ fn the_counts_of_line_1_are_checked() {
     let t = text();
     let lines: Vec<&str> = t.lines().collect();
     let without = |k: usize| -> String { lines.iter().enumerate().filter(|&(i, _)| i + 1 != k).map(|(_, l)| format!("{l}\n")).collect() };
+    // A row deleted is named where the depth grid breaks.
     let (line, m) = refused(&without(50));
-    assert!(line == 88 && m.contains("ends after 80 rows of q(tau); line 1 counts 81"), "line {line}: {m}");
+    assert!(line == 50 && m.contains("steps from -0.9 to -0.7, 2.0 times the step before: a row missing?"), "line {line}: {m}");
+    assert!(m.contains("ends after 80 rows of q(tau); line 1 counts 81"), "line {line}: {m}");
     let (line, m) = refused(&format!("{t}{}\n", lines[87].replacen(" 3.00000000", " 3.10000000", 1)));
     assert!(line == 89 && m.contains("more than the 81 rows"), "line {line}: {m}");
     let (line, m) = refused(&with_line(1, |l| l.replacen("81", "80", 1)));
@@ -216,7 +223,7 @@ fn the_counts_of_line_1_are_checked() {
     assert!(line == 88 && m.contains("more than the 81 rows"), "line {line}: {m}");
     let cut: String = real.lines().enumerate().filter(|&(i, _)| i != 40).map(|(_, l)| format!("{l}\n")).collect();
     let (line, m) = refused(&cut);
-    assert!(line == 88 && m.contains("ends after 81 rows of q(tau); line 1 counts 82"), "line {line}: {m}");
+    assert!(line == 41 && m.contains("steps from -1.85185194 to -1.69135785, 2.0 times the step before: a row missing?"), "line {line}: {m}");
 }
 
 #[test]

@@ -11,12 +11,17 @@ use once_cell::sync::OnceCell;
 
 use super::FInt;
 use super::args::put;
-use super::process::verbose;
 use crate::error::{Error, IERR_OK, IERR_OUTSIDE};
 use crate::located::{Interp, Location, Outside};
 
 // ---------------------------------------------------------------------------
 // Panics.
+
+/// TRAMPEDACH_VERBOSE=1: every non-zero IERR is also written to stderr.
+pub(super) fn verbose() -> bool {
+    static VERBOSE: OnceCell<bool> = OnceCell::new();
+    *VERBOSE.get_or_init(|| std::env::var("TRAMPEDACH_VERBOSE").is_ok_and(|v| v.trim() == "1"))
+}
 
 /// Nothing is printed behind the caller's back: a panic inside the library
 /// is reported through IERR and TTAU_ERRMSG, not by the default hook on
@@ -190,7 +195,7 @@ impl fmt::Display for AbiMessage<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", self.0.description())?;
         let hint = match self.0 {
-            Error::NoHopfTable { .. } => "name a grid file in TTAU_INIT (or TRAMPEDACH_DATA), or no source at all: the default, the embedded TtauFeH0.dat, has q",
+            Error::NoHopfTable { .. } => "q(tau) needs a grid file: CALL TTAU_INIT with one, or name no source (no TTAU_INIT, no TRAMPEDACH_DATA) for the embedded TtauFeH0.dat",
             Error::AlreadyLoaded { .. } => "CALL TTAU_INIT before any other routine",
             Error::AlreadyFixed { what: "triangulation", .. } => "CALL TTAU_SET_TRIANGULATION before any other routine (TRAMPEDACH_TRIANGULATION also fixes it)",
             Error::AlreadyFixed { .. } => "CALL TTAU_SET_RELATION before the first routine that uses q (TRAMPEDACH_TTAU also fixes it)",

@@ -136,9 +136,3 @@ pub(super) fn init(path: &[u8]) -> Result<(), Error> {
     }
     loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
 }
-
-/// TRAMPEDACH_VERBOSE=1: every non-zero IERR is also written to stderr.
-pub(super) fn verbose() -> bool {
-    static VERBOSE: OnceCell<bool> = OnceCell::new();
-    *VERBOSE.get_or_init(|| std::env::var("TRAMPEDACH_VERBOSE").is_ok_and(|v| v.trim() == "1"))
-}

@@ -68,8 +68,10 @@ C     No q(tau) in Table 1: -2, NaN, and a message that says so.
       CALL CHECK(Q .NE. Q .AND. DQ .NE. DQ, 'HOPF_Q outputs are NaN')
       CALL TTAU_ERRMSG(MSG)
       CALL CHECK(INDEX(MSG, 'Table 1 has alpha only') .GT. 0
-     &     .AND. INDEX(MSG, 'TRAMPEDACH_DATA') .GT. 0,
-     &     'errmsg says why and what to do')
+     &     .AND. INDEX(MSG, 'CALL TTAU_INIT with one') .GT. 0
+     &     .AND. INDEX(MSG, 'unset') .EQ. 0
+     &     .AND. INDEX(MSG, 'Grid::') .EQ. 0,
+     &     'errmsg says why and what to do, and only true things')
       TAU = 0D0
       CALL TAU_OF_T(5774D0, 4.438D0, 6000D0, TAU, IERR)
       CALL CHECK(IERR .EQ. -2 .AND. TAU .NE. TAU,
