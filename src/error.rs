@@ -277,18 +277,7 @@ impl fmt::Display for Description<'_> {
             Error::InvalidArgument { name, value, expected } => {
                 write!(f, "invalid argument: {name} = {}, expected {expected}", Number(*value))
             }
-            Error::Unphysical { name, value } => {
-                let (unit, low, high) = if *name == "teff" { (" K", TEFF_MIN, TEFF_MAX) } else { ("", LOG_G_MIN, LOG_G_MAX) };
-                write!(
-                    f,
-                    "invalid argument: {name} = {}{unit} is outside [{}, {}]{unit}, where every star is: \
-                     this looks like a wrong argument (single precision passed for double precision, \
-                     the arguments swapped, or a unit slip)",
-                    Number(*value),
-                    Number(low),
-                    Number(high)
-                )
-            }
+            Error::Unphysical { name, value } => unphysical(f, name, *value),
             Error::NullArgument { name, expected } => write!(f, "invalid argument: {name} is a null pointer, expected {expected}"),
             Error::BlankArgument { name, expected } => write!(f, "invalid argument: {name} is blank, expected {expected}"),
             Error::Outside { teff, log_g, nearest_teff, nearest_log_g } => write!(
@@ -353,6 +342,20 @@ impl fmt::Display for Description<'_> {
             ),
         }
     }
+}
+
+/// The message of [`Error::Unphysical`].
+fn unphysical(f: &mut fmt::Formatter<'_>, name: &str, value: f64) -> fmt::Result {
+    let (unit, low, high) = if name == "teff" { (" K", TEFF_MIN, TEFF_MAX) } else { ("", LOG_G_MIN, LOG_G_MAX) };
+    write!(
+        f,
+        "invalid argument: {name} = {}{unit} is outside [{}, {}]{unit}, where every star is: \
+         this looks like a wrong argument (single precision passed for double precision, \
+         the arguments swapped, or a unit slip)",
+        Number(value),
+        Number(low),
+        Number(high)
+    )
 }
 
 impl fmt::Display for Error {
@@ -430,7 +433,7 @@ pub(crate) fn depth(name: &'static str, tau: f64) -> Result<f64, Error> {
 /// short paths make before any arithmetic on the point.
 #[inline(always)]
 pub(crate) fn in_window(teff: f64, log_g: f64) -> bool {
-    teff >= TEFF_MIN && teff <= TEFF_MAX && log_g >= LOG_G_MIN && log_g <= LOG_G_MAX
+    (TEFF_MIN..=TEFF_MAX).contains(&teff) && (LOG_G_MIN..=LOG_G_MAX).contains(&log_g)
 }
 
 /// Check that `value` is finite and strictly positive.

@@ -213,7 +213,7 @@ impl<'a> Ttau<'a> {
     /// cell: the shortest path (None for any other call).
     #[inline(always)]
     pub(crate) fn hopf_q_if_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
-        if self.relation != Relation::Grid || !(tau >= error::TAU_MIN && tau <= error::TAU_MAX) {
+        if self.relation != Relation::Grid || !(error::TAU_MIN..=error::TAU_MAX).contains(&tau) {
             return None;
         }
         if !error::in_window(teff, log_g) {
@@ -231,7 +231,7 @@ impl<'a> Ttau<'a> {
     /// included, which take the general path).
     #[inline(always)]
     pub(crate) fn hopf_q_by_cells(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
-        if self.relation != Relation::Grid || !(tau >= error::TAU_MIN && tau <= error::TAU_MAX) {
+        if self.relation != Relation::Grid || !(error::TAU_MIN..=error::TAU_MAX).contains(&tau) {
             return None;
         }
         if !error::in_window(teff, log_g) {
@@ -259,7 +259,7 @@ impl<'a> Ttau<'a> {
         if q.len() != tau.len() || dq_dtau.len() != tau.len() {
             return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
         }
-        if let Some(&bad) = tau.iter().find(|t| !(**t >= error::TAU_MIN && **t <= error::TAU_MAX)) {
+        if let Some(&bad) = tau.iter().find(|t| !(error::TAU_MIN..=error::TAU_MAX).contains(*t)) {
             return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a depth in [1e-100, 1e100] at every depth" });
         }
         let l = self.local(teff, log_g, false)?;
