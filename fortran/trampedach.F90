@@ -38,6 +38,11 @@ module trampedach
   integer(ttau_int), parameter, public :: ttau_already_loaded = -4 ! TTAU_INIT / TTAU_SET_TRIANGULATION / TTAU_SET_RELATION too late
   integer(ttau_int), parameter, public :: ttau_internal = -5       ! a bug in trampedach, caught
   integer(ttau_int), parameter, public :: ttau_opacity = -6        ! the opacity routine failed or gave a bad kappa
+  ! The physical window: a Teff (K), log g or tau outside it is IERR -1 (no
+  ! star has it; it is what a wrong argument looks like).
+  real(c_double), parameter, public :: ttau_teff_min = 100, ttau_teff_max = 1d6
+  real(c_double), parameter, public :: ttau_log_g_min = -3, ttau_log_g_max = 10
+  real(c_double), parameter, public :: ttau_tau_min = 1d-100, ttau_tau_max = 1d100
   ! Longest TTAU_ERRMSG message, not counting the file names it repeats.
   integer(ttau_int), parameter, public :: ttau_errmsg_max = 240
 

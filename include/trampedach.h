@@ -45,7 +45,9 @@ typedef int trampedach_int;
 #define TRAMPEDACH_IERR_OUTSIDE 1
 
 /*
- Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, or an unknown name.
+ Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a point outside
+ the physical window (Teff, log g or tau: [`TEFF_MIN`], [`TAU_MIN`]), a
+ null pointer, or an unknown name.
  */
 #define TRAMPEDACH_IERR_INVALID -1
 
@@ -77,6 +79,44 @@ typedef int trampedach_int;
  kappa that is not finite and positive (or non-finite derivatives).
  */
 #define TRAMPEDACH_IERR_OPACITY -6
+
+/*
+ The physical window of (Teff, log g), K and log10(g / cm s^-2): every
+ routine refuses a point outside it with IERR -1, since no star a stellar
+ code models with this boundary has such values and they are what a wrong
+ argument (single precision passed for double, a unit slip) looks like.
+ Inside it but outside the grid the answer is IERR 1 and the nearest
+ boundary value. docs/fortran-and-c.md argues for the bounds.
+ */
+#define TRAMPEDACH_TEFF_MIN 100.0
+
+/*
+ Upper end of the Teff window, K (see [`TEFF_MIN`]).
+ */
+#define TRAMPEDACH_TEFF_MAX 1.0e6
+
+/*
+ Lower end of the log g window (see [`TEFF_MIN`]).
+ */
+#define TRAMPEDACH_LOG_G_MIN -3.0
+
+/*
+ Upper end of the log g window (see [`TEFF_MIN`]).
+ */
+#define TRAMPEDACH_LOG_G_MAX 10.0
+
+/*
+ The optical depths every routine takes, [`TAU_MIN`, `TAU_MAX`]: far
+ above any atmosphere's top and below any star's centre (the Sun's is
+ about 1e12 deep); a tau outside is a wrong argument. Inside, every
+ formula of the relations and the atmosphere stays within the doubles.
+ */
+#define TRAMPEDACH_TAU_MIN 1.0e-100
+
+/*
+ The deepest optical depth any routine takes (see [`TAU_MIN`]).
+ */
+#define TRAMPEDACH_TAU_MAX 1.0e100
 
 /*
  The radiation density constant a = 4 sigma / c, erg cm^-3 K^-4 (sigma

@@ -14,7 +14,8 @@ pub const IERR_OK: i32 = 0;
 /// their boundary. It is valid, but extrapolated.
 pub const IERR_OUTSIDE: i32 = 1;
 /// Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a point outside
-/// the physical window ([`TEFF_MIN`]), a null pointer, or an unknown name.
+/// the physical window (Teff, log g or tau: [`TEFF_MIN`], [`TAU_MIN`]), a
+/// null pointer, or an unknown name.
 pub const IERR_INVALID: i32 = -1;
 /// Data not available: no Hopf-function table loaded, or the data file could
 /// not be read or parsed.
@@ -36,7 +37,7 @@ pub const IERR_OPACITY: i32 = -6;
 /// code models with this boundary has such values and they are what a wrong
 /// argument (single precision passed for double, a unit slip) looks like.
 /// Inside it but outside the grid the answer is IERR 1 and the nearest
-/// boundary value. The README argues for the bounds.
+/// boundary value. docs/fortran-and-c.md argues for the bounds.
 pub const TEFF_MIN: f64 = 100.0;
 /// Upper end of the Teff window, K (see [`TEFF_MIN`]).
 pub const TEFF_MAX: f64 = 1.0e6;

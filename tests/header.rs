@@ -106,6 +106,23 @@ fn fortran_module_constants_equal_the_rust_codes() {
     assert!(header.contains(&format!("#define TRAMPEDACH_ERRMSG_MAX {max}\n")), "header's TRAMPEDACH_ERRMSG_MAX");
 }
 
+/// The physical window: the same bounds in the core, the header and the module.
+#[test]
+fn the_window_is_the_same_in_header_and_module() {
+    use trampedach::error::*;
+    let module = repo("fortran/trampedach.F90").to_lowercase();
+    let header = repo("include/trampedach.h");
+    let number = |text: &str, key: &str| -> f64 {
+        let at = text.find(key).unwrap_or_else(|| panic!("no {key}")) + key.len();
+        let token: String = text[at..].trim_start().chars().take_while(|c| !c.is_whitespace() && *c != ',').collect();
+        token.replace('d', "e").parse().unwrap_or_else(|_| panic!("{key}: '{token}'"))
+    };
+    for (name, value) in [("teff_min", TEFF_MIN), ("teff_max", TEFF_MAX), ("log_g_min", LOG_G_MIN), ("log_g_max", LOG_G_MAX), ("tau_min", TAU_MIN), ("tau_max", TAU_MAX)] {
+        assert_eq!(number(&module, &format!("ttau_{name} =")), value, "module's ttau_{name}");
+        assert_eq!(number(&header, &format!("#define TRAMPEDACH_{} ", name.to_uppercase())), value, "header's TRAMPEDACH_{}", name.to_uppercase());
+    }
+}
+
 #[test]
 fn fortran_module_binds_every_routine() {
     let module = repo("fortran/trampedach.F90");
