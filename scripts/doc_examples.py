@@ -21,7 +21,7 @@ A block that is a complete program (C with main, Fortran with PROGRAM,
 Python importing trampedach outside a doctest) and carries no example marker
 fails the check: every complete program of the docs is run.
 
-Usage: doc_examples.py REPO PYTHON
+Usage: doc_examples.py REPO PYTHON [DOC ...]   (DOC: only these files)
 """
 
 import os
@@ -121,6 +121,8 @@ def main():
     docs = [os.path.join(repo, "README.md")]
     ddir = os.path.join(repo, "docs")
     docs += sorted(os.path.join(ddir, f) for f in os.listdir(ddir) if f.endswith(".md"))
+    if len(sys.argv) > 3:
+        docs = [os.path.join(repo, d) for d in sys.argv[3:]]
     passed = failed = 0
     scratch = tempfile.mkdtemp(prefix="trampedach-doc-")
     try:

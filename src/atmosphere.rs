@@ -183,7 +183,7 @@ impl<'a> Atmosphere<'a> {
     ) -> Result<Interp<AtmosphereBase>, Error> {
         self.check_settings()?;
         Self::check_point(teff, log_g)?;
-        let tau_base = error::depth("tau_base", tau_base)?;
+        let tau_base = error::depth_in_range("tau_base", tau_base)?;
         let local = self.ttau.local(teff, log_g, true)?;
         let p = Problem::new(&local, log_g);
         let mut evals = 0;

@@ -46,10 +46,14 @@ pub const LOG_G_MIN: f64 = -3.0;
 /// Upper end of the log g window (see [`TEFF_MIN`]).
 pub const LOG_G_MAX: f64 = 10.0;
 
-/// The optical depths every routine takes, [`TAU_MIN`, `TAU_MAX`]: far
-/// above any atmosphere's top and below any star's centre (the Sun's is
-/// about 1e12 deep); a tau outside is a wrong argument. Inside, every
-/// formula of the relations and the atmosphere stays within the doubles.
+/// The optical depths the routines work at, [`TAU_MIN`, `TAU_MAX`]. A tau
+/// deeper than any star's centre (the Sun's is about 1e12 deep) is a wrong
+/// argument. A positive tau above TAU_MIN is taken as TAU_MIN by the T(tau)
+/// routines: q is constant that high (every relation holds it above
+/// log10 tau = -5), so every value is the same to the last bit, and codes
+/// that pass a tiny tau for "the top" keep working; the atmosphere's
+/// depths must be in the range. Inside it every formula of the relations
+/// and the atmosphere stays within the doubles.
 pub const TAU_MIN: f64 = 1.0e-100;
 /// The deepest optical depth any routine takes (see [`TAU_MIN`]).
 pub const TAU_MAX: f64 = 1.0e100;
@@ -419,8 +423,15 @@ pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
     Ok((teff, log_g))
 }
 
-/// Check an optical depth: finite, > 0, and in [`TAU_MIN`, `TAU_MAX`].
+/// Check an optical depth of the T(tau) routines: > 0 and at most
+/// [`TAU_MAX`]; one above [`TAU_MIN`] is taken as TAU_MIN.
+#[inline(always)]
 pub(crate) fn depth(name: &'static str, tau: f64) -> Result<f64, Error> {
+    if tau > 0.0 && tau < TAU_MIN { Ok(TAU_MIN) } else { depth_in_range(name, tau) }
+}
+
+/// Check an optical depth of the atmosphere: in [`TAU_MIN`, `TAU_MAX`].
+pub(crate) fn depth_in_range(name: &'static str, tau: f64) -> Result<f64, Error> {
     if (TAU_MIN..=TAU_MAX).contains(&tau) {
         Ok(tau)
     } else if tau > 0.0 && tau.is_finite() {

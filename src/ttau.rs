@@ -259,12 +259,12 @@ impl<'a> Ttau<'a> {
         if q.len() != tau.len() || dq_dtau.len() != tau.len() {
             return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
         }
-        if let Some(&bad) = tau.iter().find(|t| !(error::TAU_MIN..=error::TAU_MAX).contains(*t)) {
-            return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a depth in [1e-100, 1e100] at every depth" });
+        for &t in tau {
+            error::depth("tau", t)?;
         }
         let l = self.local(teff, log_g, false)?;
         for k in 0..tau.len() {
-            let h = l.hopf(tau[k]);
+            let h = l.hopf(tau[k].max(error::TAU_MIN));
             q[k] = h.q;
             dq_dtau[k] = h.dq_dtau;
         }

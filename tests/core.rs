@@ -245,8 +245,15 @@ fn beyond_the_table_q_is_held_and_its_derivative_is_zero() {
         let t = grid.t_of_tau(teff, log_g, tau).unwrap().value;
         assert!(t.t.is_finite(), "T at tau {tau}: {}", t.t);
     }
-    // Outside [1e-100, 1e100]: no star's optical depth, a wrong argument.
-    for tau in [1e-101, 1e-300, 5e-324, 1.0001e100, 1e300, f64::MAX] {
+    // Above 1e-100, as at 1e-100: the top's q, bit for bit, and the top's T.
+    let t_top = grid.t_of_tau(teff, log_g, 1e-100).unwrap().value;
+    for tau in [1e-101, 1e-300, 5e-324] {
+        let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
+        assert_eq!((h.q, h.dq_dtau), (top.q, 0.0), "tau {tau}");
+        assert_eq!(grid.t_of_tau(teff, log_g, tau).unwrap().value, t_top, "tau {tau}");
+    }
+    // Below 1e100: no star's optical depth, a wrong argument.
+    for tau in [1.0001e100, 1e300, f64::MAX] {
         let e = grid.hopf_q(teff, log_g, tau).unwrap_err();
         assert_eq!(e.code(), trampedach::error::IERR_INVALID, "tau {tau}");
         assert!(grid.t_of_tau(teff, log_g, tau).is_err(), "tau {tau}");
