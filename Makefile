@@ -43,7 +43,7 @@ NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
 .PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo check-data \
-        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau python-test
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau python-test
 
 all: lib
 
@@ -245,26 +245,6 @@ python-test: lib $(CURVED)
 	$(call run_quiet,python: pytest python/tests,TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
 	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(QUIET) $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
 
-# The MESA example against stand-ins of the MESA modules it uses.
-MESA := examples/mesa
-MESA_STANDIN := $(BUILD)/mesa-dir
-MESA_WORK := $(BUILD)/mesa-work
-mesa-example: lib | $(BUILD)
-	@echo "== examples/mesa: the work directory's run_star_extras.f90 against stand-in MESA modules"
-	@mkdir -p $(BUILD)/mesa
-	@$(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa -o $(BUILD)/mesa/standin \
-	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/src/run_star_extras.f90 $(MESA)/standin/check_hooks.f90 $(CHECK) $(LDLIBS)
-	$(call run_quiet,MESA hooks on stand-in stars against hydro_Ttau's numbers,$(QUIET) $(BUILD)/mesa/standin)
-	@# The work directory as shipped: its make/makefile, ./mk and ./rn on a stand-in MESA_DIR.
-	@rm -rf $(MESA_WORK) $(MESA_STANDIN) && mkdir -p $(MESA_STANDIN)/lib $(MESA_STANDIN)/include $(MESA_STANDIN)/obj
-	@cp -R $(MESA)/standin/mesa_dir/. $(MESA_STANDIN)/
-	@cd $(MESA_STANDIN)/obj && $(FC) -O2 -J ../include -c $(CURDIR)/$(MESA)/standin/mesa_standin.f90 \
-	  ../star/job/run_star_support.f90 $(CURDIR)/$(CHECK) && ar rcs ../lib/libstandin_star.a *.o
-	@mkdir -p $(MESA_WORK) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean $(MESA)/make $(MESA)/src $(MESA_WORK)/
-	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
-	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
-	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
-
 # The ASTEC T(tau) routine, and its tests against stand-in common blocks.
 ASTEC := examples/astec
 astec-ttau: lib
@@ -313,7 +293,7 @@ bench: lib $(BUILD)/synthetic_nonuniform.dat
 	@$(QUIET) $(BUILD)/bench_abi depths $(BUILD)/synthetic_nonuniform.dat
 	@echo
 	@mkdir -p $(BUILD)/mesa-bench
-	@$(FC) -O2 -Wno-unused-dummy-argument -J $(BUILD)/mesa-bench -o $(BUILD)/mesa-bench/time_hooks \
+	@$(FC) -O2 -Wno-unused-dummy-argument -J $(BUILD)/mesa-bench -I $(MESA) -o $(BUILD)/mesa-bench/time_hooks \
 	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/src/run_star_extras.f90 $(MESA)/standin/time_hooks.f90 $(LDLIBS)
 	@$(QUIET) $(BUILD)/mesa-bench/time_hooks
 	@echo
@@ -353,6 +333,8 @@ check-data:
 	  || { echo "data/TtauFeH0.dat: not 39796 bytes: not the CDS file"; exit 1; }
 	@echo "$(TTAU_FEH0_MD5)  data/TtauFeH0.dat" | md5sum -c --quiet - \
 	  || { echo "data/TtauFeH0.dat: md5 is not the CDS file's $(TTAU_FEH0_MD5)"; exit 1; }
+
+include mk/mesa.mk
 
 # Installs what `make` built; builds nothing (sudo's PATH has no cargo).
 install:

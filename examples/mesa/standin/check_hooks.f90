@@ -1,6 +1,9 @@
-! Runs examples/mesa/src/run_star_extras.f90 on stand-in stars (stand-in
-! MESA modules, EOS and opacity: examples/mesa/standin) with the embedded
-! TtauFeH0.dat, and checks every hook:
+! Runs examples/mesa/src/run_star_extras.f90 (the drop-in trampedach_mesa/
+! in a work directory's run_star_extras) on stand-in stars (stand-in MESA
+! modules, EOS and opacity: examples/mesa/standin) with the embedded
+! TtauFeH0.dat, and checks every hook of modes 0 and 1 (mode 2, hydro_Ttau's
+! own boundary: check_compat.f90):
+! - trampedach_mesa_setup sets the three use_other_* flags and pointers;
 ! - against MESA-contrib's hydro_Ttau on the same stars (its numbers in
 !   hydro_ttau_reference.txt, made by running its code outside this
 !   repository): alpha times x_ctrl(1), tau_base, the gradient factor, and
@@ -16,7 +19,7 @@ program check_hooks
   use const_def
   use star_def
   use star_lib, only: standin_kap_factor
-  use run_star_extras, only: extras_controls, boundary_photosphere, boundary_atmosphere
+  use run_star_extras, only: extras_controls, trampedach_mesa_photosphere, trampedach_mesa_atmosphere
   use trampedach, only: hopf_q, ttau_int
   implicit none
   integer, parameter :: nstar = 4
@@ -42,11 +45,13 @@ program check_hooks
   call read_reference()
   call star_ptr(1, s, ierr)
   call make_star(1, 1)
-  s% use_other_alpha_mlt = .true.; s% use_other_surface_PT = .true.; s% use_other_gradr_factor = .true.
 
   call extras_controls(1, ierr)
+  call check(s% use_other_alpha_mlt .and. s% use_other_surface_PT .and. s% use_other_gradr_factor, &
+       'trampedach_mesa_setup sets the three use_other_* flags')
   call check(ierr == 0 .and. associated(s% other_alpha_mlt) .and. associated(s% other_surface_PT) &
        .and. associated(s% other_gradr_factor) .and. associated(s% extras_startup) &
+       .and. associated(s% extras_start_step) &
        .and. associated(s% extras_check_model) .and. associated(s% extras_finish_step) &
        .and. associated(s% extras_after_evolve) .and. associated(s% how_many_extra_history_columns) &
        .and. associated(s% data_for_extra_history_columns) .and. associated(s% how_many_extra_profile_columns) &
@@ -58,8 +63,7 @@ program check_hooks
     call make_star(1, i)
     do j = 1, 2
       s% x_ctrl(1) = merge(0d0, calib, j == 1)  ! MESA's default 0 means 1
-      call s% extras_startup(1, .false., ierr)
-      call check(ierr == 0, 'extras_startup: ierr = 0')
+      call check(s% extras_start_step(1) == keep_going, 'extras_start_step: keep_going')
       call close_to(s% mixing_length_alpha, ref_alpha(1, j, i), 'alpha times x_ctrl(1), '//names(i))
       ! hydro_Ttau's root stops at |d log10 tau| < 1e-9 from the previous step's
       ! guess; the library's is the root to the last bits.
@@ -107,7 +111,7 @@ program check_hooks
   ! not q; extras_check_model moves the step's point.
   call make_star(1, 1)
   s% x_ctrl(1) = 1
-  call s% extras_startup(1, .false., ierr)
+  call check(s% extras_start_step(1) == keep_going, 'extras_start_step: keep_going')
   s% tau(1:5) = taus
   call s% other_gradr_factor(1, ierr)
   f5 = s% gradr_factor(1:5)
@@ -128,22 +132,22 @@ program check_hooks
   call check(s% extras_finish_step(1) == keep_going, 'extras_finish_step: keep_going')
 
   ! The partials of both boundaries against centred differences of the hook.
-  do j = boundary_photosphere, boundary_atmosphere
+  do j = trampedach_mesa_photosphere, trampedach_mesa_atmosphere
     call make_star(1, nstar + 1)
     s% x_integer_ctrl(1) = j
     ! Where the radiation term is a per cent of P, so that its partials show.
     s% tau_factor = 3.2d-4
     s% xa = 0.5_dp
     s% zbar = 1.1_dp
-    call s% extras_startup(1, .false., ierr)
+    call check(s% extras_start_step(1) == keep_going, 'extras_start_step: keep_going')
     call boundary(b)
-    if (j == boundary_atmosphere) then
+    if (j == trampedach_mesa_atmosphere) then
       call check(exp(b(6)) > 1d2 .and. exp(b(6)) < 1d5, 'integrated: P at tau_surf of a photosphere')
       call check(abs(exp(b(1)) / stars(1, nstar + 1) - 1) < 0.25_dp, 'integrated: T below Teff at tau_surf')
     end if
     ! The integration's own tolerance limits its differences.
-    h = merge(1d-4, 1d-3, j == boundary_photosphere)
-    tol = merge(1d-6, 2d-3, j == boundary_photosphere)
+    h = merge(1d-4, 1d-3, j == trampedach_mesa_photosphere)
+    tol = merge(1d-6, 2d-3, j == trampedach_mesa_photosphere)
     s% L = s% L * (1 + h); call boundary(up)
     s% L = s% L / (1 + h) * (1 - h); call boundary(down)
     s% L = s% L / (1 - h)
@@ -160,7 +164,7 @@ program check_hooks
     call partial(b(4), up(1), down(1), 2 * h, 'dlnT_dlnM')
     call partial(b(9), up(6), down(6), 2 * h, 'dlnP_dlnM')
     call check(b(5) == 0, 'dlnT_dlnkap = 0')
-    if (j == boundary_photosphere) then
+    if (j == trampedach_mesa_photosphere) then
       s% opacity(1) = s% opacity(1) * exp(h); call boundary(up)
       s% opacity(1) = s% opacity(1) * exp(-2 * h); call boundary(down)
       s% opacity(1) = s% opacity(1) * exp(h)
@@ -185,16 +189,17 @@ program check_hooks
   call make_star(2, 1)
   s% Teff = -1
   s% x_ctrl(1) = 1
-  s% use_other_alpha_mlt = .true.; s% use_other_surface_PT = .true.; s% use_other_gradr_factor = .true.
   call extras_controls(2, ierr)
   call s% other_alpha_mlt(2, ierr)
   call check(ierr == 0 .and. abs(s% alpha_mlt(1) - ref_alpha(1, 1, 1)) < 1d-12, 'first use freezes; no Teff yet: cell 1''s')
   s% x_integer_ctrl(1) = 5
-  call s% extras_startup(2, .false., ierr)
-  call check(ierr == -1, 'x_integer_ctrl(1) = 5: ierr = -1')
+  call check(s% extras_start_step(2) == terminate, 'x_integer_ctrl(1) = 5: extras_start_step terminates')
+  call extras_controls(2, ierr)
+  call check(ierr == -1, 'x_integer_ctrl(1) = 5: trampedach_mesa_setup ierr = -1')
+  s% x_integer_ctrl(1) = 0
   call star_ptr(1, s, ierr)
 
-  call summary(190)
+  call summary(208)
 
 contains
 
@@ -223,7 +228,7 @@ contains
     t% photosphere_logg = stars(2, i)
     t% tau = [2 / 3d0, 1d0, 3d0, 30d0, 1d5]
     t% tau_factor = 1
-    t% x_integer_ctrl(1) = boundary_photosphere
+    t% x_integer_ctrl(1) = trampedach_mesa_photosphere
   end subroutine make_star
 
   subroutine read_reference()

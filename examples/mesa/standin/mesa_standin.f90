@@ -1,5 +1,6 @@
-! Stand-ins for the MESA modules examples/mesa/run_star_extras.f90 uses, so
-! that `make test` can compile and run it without MESA. They declare exactly
+! Stand-ins for the MESA modules examples/mesa/src/run_star_extras.f90 and the
+! drop-in trampedach_mesa/ use, so that `make test` can compile and run them
+! without MESA. They declare exactly
 ! the names, types and interfaces the example uses, as MESA's public source
 ! has them in MESA release 26.4.1 (MESAHub/mesa on GitHub, tag 26.4.1:
 ! const/public/const_def.f90, star_data/public/star_data_def.f90 and .inc,
@@ -89,6 +90,7 @@ module star_def
     procedure(other_id_ierr), pointer, nopass :: other_alpha_mlt => null(), other_gradr_factor => null()
     procedure(other_surface_pt_iface), pointer, nopass :: other_surface_PT => null()
     procedure(extras_startup_interface), pointer, nopass :: extras_startup => null()
+    procedure(extras_id_function), pointer, nopass :: extras_start_step => null()
     procedure(extras_id_function), pointer, nopass :: extras_check_model => null(), extras_finish_step => null()
     procedure(other_id_ierr), pointer, nopass :: extras_after_evolve => null()
     procedure(extras_id_function), pointer, nopass :: how_many_extra_history_columns => null()

@@ -5,7 +5,7 @@
 program time_hooks
   use const_def
   use star_def
-  use run_star_extras, only: extras_controls, boundary_photosphere, boundary_atmosphere
+  use run_star_extras, only: extras_controls, trampedach_mesa_photosphere, trampedach_mesa_atmosphere
   implicit none
   type(star_info), pointer :: s
   integer :: ierr, k, rep, n, i
@@ -28,16 +28,15 @@ program time_hooks
   do k = 1, 1000
     s% tau(k) = 10**(-3.5d0 + 5.5d0 * (k - 1) / 999d0)
   end do
-  s% use_other_alpha_mlt = .true.; s% use_other_surface_PT = .true.; s% use_other_gradr_factor = .true.
   call extras_controls(1, ierr)
-  call s% extras_startup(1, .false., ierr)
+  ierr = s% extras_start_step(1)
   best = huge(1d0)
   call system_clock(count_rate=rate)
   do rep = 1, 5
     do i = 1, 4
       n = merge(200, 20000, i == 3)
       if (i == 4) n = 200
-      s% x_integer_ctrl(1) = merge(boundary_atmosphere, boundary_photosphere, i == 3)
+      s% x_integer_ctrl(1) = merge(trampedach_mesa_atmosphere, trampedach_mesa_photosphere, i == 3)
       call system_clock(c0)
       do k = 1, n
         select case (i)

@@ -3,7 +3,8 @@
 ! directory's run_star_extras): reads the controls the example relies on
 ! from the work directory's inlist_project as text (a real namelist read
 ! needs every MESA control), makes the stand-in Sun, calls extras_controls
-! and extras_startup as MESA does, then three steps of the hooks, and checks
+! and extras_startup as MESA does, then three steps of the hooks (each after
+! extras_start_step), and checks
 ! that the shipped inlist and hooks work together.
 module run_star
   use const_def
@@ -24,11 +25,6 @@ contains
     call check(project == 'inlist_project', 'inlist reads inlist_project')
     call check(setting(project, 'MLT_option') == 'ML1', 'MLT_option = ''ML1''')
     call star_ptr(1, s, ierr)
-    s% use_other_alpha_mlt = setting(project, 'use_other_alpha_mlt') == '.true.'
-    s% use_other_surface_PT = setting(project, 'use_other_surface_PT') == '.true.'
-    s% use_other_gradr_factor = setting(project, 'use_other_gradr_factor') == '.true.'
-    call check(s% use_other_alpha_mlt .and. s% use_other_surface_PT .and. s% use_other_gradr_factor, &
-         'the inlist switches on the three hooks')
     text = setting(project, 'x_ctrl(1)')
     read (text, *) s% x_ctrl(1)
     text = setting(project, 'x_integer_ctrl(1)')
@@ -44,7 +40,11 @@ contains
     s% xa = 0.5_dp; s% zbar = 1.1_dp; s% opacity = 1d-3; s% cgrav = standard_cgrav; s% m = msun
     s% tau = [1d0, 2d0, 10d0, 1d2, 1d4] * s% tau_factor
     call extras_controls(1, ierr)
+    call check(s% use_other_alpha_mlt .and. s% use_other_surface_PT .and. s% use_other_gradr_factor &
+         .and. associated(s% other_alpha_mlt) .and. associated(s% other_surface_PT) &
+         .and. associated(s% other_gradr_factor), 'extras_controls switches on the three hooks')
     call check(ierr == 0 .and. associated(s% extras_startup) .and. associated(s% extras_check_model) &
+         .and. associated(s% extras_start_step) &
          .and. associated(s% extras_finish_step) .and. associated(s% extras_after_evolve) &
          .and. associated(s% how_many_extra_history_columns) .and. associated(s% data_for_extra_history_columns) &
          .and. associated(s% how_many_extra_profile_columns) .and. associated(s% data_for_extra_profile_columns), &
@@ -62,7 +62,8 @@ contains
       else
         ierr = merge(0, -1, s% extras_check_model(1) == keep_going)
       end if
-      call check(ierr == 0, 'startup or check_model')
+      if (ierr == 0) ierr = merge(0, -1, s% extras_start_step(1) == keep_going)
+      call check(ierr == 0, 'startup or check_model, then start_step')
       call s% other_alpha_mlt(1, ierr)
       call s% other_gradr_factor(1, ierr)
       call s% other_surface_PT(1, .false., b(1), b(2), b(3), b(4), b(5), b(6), b(7), b(8), b(9), b(10), ierr)

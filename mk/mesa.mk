@@ -1,0 +1,36 @@
+# MESA (docs/mesa.md): the drop-in examples/mesa/trampedach_mesa/ in the work
+# directory examples/mesa, against stand-ins of the MESA modules they use.
+#
+#   make mesa-example   (in make test) the hooks of modes 0 and 1 on stand-in
+#                       stars against hydro_Ttau's numbers; mode 2 against
+#                       hydro_Ttau's own code to 1e-12; the work directory as
+#                       shipped: its make/makefile, ./mk and ./rn on a stand-in
+#                       MESA_DIR
+#   make mesa-real MESA_DIR=<a build of MESA 26.4.1's modules>
+#                       (not in make test: needs MESA) examples/mesa,
+#                       examples/mesa/astero and MESA's own star/work with
+#                       docs/mesa.md's diff, built with MESA's own flags
+
+MESA := examples/mesa
+MESA_STANDIN := $(BUILD)/mesa-dir
+MESA_WORK := $(BUILD)/mesa-work
+MESA_HOOKS = $(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa -I $(MESA) \
+  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/src/run_star_extras.f90
+
+mesa-example: lib | $(BUILD)
+	@echo "== examples/mesa: the drop-in in the work directory's run_star_extras.f90, stand-in MESA modules"
+	@mkdir -p $(BUILD)/mesa
+	@$(MESA_HOOKS) $(MESA)/standin/check_hooks.f90 $(CHECK) -o $(BUILD)/mesa/standin $(LDLIBS)
+	$(call run_quiet,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers,$(QUIET) $(BUILD)/mesa/standin)
+	@$(MESA_HOOKS) $(MESA)/standin/check_compat.f90 $(CHECK) -o $(BUILD)/mesa/compat $(LDLIBS)
+	$(call run_quiet,MESA mode 2 (hydro_Ttau's boundary) against hydro_Ttau's own code to 1e-12,$(QUIET) $(BUILD)/mesa/compat)
+	@# The work directory as shipped: its make/makefile, ./mk and ./rn on a stand-in MESA_DIR.
+	@rm -rf $(MESA_WORK) $(MESA_STANDIN) && mkdir -p $(MESA_STANDIN)/lib $(MESA_STANDIN)/include $(MESA_STANDIN)/obj
+	@cp -R $(MESA)/standin/mesa_dir/. $(MESA_STANDIN)/
+	@cd $(MESA_STANDIN)/obj && $(FC) -O2 -J ../include -c $(CURDIR)/$(MESA)/standin/mesa_standin.f90 \
+	  ../star/job/run_star_support.f90 $(CURDIR)/$(CHECK) && ar rcs ../lib/libstandin_star.a *.o
+	@mkdir -p $(MESA_WORK) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean \
+	  $(MESA)/make $(MESA)/src $(MESA)/trampedach_mesa $(MESA_WORK)/
+	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
+	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
+	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
