@@ -34,3 +34,30 @@ mesa-example: lib | $(BUILD)
 	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
 	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
 	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
+
+# The real MESA build in the loop (a development check, not in make test:
+# it needs MESA_DIR = a build of MESA 26.4.1's modules, e.g. by the recipe of
+# docs/mesa.md). Each work directory is built by its own ./mk with MESA's
+# work-directory flags; a compiler warning about our files fails it (the one
+# linker note about MESA's own atm_support.o is not ours).
+MESA_REAL := $(CURDIR)/$(BUILD)/mesa-real
+MESA_REAL_ENV = TRAMPEDACH_LIBDIR=$(LIBDIR) TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE)
+define mesa_real_mk
+	@cd $(1) && $(MESA_REAL_ENV) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
+	@! grep -i 'warning\|error' $(1)/mk.log | grep -v '^gfortran\|atm_support.o: requires executable stack' \
+	  || { echo "$(1): warnings"; exit 1; }
+	@test -x $(1)/star && echo "$(2): compiled with MESA's flags, ./star linked"
+endef
+
+mesa-real: lib
+	@test -f "$(MESA_DIR)/lib/libstar.a" && test -f "$(MESA_DIR)/lib/libastero.a" \
+	  || { echo "make mesa-real needs MESA_DIR=<a build of MESA 26.4.1's modules with astero>"; exit 1; }
+	@rm -rf $(MESA_REAL) && mkdir -p $(MESA_REAL)/example
+	@cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean $(MESA)/make $(MESA)/src \
+	  $(MESA)/trampedach_mesa $(MESA)/astero $(MESA_REAL)/example/
+	$(call mesa_real_mk,$(MESA_REAL)/example,examples/mesa)
+	$(call mesa_real_mk,$(MESA_REAL)/example/astero,examples/mesa/astero)
+	@sh $(MESA)/new_work_dir.sh $(MESA_REAL)/star_work > /dev/null
+	$(call mesa_real_mk,$(MESA_REAL)/star_work,MESA's star/work with docs/mesa.md's diff (new_work_dir.sh))
+	@cd $(MESA) && python3 check_inlists.py inlist inlist_project astero/inlist astero/inlist_project \
+	  astero/inlist_astero_search_controls
