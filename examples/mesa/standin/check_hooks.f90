@@ -19,7 +19,8 @@ program check_hooks
   use const_def
   use star_def
   use star_lib, only: standin_kap_factor
-  use run_star_extras, only: extras_controls, trampedach_mesa_photosphere, trampedach_mesa_atmosphere
+  use run_star_extras, only: extras_controls, trampedach_mesa_photosphere, trampedach_mesa_atmosphere, &
+       trampedach_mesa_alpha_slot, trampedach_mesa_mode_slot
   use trampedach, only: hopf_q, ttau_int
   implicit none
   integer, parameter :: nstar = 4
@@ -199,7 +200,20 @@ program check_hooks
   s% x_integer_ctrl(1) = 0
   call star_ptr(1, s, ierr)
 
-  call summary(208)
+  ! The slots moved, as docs/mesa.md says: assigned before the setup.
+  call make_star(1, 1)
+  trampedach_mesa_alpha_slot = 7
+  trampedach_mesa_mode_slot = 9
+  s% x_ctrl(1) = 5; s% x_integer_ctrl(1) = 5           ! someone else's
+  s% x_ctrl(7) = calib; s% x_integer_ctrl(9) = trampedach_mesa_photosphere
+  call extras_controls(1, ierr)
+  call check(ierr == 0 .and. s% extras_start_step(1) == keep_going, 'moved slots: x_integer_ctrl(1) = 5 is not read')
+  call check(abs(s% mixing_length_alpha - ref_alpha(1, 2, 1)) <= 1d-10 * ref_alpha(1, 2, 1), &
+       'moved slots: alpha times x_ctrl(7)')
+  trampedach_mesa_alpha_slot = 1
+  trampedach_mesa_mode_slot = 1
+
+  call summary(210)
 
 contains
 
