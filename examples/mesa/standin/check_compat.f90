@@ -20,7 +20,7 @@ program check_compat
   real(dp), parameter :: grav_const = 6.67430d-8, calib = 1.0355772536d0
   real(dp) :: setup(2, nstar), star(6, nstar), upd(2, 3, nstar), gradr(nz, nstar), pt(10, 3, nstar)
   type(star_info), pointer :: s
-  real(dp) :: b(10), worst = 0
+  real(dp) :: b(10), worst = 0, worst_star(nstar) = 0
   integer :: ierr, i, j, k
   character(len=8) :: arg
 
@@ -35,6 +35,7 @@ program check_compat
   s% xa = 0.5_dp
   s% zbar = 1.1_dp
   do i = 1, nstar
+    worst = 0
     s% x_integer_ctrl(1) = trampedach_mesa_hydro_ttau
     s% x_ctrl(1) = 1
     s% Teff = -1
@@ -79,8 +80,14 @@ program check_compat
       call same(s% mixing_length_alpha, upd(1, j, i), 'next update: alpha, '//names(i))
       call same(s% tau_base, upd(2, j, i), 'next update: tau_base from the last root, '//names(i))
     end do
+    worst_star(i) = worst
   end do
-  if (arg == 'table') write (*, '(a,es9.2)') 'mode 2: largest relative difference from hydro_Ttau''s code: ', worst
+  if (arg == 'table') then
+    do i = 1, nstar
+      write (*, '(a,a8,a,es9.2)') 'mode 2, ', names(i), ': largest relative difference from hydro_Ttau''s code: ', &
+           worst_star(i)
+    end do
+  end if
   call summary(216)
 
 contains
