@@ -338,7 +338,10 @@
   ! to TTAU_ATMOSPHERE's pressure (and takes off again in trampedach_mesa_kap,
   ! whose P_gas = P_hyd + prad0 - a T^4 / 3), with d ln P_rad0 / d ln Teff
   ! and d ln P_rad0 / d ln g. Returning prad0 = 0 and zero partials here
-  ! turns the addition off everywhere.
+  ! turns the addition off everywhere (then TTAU_ATMOSPHERE's own P_rad0 is
+  ! the only one; or keep this and switch the library's off with its setter).
+  ! Mode 0's a T(0)^4 / 3 is the photosphere formula's and is not this; mode
+  ! 2 has hydro_Ttau's radiation term.
   subroutine trampedach_mesa_prad0(s, teff, logg, prad0, dlnprad0, ierr)
     use const_def, only: crad, ln10
     use trampedach, only: t_of_tau_d, ttau_int
@@ -448,7 +451,7 @@
         p% tau_base = 10**x
         return
       end if
-      if (dydx == 0 .or. (i > 1 .and. abs(y) > absy_prev)) exit
+      if (.not. abs(dydx) > 0 .or. (i > 1 .and. abs(y) > absy_prev)) exit  ! (dydx = 0)
       absy_prev = abs(y)
       x = x - y / dydx
     end do
@@ -461,7 +464,6 @@
   ! the top's slope in log10 tau over ln(10) tau (MESA's interpolant clips x
   ! to the table, and hydro_Ttau divides its slope by the zone's tau).
   subroutine trampedach_mesa_hydro_gradr(p, tau, f, e)
-    use const_def, only: ln10
     use trampedach, only: hopf_q, ttau_int
     type(trampedach_mesa_point), intent(in) :: p
     real(dp), intent(in) :: tau
