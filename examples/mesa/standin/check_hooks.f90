@@ -213,7 +213,17 @@ program check_hooks
   trampedach_mesa_alpha_slot = 1
   trampedach_mesa_mode_slot = 1
 
-  call summary(210)
+  ! A negative IERR of the library (here: kappa < 0) is ierr = -1 for MESA.
+  call make_star(1, 1)
+  call extras_controls(1, ierr)
+  s% opacity(1) = -1
+  call s% other_surface_PT(1, .false., b(1), b(2), b(3), b(4), b(5), b(6), b(7), b(8), b(9), b(10), ierr)
+  call check(ierr == -1, 'kappa < 0: other_surface_PT ierr = -1')
+  s% tau(1) = -1
+  call s% other_gradr_factor(1, ierr)
+  call check(ierr == -1, 'tau < 0: other_gradr_factor ierr = -1')
+
+  call summary(212)
 
 contains
 
