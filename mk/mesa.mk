@@ -3,7 +3,8 @@
 #
 #   make mesa-example   (in make test) the hooks of modes 0 and 1 on stand-in
 #                       stars against hydro_Ttau's numbers; mode 2 against
-#                       hydro_Ttau's own code to 1e-12; the work directory as
+#                       hydro_Ttau's own code to 1e-12; the astero example's
+#                       set_param and constraints; the work directory as
 #                       shipped: its make/makefile, ./mk and ./rn on a stand-in
 #                       MESA_DIR
 #   make mesa-real MESA_DIR=<a build of MESA 26.4.1's modules>
@@ -24,6 +25,11 @@ mesa-example: lib | $(BUILD)
 	$(call run_quiet,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers,$(QUIET) $(BUILD)/mesa/standin)
 	@$(MESA_HOOKS) $(MESA)/standin/check_compat.f90 $(CHECK) -o $(BUILD)/mesa/compat $(LDLIBS)
 	$(call run_quiet,MESA mode 2 (hydro_Ttau's boundary) against hydro_Ttau's own code to 1e-12,$(QUIET) $(BUILD)/mesa/compat)
+	@mkdir -p $(BUILD)/mesa-astero
+	@$(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa-astero -I $(MESA) -o $(BUILD)/mesa-astero/check \
+	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/standin/astero_standin.f90 $(MESA)/astero/src/run_star_extras.f90 \
+	  $(MESA)/standin/check_astero.f90 $(CHECK) $(LDLIBS)
+	$(call run_quiet,MESA astero example: set_param and set_constraint_value through the drop-in,$(QUIET) $(BUILD)/mesa-astero/check)
 	@# The work directory as shipped: its make/makefile, ./mk and ./rn on a stand-in MESA_DIR.
 	@rm -rf $(MESA_WORK) $(MESA_STANDIN) && mkdir -p $(MESA_STANDIN)/lib $(MESA_STANDIN)/include $(MESA_STANDIN)/obj
 	@cp -R $(MESA)/standin/mesa_dir/. $(MESA_STANDIN)/

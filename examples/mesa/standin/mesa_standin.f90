@@ -17,6 +17,7 @@ module const_def
   real(dp), parameter :: clight = 2.99792458d10
   real(dp), parameter :: crad = 4 * boltz_sigma / clight  ! radiation constant a
   real(dp), parameter :: standard_cgrav = 6.67430d-8
+  integer, parameter :: strlen = 256
 end module const_def
 
 module eos_def
@@ -76,8 +77,16 @@ module star_def
     end subroutine data_for_extra_profile_columns_interface
   end interface
 
+  ! The fields of star_job the astero example sets.
+  type star_job_controls
+    real(dp) :: initial_h1 = 0, initial_h2 = 0, initial_he3 = 0, initial_he4 = 0
+    logical :: set_uniform_initial_composition = .false.
+  end type star_job_controls
+
   ! The fields of star_info the example reads and writes, with MESA's names.
   type star_info
+    type(star_job_controls) :: job
+    real(dp) :: surface_h1 = 0.7_dp, surface_he3 = 0, surface_he4 = 0.28_dp
     integer :: id = 1, nz = 0, species = 0, termination_code = 0
     real(dp), pointer :: L(:) => null(), r(:) => null(), m(:) => null(), cgrav(:) => null()
     real(dp), pointer :: tau(:) => null(), alpha_mlt(:) => null(), gradr_factor(:) => null()
@@ -124,6 +133,25 @@ module star_lib
   real(dp), save :: standin_kap_factor = 1
   real(dp), parameter, private :: mu = 1.3_dp, amu = 1.66053906660d-24, kerg = 1.380649d-16
 contains
+
+  ! Stand-in: the two history columns the astero example's constraints read.
+  real(dp) function star_get_history_output(s, name, ierr)
+    type(star_info), pointer :: s
+    character(len=*), intent(in) :: name
+    integer, intent(out), optional :: ierr
+    integer :: e
+    e = 0
+    select case (name)
+    case ('log_L')
+      star_get_history_output = log10(s% L(1) / 3.828d33)
+    case ('log_R')
+      star_get_history_output = log10(s% r(1) / 6.957d10)
+    case default
+      star_get_history_output = -huge(1d0)
+      e = 1
+    end select
+    if (present(ierr)) ierr = e
+  end function star_get_history_output
 
   ! Stand-in: an ideal gas of mean molecular weight 1.3 (Pgas = rho k T / (mu m_u)).
   subroutine star_solve_eos_given_PgasT_auto(id, k, xa, logT, logPgas, logRho_tol, logPgas_tol, &

@@ -21,7 +21,6 @@ contains
   include 'trampedach_mesa/trampedach_mesa_proc.inc'  ! trampedach
 
   subroutine extras_controls(id, ierr)
-    use astero_def, only: star_astero_procs
     integer, intent(in) :: id
     integer, intent(out) :: ierr
     type(star_info), pointer :: s
@@ -38,8 +37,13 @@ contains
     s% data_for_extra_profile_columns => data_for_extra_profile_columns
     call trampedach_mesa_setup(id, ierr)                 ! trampedach
     if (ierr /= 0) return
-    ! astero calls these routines of ours from its own (it does not replace
-    ! extras_start_step, so the drop-in's update there stays).
+    call set_astero_procs()
+  end subroutine extras_controls
+
+  ! astero calls these routines of ours from its own (it does not replace
+  ! extras_start_step, so the drop-in's update there stays).
+  subroutine set_astero_procs()
+    use astero_def, only: star_astero_procs
     star_astero_procs% set_constraint_value => set_constraint_value
     star_astero_procs% set_param => set_param
     star_astero_procs% extras_startup => extras_startup
@@ -51,7 +55,7 @@ contains
     star_astero_procs% data_for_extra_history_columns => data_for_extra_history_columns
     star_astero_procs% how_many_extra_profile_columns => how_many_extra_profile_columns
     star_astero_procs% data_for_extra_profile_columns => data_for_extra_profile_columns
-  end subroutine extras_controls
+  end subroutine set_astero_procs
 
   ! A search parameter's new value, before the run that tries it.
   subroutine set_param(id, name, val, ierr)
@@ -101,7 +105,7 @@ contains
       z = max(1d-99, 1 - x - s% surface_he3 - s% surface_he4)
       val = log10(z / x / Z_div_X_solar)
     case default
-      val = star_get_history_output(s, name)
+      val = star_get_history_output(s, name, ierr)
     end select
   end subroutine set_constraint_value
 
