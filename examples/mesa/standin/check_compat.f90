@@ -6,7 +6,7 @@
 ! Sun's point, the root from -0.3), an update at the star, the gradient
 ! factor at seven depths (above and below the table), the boundary's ln T,
 ! ln P and eight partials at tau_factor 1 and 3.2e-4, the same with the
-! iterate moved but s% Teff kept, then two more updates (the root from the
+! iterate moved but s% Teff kept, skip_partials, then two more updates (the root from the
 ! previous one). Everything to 1e-12 relative (exactly where hydro_Ttau's
 ! is 0). With the argument `table` it prints the largest difference.
 program check_compat
@@ -20,7 +20,7 @@ program check_compat
   real(dp), parameter :: grav_const = 6.67430d-8, calib = 1.0355772536d0
   real(dp) :: setup(2, nstar), star(6, nstar), upd(2, 3, nstar), gradr(nz, nstar), pt(10, 3, nstar)
   type(star_info), pointer :: s
-  real(dp) :: b(10), worst = 0, worst_star(nstar) = 0
+  real(dp) :: b(10), b2(10), worst = 0, worst_star(nstar) = 0
   integer :: ierr, i, j, k
   character(len=8) :: arg
 
@@ -66,6 +66,10 @@ program check_compat
         call same(b(k), pt(k, j, i), 'lnT, lnP or a partial, '//names(i))
       end do
     end do
+    ! skip_partials: the same values, every partial 0, as hydro_Ttau's.
+    call s% other_surface_PT(1, .true., b2(1), b2(2), b2(3), b2(4), b2(5), b2(6), b2(7), b2(8), b2(9), b2(10), ierr)
+    call check(ierr == 0 .and. b2(1) == b(1) .and. b2(6) == b(6) .and. all(b2([2, 3, 4, 5, 7, 8, 9, 10]) == 0), &
+         'skip_partials: the values, partials 0, '//names(i))
     ! The iterate moves, s% Teff (MESA's photosphere's) stays.
     s% L = s% L * 1.01_dp; s% r = s% r * 1.002_dp
     call boundary(b)
@@ -88,7 +92,7 @@ program check_compat
            worst_star(i)
     end do
   end if
-  call summary(216)
+  call summary(220)
 
 contains
 
