@@ -36,9 +36,34 @@ impl DrawingBackend for Plane<'_> {
             return Ok(());
         }
         let k = 3 * (y as usize * self.w as usize + x as usize);
-        let a = c.alpha.min(1.0);
-        for (p, v) in self.px[k..k + 3].iter_mut().zip([c.rgb.0, c.rgb.1, c.rgb.2]) {
-            *p = (f64::from(*p) * (1.0 - a) + f64::from(v) * a).round() as u8;
+        let p = &mut self.px[k..k + 3];
+        if c.alpha >= 1.0 {
+            p.copy_from_slice(&[c.rgb.0, c.rgb.1, c.rgb.2]);
+        } else {
+            let a = c.alpha;
+            p[0] = (f64::from(p[0]) * (1.0 - a) + f64::from(c.rgb.0) * a).round() as u8;
+            p[1] = (f64::from(p[1]) * (1.0 - a) + f64::from(c.rgb.1) * a).round() as u8;
+            p[2] = (f64::from(p[2]) * (1.0 - a) + f64::from(c.rgb.2) * a).round() as u8;
+        }
+        Ok(())
+    }
+    /// Filled and opaque: row by row (a whole picture's background is a
+    /// rectangle of 9 million sub-pixels).
+    fn draw_rect<T: BackendStyle>(&mut self, a: BackendCoord, b: BackendCoord, style: &T, fill: bool) -> Result<()> {
+        let c = style.color();
+        if !fill || c.alpha < 1.0 {
+            return plotters_backend::rasterizer::draw_rect(self, a, b, style, fill);
+        }
+        let (x0, x1) = (a.0.min(b.0).max(0), a.0.max(b.0).min(self.w - 1));
+        let (y0, y1) = (a.1.min(b.1).max(0), a.1.max(b.1).min(self.h - 1));
+        if x0 > x1 || y0 > y1 {
+            return Ok(());
+        }
+        let rgb = [c.rgb.0, c.rgb.1, c.rgb.2];
+        let row: Vec<u8> = (x0..=x1).flat_map(|_| rgb).collect();
+        for y in y0..=y1 {
+            let k = 3 * (y as usize * self.w as usize + x0 as usize);
+            self.px[k..k + row.len()].copy_from_slice(&row);
         }
         Ok(())
     }
@@ -99,21 +124,23 @@ impl DrawingBackend for Fine {
     }
     /// Each pixel the mean of its S x S sub-pixels, written as PNG.
     fn present(&mut self) -> Result<()> {
-        let (w, h) = (self.w as usize, self.h as usize);
+        let (w, h, s) = (self.w as usize, self.h as usize, S as usize);
         let mut small = vec![0u8; 3 * w * h];
-        let fine_w = w * S as usize;
+        let mut sums = vec![0u32; 3 * w];
         for y in 0..h {
-            for x in 0..w {
-                for c in 0..3 {
-                    let mut sum = 0u32;
-                    for j in 0..S as usize {
-                        let row = (y * S as usize + j) * fine_w;
-                        for i in 0..S as usize {
-                            sum += u32::from(self.px[3 * (row + x * S as usize + i) + c]);
-                        }
+            sums.iter_mut().for_each(|v| *v = 0);
+            for fine in self.px[3 * w * s * s * y..3 * w * s * s * (y + 1)].chunks_exact(3 * w * s) {
+                for (x, sub) in fine.chunks_exact(3 * s).enumerate() {
+                    for px in sub.chunks_exact(3) {
+                        sums[3 * x] += u32::from(px[0]);
+                        sums[3 * x + 1] += u32::from(px[1]);
+                        sums[3 * x + 2] += u32::from(px[2]);
                     }
-                    small[3 * (y * w + x) + c] = ((sum + (S * S / 2) as u32) / (S * S) as u32) as u8;
                 }
+            }
+            let n = (s * s) as u32;
+            for (out, sum) in small[3 * w * y..3 * w * (y + 1)].iter_mut().zip(&sums) {
+                *out = ((sum + n / 2) / n) as u8;
             }
         }
         let mut png = BitMapBackend::new(&self.path, (w as u32, h as u32));
@@ -200,22 +227,23 @@ impl DrawingBackend for Fine {
         let l = text::layout(s, style.size());
         Ok((l.width.round() as u32, l.height().round() as u32))
     }
-    /// An RGB image, each of its pixels k x k sub-pixels.
+    /// An RGB image, each of its pixels k x k sub-pixels: each row of the
+    /// image widened once, then copied k times.
     fn blit_bitmap(&mut self, pos: BackendCoord, (iw, ih): (u32, u32), src: &[u8]) -> Result<()> {
         let (fw, fh, z) = (self.w * S, self.h * S, self.k);
-        for y in 0..ih as i32 * z {
-            let fy = pos.1 * z + y;
-            if fy < 0 || fy >= fh {
-                continue;
+        let (x0, x1) = ((pos.0 * z).max(0), ((pos.0 + iw as i32) * z).min(fw));
+        if x0 >= x1 {
+            return Ok(());
+        }
+        let mut row = vec![0u8; 3 * (x1 - x0) as usize];
+        for iy in 0..ih as i32 {
+            for (i, fx) in (x0..x1).enumerate() {
+                let k = 3 * (iy as usize * iw as usize + ((fx - pos.0 * z) / z) as usize);
+                row[3 * i..3 * i + 3].copy_from_slice(&src[k..k + 3]);
             }
-            for x in 0..iw as i32 * z {
-                let fx = pos.0 * z + x;
-                if fx < 0 || fx >= fw {
-                    continue;
-                }
-                let k = 3 * ((y / z) as usize * iw as usize + (x / z) as usize);
-                let f = 3 * (fy as usize * fw as usize + fx as usize);
-                self.px[f..f + 3].copy_from_slice(&src[k..k + 3]);
+            for fy in ((pos.1 + iy) * z).max(0)..((pos.1 + iy + 1) * z).min(fh) {
+                let f = 3 * (fy as usize * fw as usize + x0 as usize);
+                self.px[f..f + row.len()].copy_from_slice(&row);
             }
         }
         Ok(())

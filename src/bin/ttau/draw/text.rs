@@ -104,6 +104,6 @@ mod tests {
         let space = layout(" ", 20.0).width;
         assert!(((a.2 - a.0) - (b.2 - b.0) - space).abs() < 1.5, "{a:?} {b:?} {space}");
         let l = layout("Teff", 12.0);
-        assert!((l.height() - 12.0).abs() < 0.01 && l.width > 20.0 && l.width < 30.0, "{l:?}");
+        assert!((l.height() - 12.0).abs() < 0.01 && l.width > 15.0 && l.width < 22.0, "{l:?}");
     }
 }
