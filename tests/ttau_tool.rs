@@ -226,8 +226,8 @@ fn maps_and_profiles_are_valid_pictures() {
         for (out, check) in [(&svg, true), (&png, false)] {
             let (code, stdout, err) = ttau(&["map", "--quantity", q, "--out", out.to_str().unwrap()]);
             assert_eq!(code, 0, "{stdout}{err}");
-            // 37 simulations, the Sun, the fold.
-            assert_labels_clear(&stdout, 39);
+            // 37 simulations, the Sun, the fold; 3, 4 and 12 in the fold's inset.
+            assert_labels_clear(&stdout, 42);
             if check {
                 assert_svg(out, 1);
                 let texts = svg_texts(out);
@@ -237,6 +237,8 @@ fn maps_and_profiles_are_valid_pictures() {
                 assert!(texts.iter().any(|t| t == label), "{q}: no bar label in {texts:?}");
                 assert!(texts.iter().any(|t| t.contains("Faded: outside the triangles, the value of the nearest point of their boundary (IERR = 1)")), "{q}: {texts:?}");
                 assert!(texts.iter().any(|t| t.contains("the fold, the routine's triangle of simulations 3, 4 and 12, which folds over and is not used")), "{q}: {texts:?}");
+                // The fold magnified, in an inset that says by how much.
+                assert!(texts.iter().any(|t| t == "the fold (3, 4, 12)") && texts.iter().any(|t| t.starts_with("Teff stretched x")), "{q}: {texts:?}");
                 if q == "alpha" {
                     for tick in ["1.6", "1.8", "2.0"] {
                         assert!(texts.iter().any(|t| t == tick), "tick {tick} in {texts:?}");
@@ -253,7 +255,7 @@ fn maps_and_profiles_are_valid_pictures() {
         let data = if data.starts_with('/') { data.to_string() } else { format!("{}/{data}", env!("CARGO_MANIFEST_DIR")) };
         let (code, out, err) = ttau(&["map", "--quantity", "tau_eff", "--data", &data, "--out", tau_eff.to_str().unwrap()]);
         assert_eq!(code, 0, "{err}");
-        assert_labels_clear(&out, 39);
+        assert_labels_clear(&out, 42);
         assert_png(&tau_eff, (900, 660));
     }
     let (code, _, _) = ttau(&["map", "--quantity", "tau_eff", "--data", "table1", "--out", tau_eff.to_str().unwrap()]);
@@ -262,7 +264,8 @@ fn maps_and_profiles_are_valid_pictures() {
     let compare = dir.join("compare.svg");
     let (code, out, err) = ttau(&["map", "--compare", "--out", compare.to_str().unwrap()]);
     assert_eq!(code, 0, "{out}{err}");
-    assert_labels_clear(&out, 39 + 38);
+    // The Delaunay panel has no fold: 37 simulations and the Sun.
+    assert_labels_clear(&out, 42 + 38);
     let texts = svg_texts(&compare);
     for caption in ["mixing-length alpha: the routine's triangles", "mixing-length alpha: Delaunay triangles of (log10 Teff, log g)"] {
         assert!(texts.iter().any(|t| t == caption), "{caption} in {texts:?}");
@@ -302,7 +305,7 @@ fn tracks_are_drawn_over_the_map() {
     let (t, o) = (track.to_str().unwrap(), other.to_str().unwrap());
     let (code, out, err) = ttau(&["map", "--track", t, "--track", o, "--label", "1.0 Msun, Z = 0.02", "--out", svg.to_str().unwrap()]);
     assert_eq!(code, 0, "{out}{err}");
-    assert_labels_clear(&out, 39);
+    assert_labels_clear(&out, 42);
     let texts = svg_texts(&svg);
     assert!(texts.iter().any(|t| t == "0.7 Msun") && texts.iter().any(|t| t == "1.0 Msun, Z = 0.02"), "the tracks are named: {texts:?}");
     assert!(!texts.iter().any(|t| t.contains("track_") || t.contains("my_star")), "no file names: {texts:?}");
@@ -416,10 +419,10 @@ fn pictures_have_no_overlapping_labels() {
     let astec = format!("{}/examples/astec", env!("CARGO_MANIFEST_DIR"));
     let tracks: Vec<String> = ["0.7", "0.8", "0.9", "1.0", "1.1"].iter().flat_map(|m| ["--track".to_string(), format!("{astec}/track_{m}Msun.txt")]).collect();
     let pictures: [(&str, Vec<String>, usize); 4] = [
-        ("alpha_map", vec!["--quantity".into(), "alpha".into()], 39),
-        ("tau_eff_map", vec!["--quantity".into(), "tau_eff".into()], 39),
-        ("triangles", vec!["--compare".into()], 77),
-        ("tracks", [vec!["--quantity".to_string(), "alpha".into()], tracks].concat(), 39),
+        ("alpha_map", vec!["--quantity".into(), "alpha".into()], 42),
+        ("tau_eff_map", vec!["--quantity".into(), "tau_eff".into()], 42),
+        ("triangles", vec!["--compare".into()], 80),
+        ("tracks", [vec!["--quantity".to_string(), "alpha".into()], tracks].concat(), 42),
     ];
     for (name, args, labels) in pictures {
         for ext in ["png", "svg"] {

@@ -82,7 +82,7 @@ pub fn crosses(r: Rect, a: Point, b: Point) -> bool {
 fn conflicts(r: Rect, placed: &[Placed], scene: &Scene) -> Vec<String> {
     let mut out = Vec::new();
     for p in placed {
-        if meets(grow(r, 2.0), p.ink) {
+        if meets(grow(r, 3.0), p.ink) {
             out.push(format!("the label '{}'", p.text));
         }
     }
@@ -145,7 +145,9 @@ fn place_in(labels: &[Label], order: &[usize], scene: &Scene) -> Vec<Placed> {
                 let (ux, uy) = (t.cos(), -t.sin());
                 let m = ux.abs().max(uy.abs());
                 let (cx, cy) = (l.at.0 + ux * d + ux / m * w / 2.0, l.at.1 + uy * d + uy / m * h / 2.0);
-                let r = (cx - w / 2.0, cy - h / 2.0, cx + w / 2.0, cy + h / 2.0);
+                // Where the ink will be: the origin is drawn on a whole pixel.
+                let origin = ((cx - w / 2.0 - ink.0).round(), (cy - h / 2.0 - ink.1).round());
+                let r = (origin.0 + ink.0, origin.1 + ink.1, origin.0 + ink.2, origin.1 + ink.3);
                 let hard = conflicts(r, &placed, scene).len() as f64;
                 let thin = scene.thin.iter().filter(|(a, b)| crosses(r, *a, *b)).count() as f64;
                 // Prefer near, then the four diagonals and the sides (a
@@ -159,9 +161,7 @@ fn place_in(labels: &[Label], order: &[usize], scene: &Scene) -> Vec<Placed> {
         }
         let (_, r) = best.expect("candidates");
         let origin = ((r.0 - ink.0).round() as i32, (r.1 - ink.1).round() as i32);
-        // The ink where it will be drawn (the origin is rounded to a pixel).
-        let ink = (origin.0 as f64 + ink.0, origin.1 as f64 + ink.1, origin.0 as f64 + ink.2, origin.1 as f64 + ink.3);
-        placed.push(Placed { text: l.text.clone(), origin, ink, colour: l.colour, size: l.size, at: l.at });
+        placed.push(Placed { text: l.text.clone(), origin, ink: r, colour: l.colour, size: l.size, at: l.at });
     }
     placed
 }

@@ -3,6 +3,7 @@
 //! the PNG's: [`svg`]).
 
 mod axes;
+mod inset;
 pub mod labels;
 pub mod map;
 mod overlay;

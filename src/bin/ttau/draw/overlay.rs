@@ -5,7 +5,10 @@
 use plotters::prelude::*;
 use trampedach::Grid;
 
-use super::labels::{self, Label, Point, Rect, Scene};
+use plotters::coord::Shift;
+
+use super::inset;
+use super::labels::{self, Label, Placed, Point, Rect, Scene};
 use super::map::Chart;
 use super::{DrawResult, Drawn};
 use crate::cli::node_name;
@@ -21,7 +24,7 @@ const TRACKS: [(RGBColor, RGBColor); 5] = [
     (RGBColor(0, 0, 0), RGBColor(255, 255, 255)),
 ];
 
-const FOLD: RGBColor = RGBColor(220, 20, 20);
+pub const FOLD: RGBColor = RGBColor(220, 20, 20);
 const SUN: (f64, f64) = (5774.0, 4.438);
 
 /// The fold's simulations, as "simulations 3, 4 and 12".
@@ -102,30 +105,57 @@ where
     if !tracks.is_empty() {
         legend(chart, tracks, &mut scene)?;
     }
+    let inset = match grid.folded().first() {
+        Some(f) => inset::draw(chart, grid, f, &mut scene)?,
+        None => Drawn::default(),
+    };
     labels.insert(0, Label { text: "Sun".into(), at: px(sun), gap: 9.0, colour: RED, size: 13.0 });
     for k in 0..grid.nodes().len() {
         labels.push(Label { text: node_name(grid, k), at: px(at(k)), gap: 3.0, colour: BLACK, size: 12.0 });
     }
     let placed = labels::place(labels, &scene);
     let plot = chart.plotting_area().strip_coord_spec();
-    let base = plot.get_base_pixel();
     for p in &placed {
-        // A leader from a label set apart to its point.
-        let e = edge_towards(p.ink, p.at);
-        if p.text == "fold" || (e.0 - p.at.0).hypot(e.1 - p.at.1) > 12.0 {
-            let colour = if p.text == "fold" { FOLD.to_rgba() } else { BLACK.mix(0.6) };
-            plot.draw(&PathElement::new(vec![(e.0 as i32 - base.0, e.1 as i32 - base.1), (p.at.0 as i32 - base.0, p.at.1 as i32 - base.1)], colour.stroke_width(1)))?;
-        }
-        let halo = ("sans-serif", p.size).into_font().color(&WHITE.mix(0.85));
-        for (dx, dy) in [(-1, 0), (1, 0), (0, -1), (0, 1)] {
-            plot.draw(&Text::new(p.text.clone(), (p.origin.0 - base.0 + dx, p.origin.1 - base.1 + dy), halo.clone()))?;
-        }
-        plot.draw(&Text::new(p.text.clone(), (p.origin.0 - base.0, p.origin.1 - base.1), ("sans-serif", p.size).into_font().color(&p.colour)))?;
+        draw_label(&plot, p)?;
     }
-    Ok(Drawn { missing: false, labels: placed.len(), overlaps: labels::overlaps(&placed, &scene) })
+    let mut overlaps = labels::overlaps(&placed, &scene);
+    overlaps.extend(inset.overlaps);
+    Ok(Drawn { missing: false, labels: placed.len() + inset.labels, overlaps })
 }
 
-fn square(p: Point, r: f64) -> Rect {
+/// A label in the picture's pixels, with a white halo; a leader to its
+/// point when set apart from it (always for the fold's).
+pub fn draw_label<DB: DrawingBackend>(plot: &DrawingArea<DB, Shift>, p: &Placed) -> DrawResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    let base = plot.get_base_pixel();
+    let e = edge_towards(p.ink, p.at);
+    if p.text == "fold" || (e.0 - p.at.0).hypot(e.1 - p.at.1) > 12.0 {
+        let colour = if p.text == "fold" { FOLD.to_rgba() } else { BLACK.mix(0.6) };
+        plot.draw(&PathElement::new(vec![(e.0 as i32 - base.0, e.1 as i32 - base.1), (p.at.0 as i32 - base.0, p.at.1 as i32 - base.1)], colour.stroke_width(1)))?;
+    }
+    let halo = ("sans-serif", p.size).into_font().color(&WHITE.mix(0.85));
+    for (dx, dy) in [(-1, 0), (1, 0), (0, -1), (0, 1)] {
+        plot.draw(&Text::new(p.text.clone(), (p.origin.0 - base.0 + dx, p.origin.1 - base.1 + dy), halo.clone()))?;
+    }
+    plot.draw(&Text::new(p.text.clone(), (p.origin.0 - base.0, p.origin.1 - base.1), ("sans-serif", p.size).into_font().color(&p.colour)))?;
+    Ok(())
+}
+
+/// The first of these top-left corners where a w x h box meets no box and
+/// no line of the scene and stays in its frame.
+pub fn free_spot(scene: &Scene, w: f64, h: f64, corners: &[Point]) -> Option<Point> {
+    let f = scene.frame;
+    let clear = |r: Rect| {
+        r.0 >= f.0 && r.1 >= f.1 && r.2 <= f.2 && r.3 <= f.3
+            && scene.boxes.iter().all(|b| !(r.0 < b.1.2 && b.1.0 < r.2 && r.1 < b.1.3 && b.1.1 < r.3))
+            && scene.lines.iter().all(|l| !labels::crosses(r, l.1, l.2))
+    };
+    corners.iter().copied().find(|&(x, y)| clear((x, y, x + w, y + h)))
+}
+
+pub fn square(p: Point, r: f64) -> Rect {
     (p.0 - r, p.1 - r, p.0 + r, p.1 + r)
 }
 
@@ -146,8 +176,7 @@ where
     let height = 8.0 + row * tracks.len() as f64;
     let f = scene.frame;
     let corners = [(f.0 + 8.0, f.1 + 8.0), (f.0 + 8.0, f.3 - 8.0 - height), (f.2 - 8.0 - width, f.1 + 8.0), (f.2 - 8.0 - width, f.3 - 8.0 - height)];
-    let clear = |r: Rect| scene.boxes.iter().all(|b| !(r.0 < b.1.2 && b.1.0 < r.2 && r.1 < b.1.3 && b.1.1 < r.3)) && scene.lines.iter().all(|l| !labels::crosses(r, l.1, l.2));
-    let (x, y) = corners.into_iter().find(|&(x, y)| clear((x, y, x + width, y + height))).unwrap_or(corners[0]);
+    let (x, y) = free_spot(scene, width, height, &corners).unwrap_or(corners[0]);
     let plot = chart.plotting_area().strip_coord_spec();
     let base = plot.get_base_pixel();
     let (x0, y0) = (x as i32 - base.0, y as i32 - base.1);
