@@ -73,7 +73,7 @@ impl Picture for Profile<'_> {
         }
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(SeriesLabelPosition::Coordinate(18 * zi, 14 * zi))
             .label_font(("sans-serif", 14.0 * zf))
             .margin(16 * zi)
             .legend_area_size(34 * zi)
