@@ -74,25 +74,7 @@ where
     for w in boundary.windows(2) {
         scene.lines.push(("the boundary".into(), px(w[0]), px(w[1]), 1.0));
     }
-    for (k, track) in tracks.iter().enumerate() {
-        let (core, halo) = track_style(k);
-        for seg in &track.segments {
-            let pts: Vec<(f64, f64)> = seg.iter().map(|&(t, g)| (-t.log10(), -g)).collect();
-            area.draw(&PathElement::new(pts.clone(), halo.stroke_width(6)))?;
-            area.draw(&PathElement::new(pts.clone(), core.stroke_width(3)))?;
-            if let Some(&p) = pts.first() {
-                area.draw(&Circle::new(p, 4, core.filled()))?;
-                area.draw(&Circle::new(p, 4, halo.stroke_width(1)))?;
-            }
-            for w in pts.windows(2) {
-                scene.lines.push((format!("the track '{}'", track.name), px(w[0]), px(w[1]), 3.0));
-            }
-            if let Some(&p) = pts.first() {
-                let p = px(p);
-                scene.boxes.push((format!("the start of the track '{}'", track.name), square(p, 5.0)));
-            }
-        }
-    }
+    draw_tracks(chart, tracks, &mut scene)?;
     let sun = (-SUN.0.log10(), -SUN.1);
     area.draw(&(EmptyElement::at(sun) + Circle::new((0, 0), 8, RED.stroke_width(2))))?;
     scene.boxes.push(("the Sun".into(), square(px(sun), 9.5)));
@@ -153,6 +135,38 @@ pub fn free_spot(scene: &Scene, w: f64, h: f64, corners: &[Point]) -> Option<Poi
             && scene.lines.iter().all(|l| !labels::crosses(r, l.1, l.2))
     };
     corners.iter().copied().find(|&(x, y)| clear((x, y, x + w, y + h)))
+}
+
+/// Each track a halo and a core, a dot at its start; lines for the labels
+/// to keep clear of.
+fn draw_tracks<DB: DrawingBackend>(chart: &Chart<DB>, tracks: &[Track], scene: &mut Scene) -> DrawResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    let area = chart.plotting_area();
+    let px = |p: (f64, f64)| -> Point {
+        let c = chart.backend_coord(&p);
+        (c.0 as f64, c.1 as f64)
+    };
+    for (k, track) in tracks.iter().enumerate() {
+        let (core, halo) = track_style(k);
+        for seg in &track.segments {
+            let pts: Vec<(f64, f64)> = seg.iter().map(|&(t, g)| (-t.log10(), -g)).collect();
+            area.draw(&PathElement::new(pts.clone(), halo.stroke_width(6)))?;
+            area.draw(&PathElement::new(pts.clone(), core.stroke_width(3)))?;
+            if let Some(&p) = pts.first() {
+                area.draw(&Circle::new(p, 4, core.filled()))?;
+                area.draw(&Circle::new(p, 4, halo.stroke_width(1)))?;
+            }
+            for w in pts.windows(2) {
+                scene.lines.push((format!("the track '{}'", track.name), px(w[0]), px(w[1]), 3.0));
+            }
+            if let Some(&p) = pts.first() {
+                scene.boxes.push((format!("the start of the track '{}'", track.name), square(px(p), 5.0)));
+            }
+        }
+    }
+    Ok(())
 }
 
 pub fn square(p: Point, r: f64) -> Rect {
