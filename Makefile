@@ -11,6 +11,7 @@
 #   make tool       the ttau command-line tool (target/release/ttau)
 #   make header     regenerate include/trampedach.h with cbindgen
 #   make bench      ns per call through the .so, the atmosphere, cold start, SciPy
+#   make wheel      the Python package's abi3 wheel (mk/python.mk, docs/python.md)
 #   make astec-ttau target/astec/ttau.o, the ASTEC T(tau) routine (examples/astec)
 #   make test-valgrind  the Fortran and C harnesses under valgrind
 #   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
@@ -43,7 +44,7 @@ NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
 .PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo check-data \
-        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau python-test
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau python-test wheel
 
 all: lib
 
@@ -235,16 +236,6 @@ install-test: lib
 	@cmp -s $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt && echo "make uninstall left the prefix as it was: 1 passed, 0 failed" \
 	  || { echo "make uninstall left:"; diff $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt; exit 1; }
 
-# The Python package (python/): pip install into a throwaway venv, then pytest
-# against the C ABI of the same library.
-PY_VENV := target/py-venv
-python-test: lib $(CURVED)
-	@echo "== python: pip install ./python into a fresh venv (compiles the extension)"
-	@rm -rf $(PY_VENV) && python3 -m venv $(PY_VENV)
-	@$(PY_VENV)/bin/pip install --quiet ./python pytest > $(BUILD)/pip.log 2>&1 || { cat $(BUILD)/pip.log; exit 1; }
-	$(call run_quiet,python: pytest python/tests,TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
-	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(QUIET) $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
-
 # The MESA example against stand-ins of the MESA modules it uses.
 MESA := examples/mesa
 MESA_STANDIN := $(BUILD)/mesa-dir
@@ -364,3 +355,5 @@ uninstall:
 
 clean:
 	$(CARGO) clean
+
+include mk/python.mk

@@ -1,26 +1,26 @@
 //! The compiled half of the Python package `trampedach`: the safe Rust core
 //! (not the C ABI) over one-dimensional float64 arrays. Broadcasting,
-//! shapes, warnings and records are the Python half's (`trampedach/__init__.py`).
+//! shapes, warnings and records are the Python half's (`trampedach/_api.py`);
+//! `trampedach/_core.pyi` declares what this module defines.
 //!
-//! Every loop returns its outputs and two counts: points whose arguments
-//! were invalid (their outputs are NaN) and points outside the grid (their
-//! values are those of the nearest boundary point). Errors that concern the
-//! whole call (a grid without q(tau), a bug) raise.
+//! Every loop returns its outputs, two counts: points whose arguments were
+//! invalid (their outputs are NaN) and points outside the grid (their values
+//! are those of the nearest boundary point), and the index of the first
+//! invalid point with why, in the Python functions' argument names. Errors
+//! that concern the whole call (a grid without q(tau), a bug) raise: a file
+//! that cannot be read as the OSError open() would raise, one that does not
+//! parse as trampedach.DataError (a ValueError).
 
 use numpy::{IntoPyArray, PyReadonlyArray1};
-use pyo3::create_exception;
-use pyo3::exceptions::{PyException, PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyIsADirectoryError, PyOSError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use trampedach::{Error, Grid, Interp, Opacity, Relation, Topology};
+use trampedach::{Error, Grid, Interp, Opacity, Relation, Source, Topology};
 
-create_exception!(
-    _core,
-    DataError,
-    PyException,
-    "A data file that cannot be read or parsed, or a grid without the data asked for (q(tau) from Table 1). Attributes: file, line, column (None when not known)."
-);
+// The Python half defines the exception, with its documentation; the first
+// raise imports it from the package.
+pyo3::import_exception!(trampedach, DataError);
 
 /// One grid with one T(tau) relation: immutable, shared by threads.
 #[pyclass(frozen, name = "Core", module = "trampedach._core")]
@@ -32,18 +32,20 @@ struct Core {
 /// What one point's evaluation gave.
 type Point<const K: usize> = Result<Interp<[f64; K]>, Error>;
 
-/// The outputs of a loop and its two counts.
+/// The outputs of a loop, its two counts, and the first invalid point.
 struct Filled<const K: usize> {
     out: [Vec<f64>; K],
     invalid: usize,
     outside: usize,
+    /// Index and error of the first invalid point.
+    first: Option<(usize, Error)>,
 }
 
 /// Evaluates `f` at every point, NaN where the arguments are invalid (or no
 /// tau has the temperature asked for); any other error stops the loop.
 fn fill<const K: usize>(n: usize, mut f: impl FnMut(usize) -> Point<K>) -> Result<Filled<K>, Error> {
     let mut out: [Vec<f64>; K] = std::array::from_fn(|_| Vec::with_capacity(n));
-    let (mut invalid, mut outside) = (0, 0);
+    let (mut invalid, mut outside, mut first) = (0, 0, None);
     for i in 0..n {
         match f(i) {
             Ok(v) => {
@@ -52,47 +54,96 @@ fn fill<const K: usize>(n: usize, mut f: impl FnMut(usize) -> Point<K>) -> Resul
                     o.push(x);
                 }
             }
-            Err(Error::InvalidArgument { .. } | Error::NoSolution { .. }) => {
+            Err(e @ (Error::InvalidArgument { .. } | Error::NoSolution { .. })) => {
                 invalid += 1;
+                if first.is_none() {
+                    first = Some((i, e));
+                }
                 out.iter_mut().for_each(|o| o.push(f64::NAN));
             }
             Err(e) => return Err(e),
         }
     }
-    Ok(Filled { out, invalid, outside })
+    Ok(Filled { out, invalid, outside, first })
 }
 
-/// The library's error as the Python exception its kind calls for.
-fn to_py(py: Python<'_>, e: Error) -> PyErr {
-    let message = e.to_string();
-    match e {
-        Error::UnknownName { .. } | Error::InvalidArgument { .. } => PyValueError::new_err(message),
-        Error::Parse { file, line, column, .. } => data_error(py, message, Some(file.to_string()), Some(line), column),
-        Error::Io { file, .. } => data_error(py, message, Some(file.to_string()), None, None),
-        Error::NoHopfTable { .. } | Error::NoSolarSimulation { .. } => data_error(py, message, None, None, None),
-        _ => PyRuntimeError::new_err(message),
+/// An argument's name as the Python functions spell it.
+fn py_name(name: &str) -> &str {
+    match name {
+        "log_g" => "logg",
+        "t" => "T",
+        other => other,
     }
 }
 
-fn data_error(py: Python<'_>, message: String, file: Option<String>, line: Option<usize>, column: Option<usize>) -> PyErr {
-    let err = DataError::new_err(message);
-    let value = err.value(py);
-    // Attributes on a fresh exception instance cannot fail.
-    let _ = value.setattr("file", file);
-    let _ = value.setattr("line", line);
-    let _ = value.setattr("column", column);
-    err
+/// Why a point is invalid, in the Python functions' names.
+fn point_message(e: &Error) -> String {
+    match e {
+        Error::InvalidArgument { name, value, expected } => format!("{} = {value}, expected {expected}", py_name(name)),
+        other => other.description().to_string(),
+    }
 }
 
-/// The K outputs as arrays, then the two counts.
+/// The library's error as the Python exception its kind calls for, with
+/// advice in the words of the Python API.
+fn to_py(py: Python<'_>, e: Error) -> PyErr {
+    match e {
+        Error::UnknownName { .. } | Error::InvalidArgument { .. } => PyValueError::new_err(e.description().to_string()),
+        Error::Parse { ref file, line, column, .. } => {
+            DataError::new_err((e.description().to_string(), Some(file.to_string()), Some(line), column))
+        }
+        Error::Io { ref file, .. } => os_error(py, file, &e.description().to_string()),
+        Error::NoHopfTable { .. } => DataError::new_err((
+            format!(
+                "{}: use trampedach.Grid() (the embedded TtauFeH0.dat) or trampedach.Grid(path) for q(tau)",
+                e.description()
+            ),
+            None::<String>,
+            None::<usize>,
+            None::<usize>,
+        )),
+        Error::NoSolarSimulation { .. } => DataError::new_err((e.description().to_string(), None::<String>, None::<usize>, None::<usize>)),
+        _ => PyRuntimeError::new_err(e.to_string()),
+    }
+}
+
+/// A file that cannot be read as the OSError subclass of its errno
+/// (FileNotFoundError, PermissionError, IsADirectoryError, ...), with its
+/// filename, as open() would raise it.
+fn os_error(py: Python<'_>, file: &str, message: &str) -> PyErr {
+    let strerror = |code: i32| -> String {
+        py.import("os")
+            .and_then(|os| os.call_method1("strerror", (code,)))
+            .and_then(|s| s.extract())
+            .unwrap_or_else(|_| message.to_string())
+    };
+    if std::path::Path::new(file).is_dir() {
+        // EISDIR: open() of a directory for reading.
+        return PyIsADirectoryError::new_err((21, strerror(21), file.to_string()));
+    }
+    match std::fs::File::open(file).err().and_then(|e| e.raw_os_error()) {
+        // OSError(errno, strerror, filename) is the subclass of that errno.
+        Some(code) => PyOSError::new_err((code, strerror(code), file.to_string())),
+        None => PyOSError::new_err(message.to_string()),
+    }
+}
+
+/// The K outputs as arrays, the two counts, then the index of the first
+/// invalid point and why it is invalid (None, None when all are valid).
 fn result<'py, const K: usize>(py: Python<'py>, filled: Result<Filled<K>, Error>) -> PyResult<Bound<'py, PyTuple>> {
     let filled = filled.map_err(|e| to_py(py, e))?;
-    let mut items: Vec<Bound<'py, PyAny>> = Vec::with_capacity(K + 2);
+    let mut items: Vec<Bound<'py, PyAny>> = Vec::with_capacity(K + 4);
     for o in filled.out {
         items.push(o.into_pyarray(py).into_any());
     }
     items.push(filled.invalid.into_pyobject(py)?.into_any());
     items.push(filled.outside.into_pyobject(py)?.into_any());
+    let (index, why) = match &filled.first {
+        Some((i, e)) => (Some(*i), Some(point_message(e))),
+        None => (None, None),
+    };
+    items.push(index.into_pyobject(py)?.into_any());
+    items.push(why.into_pyobject(py)?.into_any());
     PyTuple::new(py, items)
 }
 
@@ -127,6 +178,18 @@ impl Core {
     #[getter]
     fn source(&self) -> String {
         self.grid.source().to_string()
+    }
+
+    /// Where the grid came from: ("embedded", None), ("table1", None) or
+    /// ("file", the path as given).
+    #[getter]
+    fn origin(&self) -> (&'static str, Option<String>) {
+        match self.grid.source() {
+            Source::Embedded => ("embedded", None),
+            Source::Table1 => ("table1", None),
+            Source::File(p) => ("file", Some(p.to_string())),
+            Source::Text(n) => ("text", Some(n.to_string())),
+        }
     }
 
     /// The T(tau) relation's name.
@@ -290,7 +353,8 @@ fn version() -> &'static str {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Core>()?;
-    m.add("DataError", m.py().get_type::<DataError>())?;
+    m.add("RELATIONS", PyTuple::new(m.py(), Relation::NAMES)?)?;
+    m.add("TRIANGULATIONS", PyTuple::new(m.py(), Topology::NAMES)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     Ok(())
 }

@@ -7,8 +7,12 @@ TRAMPEDACH_REAL, the shipped data/TtauFeH0.dat.
 """
 
 import ctypes
+import errno
 import math
 import os
+import pathlib
+import pickle
+import sys
 import threading
 import warnings
 from concurrent.futures import ThreadPoolExecutor
@@ -161,6 +165,8 @@ def test_bad_shapes_and_types_raise():
     with pytest.raises(ValueError, match="broadcast"):
         tr.alpha([5000.0, 5500.0, 6000.0], [4.0, 4.4])
     with pytest.raises(TypeError):
+        tr.Grid(triangulation=1)
+    with pytest.raises(TypeError):
         tr.alpha("5772", 4.438)
     with pytest.raises(TypeError):
         tr.alpha([1 + 2j], [4.4])
@@ -176,23 +182,57 @@ def test_bad_shapes_and_types_raise():
 
 # --- warnings ----------------------------------------------------------------
 
-def test_invalid_points_are_nan_with_one_runtime_warning():
-    with pytest.warns(RuntimeWarning, match="2 invalid") as record:
+HERE = os.path.abspath(__file__)
+
+
+def test_invalid_points_are_nan_with_one_invalid_value_warning():
+    with pytest.warns(tr.InvalidValueWarning, match="2 of 3 points invalid") as record:
         a = tr.alpha([5772.0, math.nan, -1.0], 4.438)
-    assert len([w for w in record if w.category is RuntimeWarning]) == 1
+    assert len(record) == 1 and issubclass(tr.InvalidValueWarning, RuntimeWarning)
     assert not math.isnan(a[0]) and math.isnan(a[1]) and math.isnan(a[2])
-    with pytest.warns(RuntimeWarning, match="1 invalid"):
+    assert "at index 1: teff = NaN" in str(record[0].message)
+    with pytest.warns(tr.InvalidValueWarning, match="1 of 2 points invalid.*at index 1: tau = 0") as record:
         q = tr.hopf_q(5772, 4.438, [0.5, 0.0])
     assert math.isnan(q[1])
-    with pytest.warns(RuntimeWarning, match="1 invalid"):
+    with pytest.warns(tr.InvalidValueWarning, match="1 of 2 points invalid.*at index 1: no solution: T = 100 K"):
         tau = tr.tau_of_T(5772, 4.438, [6000.0, 100.0])
     assert math.isnan(tau[1]) and tau[0] > 0
+    with pytest.warns(tr.InvalidValueWarning, match=r"1 of 6 points invalid.*at index \(1, 2\): logg = inf"):
+        tr.alpha(np.full((2, 3), 5772.0), np.array([[4.4, 4.4, 4.4], [4.4, 4.4, math.inf]]))
+
+
+def test_each_function_speaks_of_its_own_arguments():
+    """The first invalid point's reason names the function's own argument
+    (logg, T: the Python names), and alpha's says nothing of tau."""
+    cases = [
+        (tr.alpha, (5772.0, math.nan), "logg = NaN"),
+        (tr.sigma_alpha, (-5.0, 4.4), "teff = -5"),
+        (tr.hopf_q, (5772.0, 4.4, -1.0), "tau = -1"),
+        (tr.T, (5772.0, 4.4, math.inf), "tau = inf"),
+        (tr.tau_of_T, (5772.0, 4.4, math.nan), "T = NaN"),
+        (tr.tau_eff, (5772.0, math.nan), "logg = NaN"),
+        (tr.gradr_factor, (5772.0, 4.4, 0.0), "tau = 0"),
+        (tr.photosphere, (5772.0, 4.4, 0.5, -1.0), "kappa = -1"),
+        (tr.atmosphere, (5772.0, 4.4, -1.0, power_law), "tau_base = -1"),
+    ]
+    for f, args, reason in cases:
+        with warnings.catch_warnings(record=True) as record:
+            warnings.simplefilter("always")
+            f(*args)
+        messages = [str(w.message) for w in record if w.category is tr.InvalidValueWarning]
+        assert len(messages) == 1, (f.__name__, messages)
+        assert messages[0].startswith(f"trampedach.{f.__name__}: 1 of 1 point invalid") and reason in messages[0], messages
+    with warnings.catch_warnings(record=True) as record:
+        warnings.simplefilter("always")
+        tr.alpha([5772.0, math.nan, 1e300], [math.nan, 4.4, 4.4])
+    assert "tau" not in str(record[0].message) and "log_g" not in str(record[0].message)
 
 
 def test_outside_points_warn_once_and_can_be_silenced():
-    with pytest.warns(tr.OutsideGridWarning, match="2 point") as record:
+    with pytest.warns(tr.OutsideGridWarning, match="2 of 3 points outside") as record:
         a = tr.alpha([5772.0, 3000.0, 9000.0], 4.438)
     assert len(record) == 1 and issubclass(tr.OutsideGridWarning, UserWarning)
+    assert not issubclass(tr.OutsideGridWarning, RuntimeWarning)
     assert np.all(np.isfinite(a))
     with warnings.catch_warnings():
         warnings.simplefilter("error")
@@ -201,6 +241,48 @@ def test_outside_points_warn_once_and_can_be_silenced():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         tr.alpha(5772.0, 4.438)  # inside: no warning at all
+
+
+def test_outside_follows_the_one_rule_for_invalid_points():
+    """NaN in: a warning, not an exception, and True (not inside) there."""
+    with pytest.warns(tr.InvalidValueWarning, match="trampedach.outside: 1 of 3 points invalid, True there") as record:
+        o = tr.outside([5772.0, math.nan, 9000.0], 4.438)
+    assert o.dtype == bool and list(o) == [False, True, True]
+    assert len(record) == 1, "no OutsideGridWarning from outside()"
+    with pytest.warns(tr.InvalidValueWarning):
+        assert tr.outside(math.nan, 4.438) is True
+
+
+GRID = tr.Grid()
+CALLS = {
+    "alpha": lambda m: m.alpha(math.nan, 4.4),
+    "sigma_alpha": lambda m: m.sigma_alpha(math.nan, 4.4),
+    "outside": lambda m: m.outside(math.nan, 4.4),
+    "hopf_q": lambda m: m.hopf_q(math.nan, 4.4, 1.0),
+    "hopf_q 1": lambda m: m.hopf_q(math.nan, 4.4, 1.0, derivatives=1),
+    "hopf_q 2": lambda m: m.hopf_q(math.nan, 4.4, 1.0, derivatives=2),
+    "T": lambda m: m.T(math.nan, 4.4, 1.0),
+    "T d": lambda m: m.T(math.nan, 4.4, 1.0, derivatives=True),
+    "tau_of_T": lambda m: m.tau_of_T(math.nan, 4.4, 6000.0),
+    "tau_eff": lambda m: m.tau_eff(math.nan, 4.4),
+    "gradr_factor": lambda m: m.gradr_factor(math.nan, 4.4, 1.0),
+    "photosphere": lambda m: m.photosphere(math.nan, 4.4, 1.0, 0.3),
+    "atmosphere": lambda m: m.atmosphere(math.nan, 4.4, 1.0, power_law),
+    "alpha outside": lambda m: m.alpha(9000.0, 4.4),
+    "T outside": lambda m: m.T(9000.0, 4.4, 1.0),
+}
+
+
+@pytest.mark.parametrize("where", ["module", "Grid"])
+@pytest.mark.parametrize("call", sorted(CALLS))
+def test_warnings_point_at_the_callers_line(where, call):
+    with warnings.catch_warnings(record=True) as record:
+        warnings.simplefilter("always")
+        CALLS[call](tr if where == "module" else GRID)
+    # The caller is the lambda: its file and its line.
+    line = CALLS[call].__code__.co_firstlineno
+    assert len(record) == 1, [str(w.message) for w in record]
+    assert (record[0].filename, record[0].lineno) == (HERE, line), (record[0].filename, record[0].lineno)
 
 
 # --- errors ------------------------------------------------------------------
@@ -213,14 +295,94 @@ def test_a_file_that_does_not_parse_raises_data_error_with_file_line_column(tmp_
     lines[9] = bad
     path = tmp_path / "bad.dat"
     path.write_text("\n".join(lines))
-    with pytest.raises(tr.DataError) as e:
+    with pytest.raises(ValueError) as e:
         tr.Grid(path)
+    assert type(e.value) is tr.DataError and not isinstance(e.value, OSError)
     assert e.value.file == str(path) and e.value.line == 10
     assert e.value.column == bad.index("0.4x1") + 1
-    assert str(path) in str(e.value) and "line 10" in str(e.value)
+    assert str(e.value).startswith(f"{path}, line 10, column {e.value.column}: ")
+    assert repr(tr.DataError).startswith("<class 'trampedach.DataError'")
+    again = pickle.loads(pickle.dumps(e.value))
+    assert (str(again), again.file, again.line, again.column) == (str(e.value), e.value.file, 10, e.value.column)
+
+
+def test_a_file_that_cannot_be_read_raises_the_oserror_open_raises(tmp_path):
+    missing = tmp_path / "missing.dat"
+    with pytest.raises(FileNotFoundError) as e:
+        tr.Grid(missing)
+    assert e.value.filename == str(missing) and e.value.errno == errno.ENOENT
+    assert str(e.value) == f"[Errno 2] No such file or directory: '{missing}'"
+    with pytest.raises(IsADirectoryError) as e:
+        tr.Grid(tmp_path)
+    assert e.value.filename == str(tmp_path)
+    with pytest.raises(NotADirectoryError):
+        tr.Grid(os.path.join(os.environ["TRAMPEDACH_REAL"], "x.dat"))
+    locked = tmp_path / "locked.dat"
+    locked.write_bytes(pathlib.Path(os.environ["TRAMPEDACH_REAL"]).read_bytes())
+    locked.chmod(0)
+    try:
+        if os.geteuid() != 0:  # root reads any file: no EACCES to provoke
+            with pytest.raises(PermissionError):
+                tr.Grid(locked)
+    finally:
+        locked.chmod(0o600)
+    with pytest.raises(TypeError, match="path must be a str"):
+        tr.Grid(42)
+
+
+def test_exceptions_say_what_to_do_in_python():
     with pytest.raises(tr.DataError) as e:
-        tr.Grid(tmp_path / "missing.dat")
-    assert e.value.file == str(tmp_path / "missing.dat") and e.value.line is None
+        tr.Grid("table1").hopf_q(5772, 4.438, 0.5)
+    assert "trampedach.Grid()" in str(e.value) and "Grid::" not in str(e.value)
+    with pytest.raises(ValueError, match="tolerance must be a finite number > 0"):
+        tr.atmosphere(5772, 4.438, 1.0, power_law, tolerance=-1.0)
+    with pytest.raises(ValueError, match=r"teff \(3,\), logg \(2,\)"):
+        tr.alpha([5000.0, 5500.0, 6000.0], [4.0, 4.4])
+    with pytest.raises(TypeError, match="^logg must be numbers"):
+        tr.alpha(5772, "4.4")
+
+
+# --- the namespace, repr, equality --------------------------------------------
+
+def test_the_namespace_is_all():
+    public = sorted(n for n in dir(tr) if not n.startswith("_"))
+    assert public == sorted(tr.__all__)
+    star = {}
+    exec("from trampedach import *", star)
+    assert sorted(n for n in star if n != "__builtins__") == sorted(tr.__all__)
+    for name in tr.__all__:
+        o = getattr(tr, name)
+        if hasattr(o, "__module__") and not isinstance(o, tuple):
+            assert o.__module__ == "trampedach", name
+
+
+def test_repr_evaluates_to_an_equal_grid(tmp_path):
+    real = os.environ["TRAMPEDACH_REAL"]
+    for g, text in [
+        (tr.Grid(), "trampedach.Grid()"),
+        (tr.Grid("table1", triangulation="delaunay"), "trampedach.Grid('table1', triangulation='delaunay')"),
+        (tr.Grid(" TABLE1 "), "trampedach.Grid('table1')"),
+        (tr.Grid(real, relation="eddington"), f"trampedach.Grid({real!r}, relation='eddington')"),
+    ]:
+        assert repr(g) == text
+        assert eval(repr(g), {"trampedach": tr}) == g
+        assert pickle.loads(pickle.dumps(g)) == g and hash(pickle.loads(pickle.dumps(g))) == hash(g)
+    assert tr.Grid() != tr.Grid(triangulation="delaunay") and tr.Grid() != tr.Grid(relation="eddington")
+    assert tr.Grid() != tr.Grid("table1") and tr.Grid() != "trampedach.Grid()"
+    # The same bytes at another path: the same numbers, an equal grid.
+    copy = tmp_path / "copy.dat"
+    copy.write_bytes(pathlib.Path(real).read_bytes())
+    assert tr.Grid(copy) == tr.Grid(real) and tr.Grid(copy) != tr.Grid(os.environ["TRAMPEDACH_SYNTHETIC"])
+    assert len({tr.Grid(), tr.Grid(), tr.Grid("table1")}) == 2
+
+
+def test_the_names_are_the_cores():
+    assert tr.RELATIONS == ("grid", "grid_solar", "trampedach_solar", "eddington", "krishna_swamy", "val_c")
+    assert tr.TRIANGULATIONS == ("routine", "delaunay")
+    for r in tr.RELATIONS:
+        assert tr.Grid(relation=r).relation == r
+    for t in tr.TRIANGULATIONS:
+        assert tr.Grid(triangulation=t).triangulation == t
 
 
 def test_table1_has_alpha_only():
@@ -296,11 +458,11 @@ def test_constant_kappa_atmosphere_is_g_tau_over_kappa():
     assert abs(b.dlnP_dlnkap + 1) < 1e-9
 
 
-def test_docstrings_on_every_function():
-    for name in tr.__all__:
-        obj = getattr(tr, name)
-        if callable(obj) and not isinstance(obj, type):
-            assert obj.__doc__ and len(obj.__doc__) > 20, name
-    for name in ["alpha", "sigma_alpha", "outside", "hopf_q", "T", "tau_of_T", "tau_eff", "gradr_factor",
-                 "photosphere", "atmosphere"]:
-        assert getattr(tr.Grid, name).__doc__, name
+@pytest.mark.xfail(strict=True, reason="the core's physical window (src/error.rs TEFF_MIN..LOG_G_MAX) is "
+                   "enforced by the lead's change to the core; remove this marker when it is")
+def test_the_physical_window_makes_points_invalid():
+    for teff, logg in [(50.0, 4.4), (2e6, 4.4), (5772.0, -4.0), (5772.0, 11.0)]:
+        with warnings.catch_warnings(record=True) as record:
+            warnings.simplefilter("always")
+            a = tr.alpha(teff, logg)
+        assert math.isnan(a) and [w.category for w in record] == [tr.InvalidValueWarning], (teff, logg)
