@@ -292,7 +292,7 @@ test-valgrind: $(HARNESS)
 # venv of its own (benchmark-only, skipped with a message when pip cannot
 # reach PyPI).
 BENCH_VENV := target/bench-venv
-bench: lib $(BUILD)/synthetic_nonuniform.dat
+bench: lib wheel $(BUILD)/synthetic_nonuniform.dat
 	$(CC) -O2 -shared -fPIC -o $(BUILD)/libnoop.so bench/noop.c
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/cold_start bench/cold_start.c $(LDLIBS)
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/bench_abi bench/bench_abi.c $(LDLIBS) \
@@ -310,7 +310,7 @@ bench: lib $(BUILD)/synthetic_nonuniform.dat
 	@echo
 	@if [ ! -x $(BENCH_VENV)/bin/python ] || ! $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
 	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
-	$(BENCH_VENV)/bin/pip install --quiet ./python >/dev/null 2>&1 || echo "(pip could not install ./python)"; \
+	$(BENCH_VENV)/bin/pip install --quiet --force-reinstall --no-deps $(PY_WHEEL) >/dev/null 2>&1 || echo "(pip could not install the wheel $(PY_WHEEL))"; \
 	if $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then $(BENCH_VENV)/bin/python bench/scipy_alpha.py; \
 	else echo "(SciPy not available: pip could not install it; the comparison rows are skipped)"; fi
 

@@ -68,4 +68,6 @@ print(f"| | trampedach.alpha, the same 1e6 points in one call, per point | {py[0
 vec_file = root / "target/harness/bench_alpha_vec_min_ns.txt"
 if vec_file.exists():
     c = float(vec_file.read_text())
-    print(f"ALPHA_INTERP_VEC (a) per point min {c:.1f} ns: trampedach.alpha is {py[0] / c:.2f}x that; SciPy vectorised {vec[0] / py[0]:.1f}x trampedach.alpha")
+    verdict = "within" if py[0] <= 1.5 * c else "NOT within"
+    print(f"ALPHA_INTERP_VEC (a) per point min {c:.1f} ns: trampedach.alpha is {py[0] / c:.2f}x that "
+          f"({verdict} the 1.5x target); SciPy vectorised {vec[0] / py[0]:.1f}x trampedach.alpha")

@@ -45,8 +45,10 @@ def test_numpydoc(name):
 
     o = obj(name)
     # Not required: an extended summary (ES01) and See Also (SA01) everywhere;
-    # the records document their fields as Attributes, not Parameters (PR01).
-    ignore = {"ES01", "SA01"}
+    # the records document their fields as Attributes, not Parameters (PR01);
+    # the summary on the line of the opening quotes, as PEP 257 has it (GL01,
+    # which older numpydoc releases check).
+    ignore = {"ES01", "SA01", "GL01"}
     if isinstance(o, type) and issubclass(o, tuple):
         ignore |= {"PR01"}
     errors = [(code, msg) for code, msg in validate("trampedach." + name)["errors"] if code not in ignore]
