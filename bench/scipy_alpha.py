@@ -2,7 +2,8 @@
 (log10 Teff, log g of Table 1) for alpha, vectorised, per point: what a
 modeller might otherwise reach for; and, when it is installed in the venv,
 the Python package's trampedach.alpha on the same points against
-ALPHA_INTERP_VEC through the C ABI. Benchmark-only; never needed by make test."""
+ALPHA_INTERP_VEC through the C ABI (ctypes, one call for all points), timed in
+turns in this process. Benchmark-only; never needed by make test."""
 import pathlib
 import sys
 import time
@@ -55,8 +56,31 @@ import warnings
 # Table 1's Teff are whole kelvin: a few hull points fall just outside the file's grid.
 warnings.simplefilter("ignore", trampedach.OutsideGridWarning)
 teff, logg = 10 ** xy[:, 0], xy[:, 1].copy()
+
+# ALPHA_INTERP_VEC through the C ABI on the same points in one call, timed
+# in turns with trampedach.alpha in this process (the same load on the machine).
+import ctypes
+
+lib_path = root / "target/release/libtrampedach.so"
+vec_c = None
+if lib_path.exists():
+    lib = ctypes.CDLL(str(lib_path))
+    n_c = ctypes.c_int32(len(teff))
+    out = np.empty_like(teff)
+    ierr = np.empty(len(teff), dtype=np.int32)
+    dp = ctypes.POINTER(ctypes.c_double)
+
+    def c_vec():
+        t = time.perf_counter()
+        lib.alpha_interp_vec_(ctypes.byref(n_c), teff.ctypes.data_as(dp), logg.ctypes.data_as(dp),
+                              out.ctypes.data_as(dp), ierr.ctypes.data_as(ctypes.POINTER(ctypes.c_int32)))
+        return (time.perf_counter() - t) / len(teff) * 1e9
+
+    vec_c = []
 py = []
 for _ in range(7):
+    if vec_c is not None:
+        vec_c.append(c_vec())
     t = time.perf_counter()
     trampedach.alpha(teff, logg)
     py.append((time.perf_counter() - t) / len(teff) * 1e9)
@@ -65,9 +89,12 @@ print()
 print(f"| Python package {trampedach.__version__} | workload | min ns | median | max |")
 print("| --- | --- | ---: | ---: | ---: |")
 print(f"| | trampedach.alpha, the same 1e6 points in one call, per point | {py[0]:6.1f} | {py[3]:6.1f} | {py[-1]:6.1f} |")
-vec_file = root / "target/harness/bench_alpha_vec_min_ns.txt"
-if vec_file.exists():
-    c = float(vec_file.read_text())
+if vec_c is not None:
+    vec_c.sort()
+    c = vec_c[0]
+    print(f"| | ALPHA_INTERP_VEC (ctypes), the same 1e6 points in one call, per point | {c:6.1f} | {vec_c[3]:6.1f} | {vec_c[-1]:6.1f} |")
     verdict = "within" if py[0] <= 1.5 * c else "NOT within"
-    print(f"ALPHA_INTERP_VEC (a) per point min {c:.1f} ns: trampedach.alpha is {py[0] / c:.2f}x that "
-          f"({verdict} the 1.5x target); SciPy vectorised {vec[0] / py[0]:.1f}x trampedach.alpha")
+    print(f"trampedach.alpha is {py[0] / c:.2f}x ALPHA_INTERP_VEC per point (minima; {verdict} the 1.5x target); "
+          f"SciPy vectorised {vec[0] / py[0]:.1f}x trampedach.alpha")
+else:
+    print(f"({lib_path} not built: no ALPHA_INTERP_VEC row)")
