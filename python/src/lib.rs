@@ -1,6 +1,6 @@
 //! The compiled half of the Python package `trampedach`: the safe Rust core
 //! (not the C ABI) over one-dimensional float64 arrays. Broadcasting,
-//! shapes, warnings and records are the Python half's (`trampedach/_api.py`);
+//! shapes, warnings and records are the Python half's (`trampedach/_grid.py`);
 //! `trampedach/_core.pyi` declares what this module defines.
 //!
 //! Every loop returns its outputs, two counts: points whose arguments were

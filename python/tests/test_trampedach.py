@@ -12,8 +12,6 @@ import math
 import os
 import pathlib
 import pickle
-import sys
-import threading
 import warnings
 from concurrent.futures import ThreadPoolExecutor
 

@@ -27,28 +27,10 @@ Examples
 trampedach.Grid('table1')
 """
 
-from ._api import (
-    RELATIONS,
-    TRIANGULATIONS,
-    Boundary,
-    DataError,
-    Grid,
-    Hopf,
-    Hopf2,
-    InvalidValueWarning,
-    OutsideGridWarning,
-    T,
-    TemperatureD,
-    alpha,
-    atmosphere,
-    gradr_factor,
-    hopf_q,
-    outside,
-    photosphere,
-    sigma_alpha,
-    tau_eff,
-    tau_of_T,
-)
+from ._base import RELATIONS, TRIANGULATIONS, DataError, InvalidValueWarning, OutsideGridWarning
+from ._functions import T, alpha, atmosphere, gradr_factor, hopf_q, outside, photosphere, sigma_alpha, tau_eff, tau_of_T
+from ._grid import Grid
+from ._records import Boundary, Hopf, Hopf2, TemperatureD
 from ._core import version as _version
 
 __version__: str = _version()
