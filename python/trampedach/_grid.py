@@ -70,8 +70,8 @@ _INVALID = """InvalidValueWarning
 _OUTSIDE = """OutsideGridWarning
         Where (teff, logg) is outside the grid's triangles: the value there
         is that of the nearest point of their boundary."""
-_RANGE = """The grid of the 37 simulations spans Teff of about 4000 to 6900 K and
-    log g of 2.2 to 4.74 (Fig. 1 of [1]_); values are interpolated linearly
+_RANGE = """The grid of the 37 simulations spans Teff of about 4190 to 6900 K and
+    log g of 2.2 to 4.74 (Table 1 of [2]_); values are interpolated linearly
     on its triangles in (log10 Teff, log g), and constant along the nearest
     boundary point outside them. Arguments broadcast as NumPy's do: scalars
     give a float, arrays an array of the broadcast shape (int, float32,
@@ -262,7 +262,7 @@ class Grid:
     Returns
     -------
     float or numpy.ndarray
-        The mixing-length parameter, dimensionless (about 1.6 to 2.1 on the grid); NaN where the
+        The mixing-length parameter, dimensionless (1.55 to 2.06 at the simulations); NaN where the
         arguments are invalid.
 
     Warns
@@ -400,8 +400,8 @@ class Grid:
     @_doc(f"""The generalised Hopf function q(tau) of the relation, and its derivatives.
 
     T^4 = 3/4 Teff^4 (tau + q(tau)) defines q; the grid relation
-    interpolates the q(tau) of the simulations (eq. 7 and Fig. 4 of [1]_),
-    the others are closed forms or a single table.
+    interpolates the q(tau) of the simulations [1]_, the others are closed
+    forms or a single table.
 
     Parameters
     ----------
@@ -624,8 +624,10 @@ class Grid:
 
     @_doc(f"""The factor 1 + dq/dtau of the radiative gradient at tau.
 
-    In the atmosphere of a model with a T(tau) relation, the radiative
-    gradient is the diffusion one times this factor (eq. 35 of [1]_).
+    The diffusion approximation gives d T^4/d tau = 3/4 Teff^4, the T(tau)
+    relation 3/4 Teff^4 (1 + dq/dtau): for the structure to follow the
+    relation, a code's radiative gradient is multiplied by this factor
+    (MESA's gradr_factor, ASTEC's tgrfct). Deep down it tends to 1.
 
     Parameters
     ----------
