@@ -16,10 +16,6 @@ from . import _core
 
 #: An output: a float for scalar arguments, an array of their broadcast shape.
 Floats = Union[float, NDArray[np.float64]]
-#: A path as open() takes it (str or os.PathLike of str).
-PathLike = Union[str, "os.PathLike[str]"]
-#: The opacity callable of atmosphere.
-Opacity = Callable[[float, float], Tuple[float, float, float]]
 
 RELATIONS: Tuple[str, ...] = tuple(_core.RELATIONS)
 TRIANGULATIONS: Tuple[str, ...] = tuple(_core.TRIANGULATIONS)
@@ -50,7 +46,7 @@ def _doc(text: str) -> Callable[[_F], _F]:
     """The docstring `text`, with the references put in at {references}."""
 
     def set_doc(obj: _F) -> _F:
-        obj.__doc__ = text.replace("{references}", _REFERENCES.strip("\n"))
+        obj.__doc__ = text.replace("{references}", _REFERENCES.strip())
         return obj
 
     return set_doc

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import threading
-from typing import Any, Callable, Literal, Optional, Union, overload
+from typing import Any, Callable, Literal, Optional, Tuple, Union, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._base import Floats, Opacity, _F, _public
+from ._base import _F, _public
 from ._grid import Grid
 from ._records import Boundary, Hopf, Hopf2, TemperatureD
 
@@ -54,7 +54,7 @@ def alpha(teff: float, logg: float) -> float: ...
 @overload
 def alpha(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.alpha)
-def alpha(teff: ArrayLike, logg: ArrayLike) -> Floats:
+def alpha(teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]:
     return _grid().alpha(teff, logg)
 
 
@@ -63,7 +63,7 @@ def sigma_alpha(teff: float, logg: float) -> float: ...
 @overload
 def sigma_alpha(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.sigma_alpha)
-def sigma_alpha(teff: ArrayLike, logg: ArrayLike) -> Floats:
+def sigma_alpha(teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]:
     return _grid().sigma_alpha(teff, logg)
 
 
@@ -85,7 +85,7 @@ def hopf_q(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Litera
 @overload
 def hopf_q(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[2]) -> Hopf2: ...
 @_for_module(Grid.hopf_q)
-def hopf_q(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: int = 0) -> Union[Floats, Hopf, Hopf2]:
+def hopf_q(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: int = 0) -> Union[float, NDArray[np.float64], Hopf, Hopf2]:
     return _grid().hopf_q(teff, logg, tau, derivatives)  # type: ignore[call-overload, no-any-return]
 
 
@@ -96,7 +96,7 @@ def T(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[Fal
 @overload
 def T(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[True]) -> TemperatureD: ...
 @_for_module(Grid.T)
-def T(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: bool = False) -> Union[Floats, TemperatureD]:
+def T(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: bool = False) -> Union[float, NDArray[np.float64], TemperatureD]:
     return _grid().T(teff, logg, tau, derivatives)  # type: ignore[call-overload, no-any-return]
 
 
@@ -105,7 +105,7 @@ def tau_of_T(teff: float, logg: float, T: float) -> float: ...
 @overload
 def tau_of_T(teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.tau_of_T)
-def tau_of_T(teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> Floats:
+def tau_of_T(teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> Union[float, NDArray[np.float64]]:
     return _grid().tau_of_T(teff, logg, T)
 
 
@@ -114,7 +114,7 @@ def tau_eff(teff: float, logg: float) -> float: ...
 @overload
 def tau_eff(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.tau_eff)
-def tau_eff(teff: ArrayLike, logg: ArrayLike) -> Floats:
+def tau_eff(teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]:
     return _grid().tau_eff(teff, logg)
 
 
@@ -123,7 +123,7 @@ def gradr_factor(teff: float, logg: float, tau: float) -> float: ...
 @overload
 def gradr_factor(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.gradr_factor)
-def gradr_factor(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> Floats:
+def gradr_factor(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> Union[float, NDArray[np.float64]]:
     return _grid().gradr_factor(teff, logg, tau)
 
 
@@ -133,7 +133,7 @@ def photosphere(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, kappa: ArrayLi
 
 
 @_for_module(Grid.atmosphere)
-def atmosphere(teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Opacity,
+def atmosphere(teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
                tolerance: Optional[float] = None) -> Boundary:
     return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance)
 

@@ -11,7 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._base import Floats, Opacity, PathLike, _doc, _public, _warn
+from ._base import Floats, _doc, _public, _warn
 from ._records import Boundary, Hopf, Hopf2, TemperatureD
 
 # --- arguments and results -----------------------------------------------------
@@ -34,7 +34,7 @@ def _floats(args: Tuple[ArrayLike, ...], names: Tuple[str, ...]) -> Tuple[list[N
     return [np.ascontiguousarray(x, dtype=np.float64).ravel() for x in shaped], shape
 
 
-def _shaped(x: NDArray[np.float64], shape: Tuple[int, ...]) -> Floats:
+def _shaped(x: NDArray[np.float64], shape: Tuple[int, ...]) -> Union[float, NDArray[np.float64]]:
     return float(x[0]) if shape == () else x.reshape(shape)
 
 
@@ -141,7 +141,7 @@ class Grid:
 
     __slots__ = ("_core", "_path", "_key")
 
-    def __init__(self, path: Optional[PathLike] = None, triangulation: str = "routine", relation: str = "grid") -> None:
+    def __init__(self, path: Union[str, os.PathLike[str], None] = None, triangulation: str = "routine", relation: str = "grid") -> None:
         """Load a grid; see help(trampedach.Grid)."""
         if path is not None and not isinstance(path, (str, os.PathLike)):
             raise TypeError(f"path must be a str, an os.PathLike or None, not {type(path).__name__}")
@@ -262,8 +262,8 @@ class Grid:
     Returns
     -------
     float or numpy.ndarray
-        The mixing-length parameter, dimensionless (1.55 to 2.06 at the simulations); NaN where the
-        arguments are invalid.
+        The mixing-length parameter, dimensionless (1.55 to 2.06 at the
+        simulations); NaN where the arguments are invalid.
 
     Warns
     -----
@@ -290,7 +290,7 @@ class Grid:
     >>> np.round(grid.alpha([4500, 5500, 6500], 4.0), 4)
     array([1.8448, 1.7564, 1.6612])
     """)
-    def alpha(self, teff: ArrayLike, logg: ArrayLike) -> Floats:
+    def alpha(self, teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]:
         return _run(self._core.alpha, "alpha", ("teff", "logg"), (teff, logg))[0]
 
     @overload
@@ -334,7 +334,7 @@ class Grid:
     >>> round(grid.sigma_alpha(5772, 4.438), 4)
     0.0305
     """)
-    def sigma_alpha(self, teff: ArrayLike, logg: ArrayLike) -> Floats:
+    def sigma_alpha(self, teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]:
         return _run(self._core.sigma_alpha, "sigma_alpha", ("teff", "logg"), (teff, logg))[0]
 
     @overload
@@ -449,7 +449,7 @@ class Grid:
     >>> round(h.q, 4), round(h.dq_dtau, 4)
     (0.8095, 0.2578)
     """)
-    def hopf_q(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: int = 0) -> Union[Floats, Hopf, Hopf2]:
+    def hopf_q(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: int = 0) -> Union[float, NDArray[np.float64], Hopf, Hopf2]:
         names = ("teff", "logg", "tau")
         if derivatives == 0:
             return _run(self._core.hopf_q, "hopf_q", names, (teff, logg, tau))[0]
@@ -512,7 +512,7 @@ class Grid:
     >>> round(d.dT_dtau, 2)
     928.46
     """)
-    def T(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: bool = False) -> Union[Floats, TemperatureD]:
+    def T(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: bool = False) -> Union[float, NDArray[np.float64], TemperatureD]:
         names = ("teff", "logg", "tau")
         if derivatives:
             return TemperatureD(*_run(self._core.t_of_tau_d, "T", names, (teff, logg, tau)))
@@ -568,7 +568,7 @@ class Grid:
     >>> round(grid.tau_of_T(5772, 4.438, grid.T(5772, 4.438, 0.1)), 12)
     0.1
     """)
-    def tau_of_T(self, teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> Floats:
+    def tau_of_T(self, teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> Union[float, NDArray[np.float64]]:
         return _run(self._core.tau_of_t, "tau_of_T", ("teff", "logg", "T"), (teff, logg, T))[0]
 
     @overload
@@ -614,7 +614,7 @@ class Grid:
     >>> round(trampedach.Grid(relation="eddington").tau_eff(5772, 4.438), 12)
     0.666666666667
     """)
-    def tau_eff(self, teff: ArrayLike, logg: ArrayLike) -> Floats:
+    def tau_eff(self, teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]:
         return _run(self._core.tau_eff, "tau_eff", ("teff", "logg"), (teff, logg))[0]
 
     @overload
@@ -666,7 +666,7 @@ class Grid:
     >>> round(grid.gradr_factor(5772, 4.438, 0.5), 4)
     1.2578
     """)
-    def gradr_factor(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> Floats:
+    def gradr_factor(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> Union[float, NDArray[np.float64]]:
         return _run(self._core.gradr_factor, "gradr_factor", ("teff", "logg", "tau"), (teff, logg, tau))[0]
 
     @_doc(f"""The simple photosphere at tau with a constant opacity kappa.
@@ -782,7 +782,7 @@ class Grid:
     >>> round(math.exp(b.lnP) / (10 ** 4.438 * (2 / 3) / 0.3), 6)
     1.0
     """)
-    def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Opacity,
+    def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
                    tolerance: Optional[float] = None) -> Boundary:
         if not callable(kappa):
             raise TypeError("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)")
