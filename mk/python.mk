@@ -15,7 +15,8 @@ WHEEL_DIR := target/wheels
 PY_WHEEL   = $(wildcard $(WHEEL_DIR)/trampedach-$(VERSION)-cp39-abi3-*.whl)
 PY_TEST_DEPS := pytest numpydoc mypy typing_extensions
 # The PATH less every directory that holds cargo or rustc: the tests run
-# where a user without Rust would.
+# where a user without Rust would (programs run by absolute path, so an
+# empty PATH also works, as when cargo is in /usr/bin).
 PY_NO_RUST_PATH := $(shell p=; IFS=:; for d in $$PATH; do [ -x "$$d/cargo" ] || [ -x "$$d/rustc" ] || p="$$p$${p:+:}$$d"; done; echo "$$p")
 
 .PHONY: wheel
@@ -35,13 +36,13 @@ python-test: wheel lib $(CURVED)
 	@echo "== python: the wheel in a fresh venv ($(PY_VENV)), tests on a PATH without cargo"
 	@rm -rf $(PY_VENV) && python3 -m venv $(PY_VENV)
 	@$(PY_VENV)/bin/pip install --quiet $(PY_WHEEL) $(PY_TEST_DEPS) > $(BUILD)/pip.log 2>&1 || { cat $(BUILD)/pip.log; exit 1; }
-	@env PATH="$(PY_NO_RUST_PATH)" sh -c '! command -v cargo && ! command -v rustc' > /dev/null \
-	  && env PATH="$(PY_NO_RUST_PATH)" $(PY_VENV)/bin/python -c "import trampedach, sys; \
+	@$(QUIET) PATH="$(PY_NO_RUST_PATH)" /bin/sh -c '! command -v cargo && ! command -v rustc' > /dev/null \
+	  && $(QUIET) PATH="$(PY_NO_RUST_PATH)" $(PY_VENV)/bin/python -c "import trampedach, sys; \
 	    sys.exit(0 if trampedach.__file__.startswith('$(CURDIR)/$(PY_VENV)/') else 'imported from ' + trampedach.__file__)" \
 	  && echo "no cargo or rustc on the PATH; trampedach imported from the wheel in $(PY_VENV): 1 passed, 0 failed" \
 	  || { echo "0 passed, 1 failed"; exit 1; }
 	$(call run_quiet,python: pytest python/tests (the C ABI's numbers; warnings; exceptions; docstrings and their Examples),\
-	  env PATH="$(PY_NO_RUST_PATH)" TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
-	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(QUIET) $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
+	  $(QUIET) PATH="$(PY_NO_RUST_PATH)" TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
+	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
 	$(call run_quiet,python: mypy --strict on a user script (and the script run); stubtest on the extension's stub,\
-	  env PATH="$(PY_NO_RUST_PATH)" $(QUIET) $(PY_VENV)/bin/python python/tests/typing/check.py $(CURDIR)/$(BUILD)/mypy-cache)
+	  $(QUIET) PATH="$(PY_NO_RUST_PATH)" $(PY_VENV)/bin/python python/tests/typing/check.py $(CURDIR)/$(BUILD)/mypy-cache)

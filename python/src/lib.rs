@@ -95,7 +95,7 @@ fn to_py(py: Python<'_>, e: Error) -> PyErr {
         Error::Io { ref file, .. } => os_error(py, file, &e.description().to_string()),
         Error::NoHopfTable { .. } => DataError::new_err((
             format!(
-                "{}: use trampedach.Grid() (the embedded TtauFeH0.dat) or trampedach.Grid(path) for q(tau)",
+                "{}; use trampedach.Grid() (the embedded TtauFeH0.dat) or trampedach.Grid(path) of such a file",
                 e.description()
             ),
             None::<String>,

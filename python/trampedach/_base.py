@@ -157,7 +157,7 @@ class DataError(ValueError):
     ...     trampedach.Grid("table1").hopf_q(5772, 4.438, 0.5)
     ... except trampedach.DataError as e:
     ...     print(e.file, "|", e)
-    None | no q(tau) table: the compiled-in Table 1 has alpha only; q(tau) needs a grid file such as TtauFeH0.dat: use trampedach.Grid() (the embedded TtauFeH0.dat) or trampedach.Grid(path) for q(tau)
+    None | no q(tau) table: the compiled-in Table 1 has alpha only; q(tau) needs a grid file such as TtauFeH0.dat; use trampedach.Grid() (the embedded TtauFeH0.dat) or trampedach.Grid(path) of such a file
     """
 
     def __init__(self, message: str, file: Optional[str] = None, line: Optional[int] = None,
