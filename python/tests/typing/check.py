@@ -1,5 +1,5 @@
 """The types, as make test checks them (run by the test venv's python):
-mypy --strict passes on user_script.py; on user_errors.py it reports an error
+mypy --strict passes on the installed package and on user_script.py; on user_errors.py it reports an error
 on exactly the lines marked "# E:"; stubtest finds the stub _core.pyi true
 to the compiled module; user_script.py runs. Prints "N passed, M failed"."""
 
@@ -19,6 +19,9 @@ def mypy(*args):
 
 
 checks = []
+
+rc, out = mypy("-p", "trampedach")
+checks.append(("mypy --strict -p trampedach (the installed package's own annotations)", rc == 0, out))
 
 rc, out = mypy(os.path.join(HERE, "user_script.py"))
 checks.append(("mypy --strict user_script.py", rc == 0, out))
