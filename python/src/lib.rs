@@ -79,7 +79,8 @@ fn py_name(name: &str) -> &str {
 /// Why a point is invalid, in the Python functions' names.
 fn point_message(e: &Error) -> String {
     match e {
-        Error::InvalidArgument { name, value, expected } => format!("{} = {value}, expected {expected}", py_name(name)),
+        // Debug: the shortest text that reads back, with an exponent for big numbers.
+        Error::InvalidArgument { name, value, expected } => format!("{} = {value:?}, expected {expected}", py_name(name)),
         other => other.description().to_string(),
     }
 }

@@ -189,7 +189,7 @@ def test_invalid_points_are_nan_with_one_invalid_value_warning():
     assert len(record) == 1 and issubclass(tr.InvalidValueWarning, RuntimeWarning)
     assert not math.isnan(a[0]) and math.isnan(a[1]) and math.isnan(a[2])
     assert "at index 1: teff = NaN" in str(record[0].message)
-    with pytest.warns(tr.InvalidValueWarning, match="1 of 2 points invalid.*at index 1: tau = 0") as record:
+    with pytest.warns(tr.InvalidValueWarning, match="1 of 2 points invalid.*at index 1: tau = 0.0, expected") as record:
         q = tr.hopf_q(5772, 4.438, [0.5, 0.0])
     assert math.isnan(q[1])
     with pytest.warns(tr.InvalidValueWarning, match="1 of 2 points invalid.*at index 1: no solution: T = 100 K"):
@@ -204,14 +204,14 @@ def test_each_function_speaks_of_its_own_arguments():
     (logg, T: the Python names), and alpha's says nothing of tau."""
     cases = [
         (tr.alpha, (5772.0, math.nan), "logg = NaN"),
-        (tr.sigma_alpha, (-5.0, 4.4), "teff = -5"),
-        (tr.hopf_q, (5772.0, 4.4, -1.0), "tau = -1"),
+        (tr.sigma_alpha, (-5.0, 4.4), "teff = -5.0"),
+        (tr.hopf_q, (5772.0, 4.4, -1.0), "tau = -1.0"),
         (tr.T, (5772.0, 4.4, math.inf), "tau = inf"),
         (tr.tau_of_T, (5772.0, 4.4, math.nan), "T = NaN"),
         (tr.tau_eff, (5772.0, math.nan), "logg = NaN"),
-        (tr.gradr_factor, (5772.0, 4.4, 0.0), "tau = 0"),
-        (tr.photosphere, (5772.0, 4.4, 0.5, -1.0), "kappa = -1"),
-        (tr.atmosphere, (5772.0, 4.4, -1.0, power_law), "tau_base = -1"),
+        (tr.gradr_factor, (5772.0, 4.4, 0.0), "tau = 0.0"),
+        (tr.photosphere, (5772.0, 4.4, 0.5, -1.0), "kappa = -1.0"),
+        (tr.atmosphere, (5772.0, 4.4, -1.0, power_law), "tau_base = -1.0"),
     ]
     for f, args, reason in cases:
         with warnings.catch_warnings(record=True) as record:
@@ -224,6 +224,10 @@ def test_each_function_speaks_of_its_own_arguments():
         warnings.simplefilter("always")
         tr.alpha([5772.0, math.nan, 1e300], [math.nan, 4.4, 4.4])
     assert "tau" not in str(record[0].message) and "log_g" not in str(record[0].message)
+    with warnings.catch_warnings(record=True) as record:
+        warnings.simplefilter("always")
+        tr.hopf_q(5772.0, 4.4, -1e300)
+    assert str(record[0].message).endswith("tau = -1e300, expected a finite number > 0"), "a number as Python reads it"
 
 
 def test_outside_points_warn_once_and_can_be_silenced():
