@@ -50,7 +50,7 @@ def _for_module(method: Any) -> Callable[[_F], _F]:
 
 
 @overload
-def alpha(teff: float, logg: float) -> float: ...
+def alpha(teff: float, logg: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def alpha(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.alpha)
@@ -59,7 +59,7 @@ def alpha(teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64]]
 
 
 @overload
-def sigma_alpha(teff: float, logg: float) -> float: ...
+def sigma_alpha(teff: float, logg: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def sigma_alpha(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.sigma_alpha)
@@ -68,7 +68,7 @@ def sigma_alpha(teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.flo
 
 
 @overload
-def outside(teff: float, logg: float) -> bool: ...
+def outside(teff: float, logg: float) -> bool: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def outside(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.bool_]: ...
 @_for_module(Grid.outside)
@@ -77,7 +77,7 @@ def outside(teff: ArrayLike, logg: ArrayLike) -> Union[bool, NDArray[np.bool_]]:
 
 
 @overload
-def hopf_q(teff: float, logg: float, tau: float, derivatives: Literal[0] = ...) -> float: ...
+def hopf_q(teff: float, logg: float, tau: float, derivatives: Literal[0] = ...) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def hopf_q(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[0] = ...) -> NDArray[np.float64]: ...
 @overload
@@ -90,7 +90,7 @@ def hopf_q(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: int = 
 
 
 @overload
-def T(teff: float, logg: float, tau: float, derivatives: Literal[False] = ...) -> float: ...
+def T(teff: float, logg: float, tau: float, derivatives: Literal[False] = ...) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def T(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[False] = ...) -> NDArray[np.float64]: ...
 @overload
@@ -101,7 +101,7 @@ def T(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: bool = Fals
 
 
 @overload
-def tau_of_T(teff: float, logg: float, T: float) -> float: ...
+def tau_of_T(teff: float, logg: float, T: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def tau_of_T(teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.tau_of_T)
@@ -110,7 +110,7 @@ def tau_of_T(teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> Union[float, NDA
 
 
 @overload
-def tau_eff(teff: float, logg: float) -> float: ...
+def tau_eff(teff: float, logg: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def tau_eff(teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.tau_eff)
@@ -119,7 +119,7 @@ def tau_eff(teff: ArrayLike, logg: ArrayLike) -> Union[float, NDArray[np.float64
 
 
 @overload
-def gradr_factor(teff: float, logg: float, tau: float) -> float: ...
+def gradr_factor(teff: float, logg: float, tau: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
 @overload
 def gradr_factor(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> NDArray[np.float64]: ...
 @_for_module(Grid.gradr_factor)

@@ -246,7 +246,7 @@ class Grid:
         return {"teff": n[:, 0], "logg": n[:, 1], "alpha": n[:, 2], "sigma_alpha": n[:, 3]}
 
     @overload
-    def alpha(self, teff: float, logg: float) -> float: ...
+    def alpha(self, teff: float, logg: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def alpha(self, teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 
@@ -294,7 +294,7 @@ class Grid:
         return _run(self._core.alpha, "alpha", ("teff", "logg"), (teff, logg))[0]
 
     @overload
-    def sigma_alpha(self, teff: float, logg: float) -> float: ...
+    def sigma_alpha(self, teff: float, logg: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def sigma_alpha(self, teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 
@@ -338,7 +338,7 @@ class Grid:
         return _run(self._core.sigma_alpha, "sigma_alpha", ("teff", "logg"), (teff, logg))[0]
 
     @overload
-    def outside(self, teff: float, logg: float) -> bool: ...
+    def outside(self, teff: float, logg: float) -> bool: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def outside(self, teff: ArrayLike, logg: ArrayLike) -> NDArray[np.bool_]: ...
 
@@ -389,7 +389,7 @@ class Grid:
         return bool(out[0]) if shape == () else out.reshape(shape)
 
     @overload
-    def hopf_q(self, teff: float, logg: float, tau: float, derivatives: Literal[0] = ...) -> float: ...
+    def hopf_q(self, teff: float, logg: float, tau: float, derivatives: Literal[0] = ...) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def hopf_q(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[0] = ...) -> NDArray[np.float64]: ...
     @overload
@@ -460,7 +460,7 @@ class Grid:
         raise ValueError(f"derivatives must be 0, 1 or 2, not {derivatives!r}")
 
     @overload
-    def T(self, teff: float, logg: float, tau: float, derivatives: Literal[False] = ...) -> float: ...
+    def T(self, teff: float, logg: float, tau: float, derivatives: Literal[False] = ...) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def T(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, derivatives: Literal[False] = ...) -> NDArray[np.float64]: ...
     @overload
@@ -519,7 +519,7 @@ class Grid:
         return _run(self._core.t_of_tau, "T", names, (teff, logg, tau))[0]
 
     @overload
-    def tau_of_T(self, teff: float, logg: float, T: float) -> float: ...
+    def tau_of_T(self, teff: float, logg: float, T: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def tau_of_T(self, teff: ArrayLike, logg: ArrayLike, T: ArrayLike) -> NDArray[np.float64]: ...
 
@@ -572,7 +572,7 @@ class Grid:
         return _run(self._core.tau_of_t, "tau_of_T", ("teff", "logg", "T"), (teff, logg, T))[0]
 
     @overload
-    def tau_eff(self, teff: float, logg: float) -> float: ...
+    def tau_eff(self, teff: float, logg: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def tau_eff(self, teff: ArrayLike, logg: ArrayLike) -> NDArray[np.float64]: ...
 
@@ -618,7 +618,7 @@ class Grid:
         return _run(self._core.tau_eff, "tau_eff", ("teff", "logg"), (teff, logg))[0]
 
     @overload
-    def gradr_factor(self, teff: float, logg: float, tau: float) -> float: ...
+    def gradr_factor(self, teff: float, logg: float, tau: float) -> float: ...  # type: ignore[overload-overlap, unused-ignore]
     @overload
     def gradr_factor(self, teff: ArrayLike, logg: ArrayLike, tau: ArrayLike) -> NDArray[np.float64]: ...
 

@@ -3,6 +3,7 @@ the types mypy infers are those trampedach returns."""
 
 import math
 import warnings
+from typing import Optional
 
 import numpy as np
 from numpy.typing import NDArray
@@ -54,5 +55,5 @@ try:
 except FileNotFoundError as e:
     missing: str = str(e.filename)
 except trampedach.DataError as e:
-    line: int | None = e.line
+    line: Optional[int] = e.line
 print(f"alpha = {a:.4f}, {len(alphas)} alphas, T(1) = {d.T:.1f} K, lnP = {b.lnP:.3f}")
