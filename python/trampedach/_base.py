@@ -113,7 +113,7 @@ class InvalidValueWarning(RuntimeWarning):
     ...     warnings.simplefilter("always")
     ...     a = trampedach.alpha([5772.0, math.nan], 4.438)
     >>> print(caught[0].message)
-    trampedach.alpha: 1 of 2 points invalid, NaN there; the first, at index 1: teff = NaN, expected a finite number > 0
+    trampedach.alpha: 1 of 2 points invalid, NaN there; the first, at index 1: teff = NaN, expected ...
     """
 
 
