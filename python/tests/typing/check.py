@@ -34,8 +34,12 @@ got = {int(m.group(1)) for m in re.finditer(r"^[^:\n]*user_errors\.py:(\d+): err
 checks.append((f"mypy --strict user_errors.py: errors on lines {sorted(want)}", rc == 1 and got == want,
                f"errors on lines {sorted(got)}\n{out}"))
 
-r = subprocess.run([sys.executable, "-m", "mypy.stubtest", "--mypy-config-file", os.devnull, "trampedach._core"],
-                   capture_output=True, text=True, env={**os.environ, "MYPY_CACHE_DIR": CACHE})
+os.makedirs(CACHE, exist_ok=True)
+config = os.path.join(CACHE, "stubtest.ini")  # stubtest takes its cache directory from a config file
+with open(config, "w") as f:
+    f.write(f"[mypy]\ncache_dir = {CACHE}\n")
+r = subprocess.run([sys.executable, "-m", "mypy.stubtest", "--mypy-config-file", config, "trampedach._core"],
+                   capture_output=True, text=True)
 checks.append(("stubtest trampedach._core", r.returncode == 0, r.stdout + r.stderr))
 
 script = os.path.join(HERE, "user_script.py")
