@@ -323,11 +323,20 @@ def test_a_file_that_cannot_be_read_raises_the_oserror_open_raises(tmp_path):
     locked.write_bytes(pathlib.Path(os.environ["TRAMPEDACH_REAL"]).read_bytes())
     locked.chmod(0)
     try:
-        if os.geteuid() != 0:  # root reads any file: no EACCES to provoke
+        if os.geteuid() != 0:
             with pytest.raises(PermissionError):
                 tr.Grid(locked)
+        elif os.environ.get("TRAMPEDACH_SKIPPED"):  # root reads any file: no EACCES to provoke
+            note = "python: PermissionError from an unreadable file: the tests run as root, who reads any file\n"
+            skipped = pathlib.Path(os.environ["TRAMPEDACH_SKIPPED"])
+            if note not in (skipped.read_text() if skipped.exists() else ""):
+                with open(skipped, "a") as f:
+                    f.write(note)
     finally:
         locked.chmod(0o600)
+    with pytest.raises(OSError) as e:  # ENAMETOOLONG: an errno without a subclass of its own
+        tr.Grid(tmp_path / ("x" * 300))
+    assert e.value.errno == errno.ENAMETOOLONG and type(e.value) is OSError
     with pytest.raises(TypeError, match="path must be a str"):
         tr.Grid(42)
 
