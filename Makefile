@@ -11,6 +11,7 @@
 #   make tool       the ttau command-line tool (target/release/ttau)
 #   make header     regenerate include/trampedach.h with cbindgen
 #   make bench      ns per call through the .so, the atmosphere, cold start, SciPy
+#   make wheel      the Python package's abi3 wheel (mk/python.mk, docs/python.md)
 #   make astec-ttau target/astec/ttau.o, the ASTEC T(tau) routine (examples/astec)
 #   make test-valgrind  the Fortran and C harnesses under valgrind
 #   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
@@ -45,7 +46,7 @@ NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
 .PHONY: all lib tool header check-header test test-summary fpe-test check-readme prereqs cargo-test clippy docs harness symbols demo check-data \
-        install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau python-test
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau python-test wheel
 
 all: lib
 
@@ -264,15 +265,6 @@ install-test: lib
 	@cmp -s $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt && echo "make uninstall left the prefix as it was: 1 passed, 0 failed" \
 	  || { echo "make uninstall left:"; diff $(INSTALL_TEST)/before.txt $(INSTALL_TEST)/after.txt; exit 1; }
 
-# The Python package (python/): pip install into a throwaway venv, then pytest
-# against the C ABI of the same library.
-PY_VENV := target/py-venv
-python-test: lib $(CURVED)
-	@echo "== python: pip install ./python into a fresh venv (compiles the extension)"
-	@rm -rf $(PY_VENV) && python3 -m venv $(PY_VENV)
-	@$(PY_VENV)/bin/pip install --quiet ./python pytest > $(BUILD)/pip.log 2>&1 || { cat $(BUILD)/pip.log; exit 1; }
-	$(call run_quiet,python: pytest python/tests,TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
-	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(QUIET) $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
 
 # The ASTEC T(tau) routine, and its tests against stand-in common blocks.
 ASTEC := examples/astec
@@ -310,7 +302,7 @@ test-valgrind: $(HARNESS)
 # venv of its own (benchmark-only, skipped with a message when pip cannot
 # reach PyPI).
 BENCH_VENV := target/bench-venv
-bench: lib $(BUILD)/synthetic_nonuniform.dat
+bench: lib wheel $(BUILD)/synthetic_nonuniform.dat
 	$(CC) -O2 -shared -fPIC -o $(BUILD)/libnoop.so bench/noop.c
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/cold_start bench/cold_start.c $(LDLIBS)
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/bench_abi bench/bench_abi.c $(LDLIBS) \
@@ -328,7 +320,7 @@ bench: lib $(BUILD)/synthetic_nonuniform.dat
 	@echo
 	@if [ ! -x $(BENCH_VENV)/bin/python ] || ! $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then \
 	  python3 -m venv $(BENCH_VENV) && $(BENCH_VENV)/bin/pip install --quiet numpy scipy >/dev/null; fi; \
-	$(BENCH_VENV)/bin/pip install --quiet ./python >/dev/null 2>&1 || echo "(pip could not install ./python)"; \
+	$(BENCH_VENV)/bin/pip install --quiet --force-reinstall --no-deps $(PY_WHEEL) >/dev/null 2>&1 || echo "(pip could not install the wheel $(PY_WHEEL))"; \
 	if $(BENCH_VENV)/bin/python -c "import scipy" 2>/dev/null; then $(BENCH_VENV)/bin/python bench/scipy_alpha.py; \
 	else echo "(SciPy not available: pip could not install it; the comparison rows are skipped)"; fi
 
@@ -375,3 +367,5 @@ uninstall:
 
 clean:
 	$(CARGO) clean
+
+include mk/python.mk
