@@ -44,6 +44,5 @@ python-test: wheel lib $(CURVED)
 	$(call run_quiet,python: pytest python/tests (the C ABI's numbers; warnings; exceptions; docstrings and their Examples),\
 	  $(QUIET) PATH="$(PY_NO_RUST_PATH)" TRAMPEDACH_SKIPPED=$(CURDIR)/$(BUILD)/skipped.txt TRAMPEDACH_LIB=$(LIB) TRAMPEDACH_SYNTHETIC=$(CURDIR)/$(CURVED) \
 	  TRAMPEDACH_REAL=$(CURDIR)/data/TtauFeH0.dat $(PY_VENV)/bin/python -m pytest -q -p no:cacheprovider -W error python/tests)
-	@[ "$$(id -u)" != 0 ] || echo "(as root: the PermissionError check is skipped: root reads any file; noted in $(BUILD)/skipped.txt)"
 	$(call run_quiet,python: mypy --strict on a user script (and the script run); stubtest on the extension's stub,\
 	  $(QUIET) PATH="$(PY_NO_RUST_PATH)" $(PY_VENV)/bin/python python/tests/typing/check.py $(CURDIR)/$(BUILD)/mypy-cache)

@@ -12,6 +12,9 @@ import math
 import os
 import pathlib
 import pickle
+import shutil
+import subprocess
+import sys
 import warnings
 from concurrent.futures import ThreadPoolExecutor
 
@@ -326,11 +329,23 @@ def test_a_file_that_cannot_be_read_raises_the_oserror_open_raises(tmp_path):
         if os.geteuid() != 0:
             with pytest.raises(PermissionError):
                 tr.Grid(locked)
-        elif os.environ.get("TRAMPEDACH_SKIPPED"):  # root reads any file: no EACCES to provoke
-            note = "python: PermissionError from an unreadable file: the tests run as root, who reads any file\n"
-            skipped = pathlib.Path(os.environ["TRAMPEDACH_SKIPPED"])
-            if note not in (skipped.read_text() if skipped.exists() else ""):
-                with open(skipped, "a") as f:
+        else:
+            # Root reads any file: the check runs in a child without the
+            # capabilities that let root ignore a file's mode bits.
+            setpriv = shutil.which("setpriv") or "/usr/bin/setpriv"
+            code = (
+                "import sys, trampedach\n"
+                "try:\n    trampedach.Grid(sys.argv[1])\nexcept PermissionError as e:\n"
+                "    sys.exit(0 if e.errno == 13 and e.filename == sys.argv[1] else repr(e))\n"
+                "sys.exit('no PermissionError')\n"
+            )
+            if os.path.exists(setpriv):
+                r = subprocess.run([setpriv, "--bounding-set=-dac_override,-dac_read_search", sys.executable, "-c", code, str(locked)],
+                                   capture_output=True, text=True)
+                assert r.returncode == 0, r.stdout + r.stderr
+            elif os.environ.get("TRAMPEDACH_SKIPPED"):
+                note = "python: PermissionError from an unreadable file: run as root, and no setpriv to drop root's capabilities\n"
+                with open(os.environ["TRAMPEDACH_SKIPPED"], "a") as f:
                     f.write(note)
     finally:
         locked.chmod(0o600)
@@ -469,8 +484,6 @@ def test_constant_kappa_atmosphere_is_g_tau_over_kappa():
     assert abs(b.dlnP_dlnkap + 1) < 1e-9
 
 
-@pytest.mark.xfail(strict=True, reason="the core's physical window (src/error.rs TEFF_MIN..LOG_G_MAX) is "
-                   "enforced by the lead's change to the core; remove this marker when it is")
 def test_the_physical_window_makes_points_invalid():
     for teff, logg in [(50.0, 4.4), (2e6, 4.4), (5772.0, -4.0), (5772.0, 11.0)]:
         with warnings.catch_warnings(record=True) as record:
