@@ -81,7 +81,7 @@ pub const DEFAULT_TOLERANCE: f64 = 5e-9;
 
 /// Start depth tau0 = f min(shallowest depth wanted, top of the relation / f)
 /// with this f by default (module documentation).
-pub const DEFAULT_START_FACTOR: f64 = 1e-4;
+pub const DEFAULT_START_FACTOR: f64 = 1e-5;
 
 /// A tabulated depth is a step boundary where the jump of d2q/dx2 there,
 /// times this, exceeds tol (tau + q): about the error of a step of a fifth
@@ -118,6 +118,7 @@ pub struct Atmosphere<'a> {
     tol: f64,
     start_factor: f64,
     max_steps: usize,
+    prad_top: bool,
 }
 
 /// The state: ln P and its sensitivities to ln Teff, ln g, ln kappa.
@@ -125,7 +126,17 @@ type State = [f64; 4];
 
 impl<'a> Atmosphere<'a> {
     pub(crate) fn new(ttau: Ttau<'a>) -> Atmosphere<'a> {
-        Atmosphere { ttau, tol: DEFAULT_TOLERANCE, start_factor: DEFAULT_START_FACTOR, max_steps: 5000 }
+        Atmosphere { ttau, tol: DEFAULT_TOLERANCE, start_factor: DEFAULT_START_FACTOR, max_steps: 5000, prad_top: true }
+    }
+
+    /// Whether P(0), the pressure at tau -> 0, is the radiation pressure
+    /// a T(0)^4 / 3 (true, the default) or 0 (false: P is then the weight
+    /// of the column alone, and a caller whose P counts radiation adds it
+    /// itself). T(0) is the relation's own T at tau -> 0, so P(0) =
+    /// (a/4) Teff^4 q(0) and the partials include its dependence on Teff
+    /// and g (through q(0) on the grid).
+    pub fn radiation_at_top(self, on: bool) -> Atmosphere<'a> {
+        Atmosphere { prad_top: on, ..self }
     }
 
     /// The absolute error allowed per step in ln P and in each partial
@@ -185,7 +196,7 @@ impl<'a> Atmosphere<'a> {
         Self::check_point(teff, log_g)?;
         let tau_base = error::positive("tau_base", tau_base)?;
         let local = self.ttau.local(teff, log_g, true)?;
-        let p = Problem::new(&local, log_g);
+        let p = Problem::new(&local, log_g, self.prad_top);
         let mut evals = 0;
         let mut kap = |lnp: f64, lnt: f64| {
             evals += 1;
@@ -199,12 +210,13 @@ impl<'a> Atmosphere<'a> {
             .map_err(|e| stopped(e, tau_base))?;
         stats.evaluations = evals;
         let (lnt, dlnt_dlnteff, dlnt_dlng) = p.temperature(tau_base);
+        let [lnp, dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap] = p.result(&y);
         let value = AtmosphereBase {
-            lnp: y[0],
+            lnp,
             lnt,
-            dlnp_dlnteff: y[1],
-            dlnp_dlng: y[2],
-            dlnp_dlnkap: y[3],
+            dlnp_dlnteff,
+            dlnp_dlng,
+            dlnp_dlnkap,
             dlnt_dlnteff,
             dlnt_dlng,
             stats,
@@ -242,7 +254,7 @@ impl<'a> Atmosphere<'a> {
         let Some((&first, &last)) = tau.first().zip(tau.last()) else {
             return Ok((local.location, Stats::default()));
         };
-        let p = Problem::new(&local, log_g);
+        let p = Problem::new(&local, log_g, self.prad_top);
         let mut evals = 0;
         let mut kap = |lnp: f64, lnt: f64| {
             evals += 1;
@@ -255,7 +267,7 @@ impl<'a> Atmosphere<'a> {
         let ((), mut stats) = {
             let mut out = |d: &ode::Dense<1>| {
                 while next < tau.len() && tau[next].ln() <= d.x0 + d.h {
-                    lnp[next] = d.at(tau[next].ln())[0];
+                    lnp[next] = p.pressure(d.at(tau[next].ln())[0]).lnp;
                     next += 1;
                 }
                 Ok(())
@@ -266,7 +278,7 @@ impl<'a> Atmosphere<'a> {
                 ode::integrate(|s, y: &[f64; 1]| p.rhs_p(s, y, &mut kap), s0, [y0[0]], s1, control, |s| p.next_kink(s, control.tol_at(s)), &mut out)
                     .map_err(|e| stopped(e, last))?;
             // The last depth is the end point itself, not an interpolation.
-            lnp[tau.len() - 1] = y[0];
+            lnp[tau.len() - 1] = p.pressure(y[0]).lnp;
             ((), stats)
         };
         stats.evaluations = evals;
@@ -365,16 +377,58 @@ fn stopped(e: Stop<Error>, tau_target: f64) -> Error {
     }
 }
 
-/// One atmosphere: the relation at its point, and ln g.
+/// ln(e^x + e^y), without overflow when either dwarfs the other.
+#[inline]
+fn ln_add(x: f64, y: f64) -> f64 {
+    let (big, small) = if x > y { (x, y) } else { (y, x) };
+    if small == f64::NEG_INFINITY { big } else { big + (small - big).exp().ln_1p() }
+}
+
+/// One atmosphere: the relation at its point, ln g, and P(0).
+///
+/// The state is y = ln Q, Q = P - P(0) the weight of the column above
+/// (Q ~ tau^(1/(1+a)) at the top, where P itself tends to P(0)), and its
+/// sensitivities; kappa is the caller's at P = P(0) + Q.
 struct Problem<'l, 'a> {
     local: &'l Local<'a>,
     ln_g: f64,
     ln_teff: f64,
+    /// ln P(0) (-inf without it), and d ln P(0) / d ln Teff, d ln g.
+    ln_p0: f64,
+    dlnp0: (f64, f64),
+}
+
+/// ln P at one depth: from y = ln Q, with r = P(0)/P.
+#[derive(Clone, Copy)]
+struct Pressure {
+    lnp: f64,
+    r: f64,
 }
 
 impl<'l, 'a> Problem<'l, 'a> {
-    fn new(local: &'l Local<'a>, log_g: f64) -> Self {
-        Problem { local, ln_g: log_g * LN_10, ln_teff: local.teff.ln() }
+    fn new(local: &'l Local<'a>, log_g: f64, prad_top: bool) -> Self {
+        let ln_teff = local.teff.ln();
+        let (ln_p0, dlnp0) = if prad_top {
+            // q(0): q at the smallest positive tau (q is held or linear there).
+            let top = local.q_grad(f64::MIN_POSITIVE);
+            ((0.25 * RADIATION_A).ln() + 4.0 * ln_teff + top.q.ln(), (4.0 + top.dq_du / (top.q * LN_10), top.dq_dv / (top.q * LN_10)))
+        } else {
+            (f64::NEG_INFINITY, (0.0, 0.0))
+        };
+        Problem { local, ln_g: log_g * LN_10, ln_teff, ln_p0, dlnp0 }
+    }
+
+    #[inline]
+    fn pressure(&self, y: f64) -> Pressure {
+        let lnp = ln_add(self.ln_p0, y);
+        Pressure { lnp, r: (self.ln_p0 - lnp).exp() }
+    }
+
+    /// ln P and its partials at the base from the state.
+    fn result(&self, y: &State) -> [f64; 4] {
+        let p = self.pressure(y[0]);
+        let (q, r) = (1.0 - p.r, p.r);
+        [p.lnp, q * y[1] + r * self.dlnp0.0, q * y[2] + r * self.dlnp0.1, q * y[3]]
     }
 
     /// ln T at tau and its partials in ln Teff and ln g at fixed tau.
@@ -401,22 +455,26 @@ impl<'l, 'a> Problem<'l, 'a> {
     }
 
     /// y(tau0) and its sensitivities (module documentation), s0 = ln tau0.
+    /// First Newton's method on the local power law kappa ~ Q^a, then on
+    /// the quadrature of the layer above, whose exact derivatives give the
+    /// sensitivities.
     fn start(&self, s0: f64, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<State, Error> {
         let tau0 = s0.exp();
-        let (lnt, dlnt_dlnteff, dlnt_dlng) = self.temperature(tau0);
+        let lnt0 = self.lnt(tau0);
         let ln_gt = self.ln_g + s0;
         let fail = |reason| Err(Error::Integration { tau_reached: tau0, tau_target: tau0, reason });
-        // First the local power law kappa ~ P^a: Newton on
-        // r(y) = y - ln((1 + a) g tau0 / kappa(y)), r' = 1 + a.
+        // r(y) = y - ln((1 + a) g tau0 / kappa(y)), r' = 1 + a, a = d ln kappa / d ln Q.
         let mut y = ln_gt;
-        let mut o = kap(y, lnt)?;
+        let mut a = 0.0;
         for k in 0.. {
-            if !(o.dlnkap_dlnp > -1.0) {
-                return fail("d ln kappa / d ln P <= -1 at the top: no atmosphere starts from P = 0");
+            let p = self.pressure(y);
+            let o = kap(p.lnp, lnt0)?;
+            a = o.dlnkap_dlnp * (1.0 - p.r);
+            if !(a > -1.0) {
+                return fail("d ln kappa / d ln P <= -1 at the top: no atmosphere starts from P = P(0)");
             }
-            let step = (y - ((1.0 + o.dlnkap_dlnp).ln() + ln_gt - o.kappa.ln())) / (1.0 + o.dlnkap_dlnp);
+            let step = (y - ((1.0 + a).ln() + ln_gt - o.kappa.ln())) / (1.0 + a);
             y -= step;
-            o = kap(y, lnt)?;
             if step.abs() <= 1e-6 {
                 break;
             }
@@ -424,38 +482,41 @@ impl<'l, 'a> Problem<'l, 'a> {
                 return fail("the starting pressure did not converge");
             }
         }
-        // Then integral_0^P kappa(P', T(tau(P'))) dP' = g tau0, the integral
-        // as (P/c) sum_j W_j e^(w_j a0/c) kappa(P_j, T(tau_j)) with
-        // P_j = P e^(-w_j/c), c = 1 + a0: exact for kappa ~ P^a0, where the
-        // depth of P_j is tau_j = tau0 e^(-w_j). d ln I / d ln P = P kappa / I.
-        let c = 1.0 + o.dlnkap_dlnp;
-        let lnt_j = LAGUERRE.map(|(w, _)| self.lnt(tau0 * (-w).exp()));
-        let (mut slope, mut mean_b) = (c, o.dlnkap_dlnt);
+        let c = 1.0 + a;
+        let nodes = LAGUERRE.map(|(w, _)| self.temperature(tau0 * (-w).exp()));
         for k in 0.. {
-            let (mut sum, mut sum_b) = (0.0, 0.0);
-            for ((w, weight), &lnt_w) in LAGUERRE.iter().zip(&lnt_j) {
-                let ok = kap(y - w / c, lnt_w)?;
-                let term = weight * (w * (c - 1.0) / c).exp() * ok.kappa;
-                sum += term;
-                sum_b += term * ok.dlnkap_dlnt;
-            }
-            let ln_i = y - c.ln() + sum.ln();
-            o = kap(y, lnt)?;
-            slope = (y + o.kappa.ln() - ln_i).exp();
-            // d ln I / d ln T0: the mean of d ln kappa / d ln T, weighted by kappa.
-            mean_b = sum_b / sum;
-            let step = (ln_i - ln_gt) / slope;
+            let q = self.quadrature(y, c, &nodes, kap)?;
+            let step = (q.ln_i - ln_gt) / q.dy;
             y -= step;
             if step.abs() <= 1e-12 {
-                break;
+                // ln I(y, theta) = ln g + ln tau0: d ln I/dy S + d ln I/dtheta = d ln g/dtheta.
+                let k = 1.0 / q.dy;
+                return Ok([y, -q.dteff * k, (1.0 - q.dg) * k, -k]);
             }
             if k == 20 {
                 return fail("the starting pressure did not converge");
             }
         }
-        // Differentiate ln I(P0, T0) = ln (g tau0): slope d ln P0 + mean_b d ln T0 = d ln g.
-        let k = 1.0 / slope;
-        Ok([y, -mean_b * dlnt_dlnteff * k, (1.0 - mean_b * dlnt_dlng) * k, -k])
+        unreachable!()
+    }
+
+    /// integral_0^Q kappa(P(0) + Q', T(tau(Q'))) dQ' as
+    /// (Q/c) sum_j W_j e^(w_j (c-1)/c) kappa(P(0) + Q_j, T(tau_j)),
+    /// Q_j = Q e^(-w_j/c) at tau_j = tau0 e^(-w_j) (exact for kappa ~ Q^(c-1)
+    /// at constant T), with its derivatives in y = ln Q, ln Teff and ln g.
+    fn quadrature(&self, y: f64, c: f64, nodes: &[(f64, f64, f64); 8], kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<Quadrature, Error> {
+        let (mut sum, mut sum_a, mut sum_t, mut sum_g) = (0.0, 0.0, 0.0, 0.0);
+        for ((w, weight), &(lnt, dt_dteff, dt_dg)) in LAGUERRE.iter().zip(nodes) {
+            let p = self.pressure(y - w / c);
+            let o = kap(p.lnp, lnt)?;
+            let term = weight * (w * (c - 1.0) / c).exp() * o.kappa;
+            let ar = o.dlnkap_dlnp * p.r;
+            sum += term;
+            sum_a += term * o.dlnkap_dlnp * (1.0 - p.r);
+            sum_t += term * (o.dlnkap_dlnt * dt_dteff + ar * self.dlnp0.0);
+            sum_g += term * (o.dlnkap_dlnt * dt_dg + ar * self.dlnp0.1);
+        }
+        Ok(Quadrature { ln_i: y - c.ln() + sum.ln(), dy: 1.0 + sum_a / sum, dteff: sum_t / sum, dg: sum_g / sum })
     }
 
     /// dy/ds and the sensitivity equations.
@@ -463,17 +524,33 @@ impl<'l, 'a> Problem<'l, 'a> {
     fn rhs(&self, s: f64, y: &State, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<State, Error> {
         let tau = s.exp();
         let (lnt, dlnt_dlnteff, dlnt_dlng) = self.temperature(tau);
-        let o = kap(y[0], lnt)?;
+        let p = self.pressure(y[0]);
+        let o = kap(p.lnp, lnt)?;
         let f = (s + self.ln_g - o.kappa.ln() - y[0]).exp();
         let (a, b) = (o.dlnkap_dlnp, o.dlnkap_dlnt);
-        let dfdy = -f * (1.0 + a);
-        Ok([f, dfdy * y[1] - f * b * dlnt_dlnteff, dfdy * y[2] + f * (1.0 - b * dlnt_dlng), dfdy * y[3] - f])
+        // kappa moves with ln Q as a (1 - r), with ln P(0) as a r.
+        let (aq, ar) = (a * (1.0 - p.r), a * p.r);
+        let dfdy = -f * (1.0 + aq);
+        Ok([
+            f,
+            dfdy * y[1] - f * (b * dlnt_dlnteff + ar * self.dlnp0.0),
+            dfdy * y[2] + f * (1.0 - b * dlnt_dlng - ar * self.dlnp0.1),
+            dfdy * y[3] - f,
+        ])
     }
 
     /// dy/ds alone, for profiles.
     #[inline]
     fn rhs_p(&self, s: f64, y: &[f64; 1], kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<[f64; 1], Error> {
-        let o = kap(y[0], self.lnt(s.exp()))?;
+        let o = kap(self.pressure(y[0]).lnp, self.lnt(s.exp()))?;
         Ok([(s + self.ln_g - o.kappa.ln() - y[0]).exp()])
     }
+}
+
+/// The layer above the start: ln I and its derivatives.
+struct Quadrature {
+    ln_i: f64,
+    dy: f64,
+    dteff: f64,
+    dg: f64,
 }

@@ -40,3 +40,24 @@ pub fn toy(lnp: f64, lnt: f64) -> Result<Opacity, i64> {
     let dlnkap_dlnt = (8.5 * h_minus + es * (1.0 - ion) * t / 800.0) / kappa;
     Ok(Opacity { kappa, dlnkap_dlnp, dlnkap_dlnt })
 }
+
+/// The radiation density constant a = 4 sigma / c, erg cm^-3 K^-4 (CODATA
+/// 2018 sigma, exact c: MESA's crad).
+pub const A_RAD: f64 = 4.0 * 5.670374419e-5 / 2.99792458e10;
+
+/// The problem of the comparison with MESA's atm module (docs/performance.md):
+/// kappa = 2.5e-31 rho^(1/2) T^9 for an ideal gas of mean molecular weight
+/// 0.6 with radiation, P the total pressure: rho = (P - a T^4/3) mu m_u / (k T).
+/// A gas pressure <= 0 is the routine's failure (ierr 1).
+pub fn h_minus_rad(lnp: f64, lnt: f64) -> Result<Opacity, i64> {
+    let (p, t) = (lnp.exp(), lnt.exp());
+    let prad = A_RAD * t.powi(4) / 3.0;
+    let pgas = p - prad;
+    if !(pgas > 0.0) {
+        return Err(1);
+    }
+    let rho = pgas * 0.6 * M_U / (K_B * t);
+    let kappa = 2.5e-31 * rho.sqrt() * t.powi(9);
+    // d ln rho / d ln P = P / Pgas; d ln rho / d ln T = -4 Prad/Pgas - 1.
+    Ok(Opacity { kappa, dlnkap_dlnp: 0.5 * p / pgas, dlnkap_dlnt: 9.0 - 0.5 * (1.0 + 4.0 * prad / pgas) })
+}
