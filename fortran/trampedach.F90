@@ -43,7 +43,7 @@ module trampedach
 
   public :: alpha_interp, alpha_interp_d, alpha_interp_vec, alpha_sigma
   public :: hopf_q, hopf_q2, hopf_q_vec, t_of_tau, t_of_tau_d, tau_of_t, ttau_gradr_factor
-  public :: ttau_atmosphere, ttau_atmosphere_profile, ttau_photosphere, ttau_kap_fn
+  public :: ttau_atmosphere, ttau_atmosphere_profile, ttau_photosphere, ttau_kap_fn, ttau_set_atmosphere
   public :: ttau_init, ttau_set_triangulation, ttau_set_relation, ttau_errmsg, ttau_errmsg_len, ttau_ierr_string
   public :: ttau_load_count, ttau_version
 
@@ -165,6 +165,17 @@ module trampedach
       real(c_double), intent(out) :: lnp, lnt, dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng
       integer(ttau_int), intent(out) :: ierr
     end subroutine ttau_atmosphere
+
+    ! The settings of ttau_atmosphere and ttau_atmosphere_profile for the
+    ! process: tol the error allowed per step (0: the default 5e-9, else
+    ! 1e-14 to 1e-2), prad_top 1 for P(0) = a T(0)^4/3 at the top (the
+    ! default), 0 for P(0) = 0. ierr -1 for a bad argument.
+    subroutine ttau_set_atmosphere(tol, prad_top, ierr) bind(C, name='ttau_set_atmosphere_')
+      import :: c_double, ttau_int
+      real(c_double), intent(in) :: tol
+      integer(ttau_int), intent(in) :: prad_top
+      integer(ttau_int), intent(out) :: ierr
+    end subroutine ttau_set_atmosphere
 
     ! The simple photosphere: ln P and ln T at tau with a constant kappa,
     ! P = tau g/kappa + a T(0)^4/3, and their partials at fixed tau, kappa.

@@ -79,6 +79,31 @@ typedef int trampedach_int;
 #define TRAMPEDACH_IERR_OPACITY -6
 
 /*
+ The physical window of (Teff, log g), K and log10(g / cm s^-2): every
+ routine refuses a point outside it with IERR -1, since no star a stellar
+ code models with this boundary has such values and they are what a wrong
+ argument (single precision passed for double, a unit slip) looks like.
+ Inside it but outside the grid the answer is IERR 1 and the nearest
+ boundary value. The README argues for the bounds.
+ */
+#define TEFF_MIN 100.0
+
+/*
+ Upper end of the Teff window, K (see [`TEFF_MIN`]).
+ */
+#define TEFF_MAX 1.0e6
+
+/*
+ Lower end of the log g window (see [`TEFF_MIN`]).
+ */
+#define LOG_G_MIN -3.0
+
+/*
+ Upper end of the log g window (see [`TEFF_MIN`]).
+ */
+#define LOG_G_MAX 10.0
+
+/*
  The radiation density constant a = 4 sigma / c, erg cm^-3 K^-4 (sigma
  = 5.670374419e-5 erg cm^-2 s^-1 K^-4, c = 2.99792458e10 cm/s, CODATA 2018).
  */
@@ -278,6 +303,44 @@ void trampedach_alpha_interp_vec(const trampedach_int *n,
                                  const double *logg,
                                  double *alpha,
                                  trampedach_int *ierr);
+
+/*
+ The settings of TTAU_ATMOSPHERE and TTAU_ATMOSPHERE_PROFILE for the
+ whole process: TOL the absolute error allowed per integration step in
+ ln P and each partial (0 for the default 5e-9, else 1e-14 to 1e-2;
+ docs/atmosphere.md gives what each costs), PRAD_TOP 1 for P(0) =
+ a T(0)^4/3 at tau -> 0 (the default: the radiation pressure of the
+ relation's T(0), a = 7.5657e-15 erg cm^-3 K^-4, with its partials),
+ 0 for P(0) = 0 (a caller that adds it itself).
+
+ Fortran: `CALL TTAU_SET_ATMOSPHERE(TOL, PRAD_TOP, IERR)`. IERR: 0, -1
+ bad argument (the settings are then unchanged). Call it at set-up,
+ before any parallel region: it may be called again at any time (it is
+ one atomic word, safe from any thread), and each integration uses the
+ settings it finds when it starts.
+
+ # Safety
+ Every pointer must be null or point to a valid variable of its type.
+ */
+void ttau_set_atmosphere_(const double *tol, const trampedach_int *prad_top, trampedach_int *ierr);
+
+/*
+ Alias of `ttau_set_atmosphere_`.
+
+ # Safety
+ As `ttau_set_atmosphere_`.
+ */
+void ttau_set_atmosphere__(const double *tol, const trampedach_int *prad_top, trampedach_int *ierr);
+
+/*
+ Alias of `ttau_set_atmosphere_`.
+
+ # Safety
+ As `ttau_set_atmosphere_`.
+ */
+void trampedach_set_atmosphere(const double *tol,
+                               const trampedach_int *prad_top,
+                               trampedach_int *ierr);
 
 /*
  The outer boundary condition: ln P and ln T at optical depth TAUB from

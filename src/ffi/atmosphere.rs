@@ -4,13 +4,46 @@ use std::ffi::c_void;
 
 use super::args::{arg, input, length, opacity, output, point};
 use super::boundary::{Outputs, arrays, scalar};
-use super::process::ttau;
+use super::boundary::status_only;
+use super::process::{atmosphere, set_atmosphere, ttau};
 use super::{FInt, KapFn};
 use crate::atmosphere::AtmosphereBase;
 
 impl Outputs<7> for AtmosphereBase {
     fn outputs(&self) -> [f64; 7] {
         [self.lnp, self.lnt, self.dlnp_dlnteff, self.dlnp_dlng, self.dlnp_dlnkap, self.dlnt_dlnteff, self.dlnt_dlng]
+    }
+}
+
+export! {
+    /// The settings of TTAU_ATMOSPHERE and TTAU_ATMOSPHERE_PROFILE for the
+    /// whole process: TOL the absolute error allowed per integration step in
+    /// ln P and each partial (0 for the default 5e-9, else 1e-14 to 1e-2;
+    /// docs/atmosphere.md gives what each costs), PRAD_TOP 1 for P(0) =
+    /// a T(0)^4/3 at tau -> 0 (the default: the radiation pressure of the
+    /// relation's T(0), a = 7.5657e-15 erg cm^-3 K^-4, with its partials),
+    /// 0 for P(0) = 0 (a caller that adds it itself).
+    ///
+    /// Fortran: `CALL TTAU_SET_ATMOSPHERE(TOL, PRAD_TOP, IERR)`. IERR: 0, -1
+    /// bad argument (the settings are then unchanged). Call it at set-up,
+    /// before any parallel region: it may be called again at any time (it is
+    /// one atomic word, safe from any thread), and each integration uses the
+    /// settings it finds when it starts.
+    ///
+    /// # Safety
+    /// Every pointer must be null or point to a valid variable of its type.
+    aka [ttau_set_atmosphere__, trampedach_set_atmosphere]
+    fn ttau_set_atmosphere_(tol: *const f64, prad_top: *const FInt, ierr: *mut FInt) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            status_only(ierr, || {
+                let tol = arg(tol, "tol")?;
+                if prad_top.is_null() {
+                    return Err(crate::error::Error::InvalidArgument { name: "prad_top", value: f64::NAN, expected: "a non-null pointer" });
+                }
+                set_atmosphere(tol, *prad_top)
+            })
+        }
     }
 }
 
@@ -57,7 +90,7 @@ export! {
                 let (t, l) = point(teff, logg)?;
                 let tau_base = arg(tau_base, "tau_base")?;
                 let kap = opacity(kap, kdata)?;
-                ttau()?.atmosphere().base(t, l, tau_base, kap)
+                atmosphere()?.base(t, l, tau_base, kap)
             })
         }
     }
@@ -98,7 +131,7 @@ export! {
                 len?;
                 let (t, l) = point(teff, logg)?;
                 let kap = opacity(kap, kdata)?;
-                let (location, _) = ttau()?.atmosphere().profile(t, l, tau_s, lnp_s, lnt_s, kap)?;
+                let (location, _) = atmosphere()?.profile(t, l, tau_s, lnp_s, lnt_s, kap)?;
                 Ok(location)
             })
         }

@@ -10,7 +10,7 @@
 //! life of the process. The T(tau) relation is fixed likewise, by
 //! `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
 
-use std::sync::atomic::{AtomicI32, Ordering};
+use std::sync::atomic::{AtomicI32, AtomicU64, Ordering};
 
 use once_cell::sync::OnceCell;
 
@@ -19,6 +19,7 @@ use crate::error::Error;
 use crate::grid::Grid;
 use crate::relation::Relation;
 use crate::triangulation::Topology;
+use super::FInt;
 
 /// The one load of the process: what was asked for, and its outcome.
 pub(super) struct Loaded {
@@ -76,6 +77,36 @@ fn relation() -> Result<Relation, Error> {
 /// The process's relation on the process's grid.
 pub(super) fn ttau() -> Result<crate::Ttau<'static>, Error> {
     Ok(grid()?.ttau(relation()?))
+}
+
+/// The atmosphere's settings of TTAU_SET_ATMOSPHERE in one word, so that a
+/// call reads both at once: the tolerance's bits (0.0 for the default) and,
+/// in the sign bit (a tolerance is never negative), P(0) left out.
+static ATMOSPHERE: AtomicU64 = AtomicU64::new(0);
+const NO_PRAD_TOP: u64 = 1 << 63;
+
+/// Smallest and largest tolerance TTAU_SET_ATMOSPHERE accepts (0 is the default).
+pub(super) const TOL_RANGE: (f64, f64) = (1e-14, 1e-2);
+
+pub(super) fn set_atmosphere(tol: f64, prad_top: FInt) -> Result<(), Error> {
+    if !(tol == 0.0 || (TOL_RANGE.0..=TOL_RANGE.1).contains(&tol)) {
+        return Err(Error::InvalidArgument { name: "tol", value: tol, expected: "0 (the default) or a tolerance in [1e-14, 1e-2]" });
+    }
+    let prad = match prad_top {
+        1 => 0,
+        0 => NO_PRAD_TOP,
+        _ => return Err(Error::InvalidArgument { name: "prad_top", value: prad_top as f64, expected: "1 (P(0) = a T(0)^4/3) or 0 (P(0) = 0)" }),
+    };
+    ATMOSPHERE.store((tol + 0.0).to_bits() | prad, Ordering::Relaxed);
+    Ok(())
+}
+
+/// The process's atmosphere: its relation with the settings of TTAU_SET_ATMOSPHERE.
+pub(super) fn atmosphere() -> Result<crate::Atmosphere<'static>, Error> {
+    let word = ATMOSPHERE.load(Ordering::Relaxed);
+    let tol = f64::from_bits(word & !NO_PRAD_TOP);
+    let atm = ttau()?.atmosphere().radiation_at_top(word & NO_PRAD_TOP == 0);
+    Ok(if tol > 0.0 { atm.tolerance(tol) } else { atm })
 }
 
 /// The process's relation when it is already fixed as the grid: the short

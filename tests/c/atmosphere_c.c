@@ -1,8 +1,10 @@
 /* The outer boundary condition through the C ABI: TTAU_ATMOSPHERE and
  * TTAU_ATMOSPHERE_PROFILE with C opacity routines, on the SYNTHETIC curved
  * grid loaded through TRAMPEDACH_DATA (synthetic numbers, not the paper's).
- * Closed forms: constant kappa gives P = g tau / kappa; kappa = k0 P^a gives
- * P^(1+a) = (1+a) g tau / k0. */
+ * Closed forms: constant kappa gives P = g tau / kappa + P(0), P(0) =
+ * a T(0)^4/3 by default (TTAU_PHOTOSPHERE's formula), or 0 after
+ * TTAU_SET_ATMOSPHERE(0, 0); kappa = k0 P^a gives
+ * P^(1+a) - P(0)^(1+a) = (1+a) g tau / k0. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -55,9 +57,65 @@ int main(void) {
     trampedach_int ierr;
     struct kdata d = {0x7e57, 0.37, 0.0, 0, 0, 0.0, 0.0};
 
-    /* Constant kappa: P = g tau / kappa exactly, with exact partials. */
+    /* By default P(0) = a T(0)^4/3: with a constant kappa the atmosphere is
+     * TTAU_PHOTOSPHERE's closed form, partials included (q(0) moves with
+     * Teff and g on the grid). */
     double taus[4] = {2.0 / 3.0, 1.0, 10.0, 100.0};
-    int k;
+    int k, m;
+    for (k = 0; k < 4; k++) {
+        double ph[7], at[7];
+        trampedach_int e;
+        ttau_photosphere_(&teff, &logg, &taus[k], &d.k0, &ph[0], &ph[1], &ph[2], &ph[3], &ph[4], &ph[5], &ph[6], &e);
+        ttau_atmosphere_(&teff, &logg, &taus[k], power_law, &d, &at[0], &at[1], &at[2], &at[3], &at[4], &at[5], &at[6], &ierr);
+        int same = e == 0 && ierr == 0;
+        for (m = 0; m < 7; m++) same = same && fabs(at[m] - ph[m]) < 1e-10;
+        check(same, "P(0) = a T(0)^4/3 by default: constant kappa gives TTAU_PHOTOSPHERE's P and partials");
+        check(at[2] > 1e-7, "P(0) gives ln P a Teff dependence");
+    }
+    /* kappa = k0 P^a with P(0): P^(1+a) = P(0)^(1+a) + (1+a) g tau / k0. */
+    {
+        double tb0 = 2.0 / 3.0, ph[7];
+        trampedach_int e;
+        ttau_photosphere_(&teff, &logg, &tb0, &d.k0, &ph[0], &ph[1], &ph[2], &ph[3], &ph[4], &ph[5], &ph[6], &e);
+        double p0 = exp(ph[0]) - g * tb0 / d.k0;
+        struct kdata d2 = {0x7e57, 1e-3, 0.5, 0, 0, 0.0, 0.0};
+        ttau_atmosphere_(&teff, &logg, &tb0, power_law, &d2, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+        double want = log(pow(p0, 1.5) + 1.5 * g * tb0 / 1e-3) / 1.5;
+        check(ierr == 0 && p0 > 0.0 && fabs(lnp - want) < 1e-9, "kappa ~ P^0.5 with P(0): closed form");
+    }
+
+    /* TTAU_SET_ATMOSPHERE: bad arguments give -1 and a message, and change nothing. */
+    double tol = -1.0, nan_tol = NAN, big = 0.1, tol0 = 0.0, tol_fine = 1e-12;
+    trampedach_int on = 1, off = 0, two = 2;
+    ttau_set_atmosphere_(&tol, &off, &ierr);
+    check(ierr == -1 && strstr(message(), "tol") != NULL, "TTAU_SET_ATMOSPHERE: TOL < 0 gives -1 and a message");
+    trampedach_set_atmosphere(&nan_tol, &off, &ierr);
+    check(ierr == -1, "TTAU_SET_ATMOSPHERE: TOL = NaN gives -1");
+    ttau_set_atmosphere_(&big, &off, &ierr);
+    check(ierr == -1, "TTAU_SET_ATMOSPHERE: TOL > 1e-2 gives -1");
+    ttau_set_atmosphere_(&tol0, &two, &ierr);
+    check(ierr == -1 && strstr(message(), "prad_top") != NULL, "TTAU_SET_ATMOSPHERE: PRAD_TOP = 2 gives -1 and a message");
+    ttau_set_atmosphere_(NULL, &off, &ierr);
+    check(ierr == -1, "TTAU_SET_ATMOSPHERE: null TOL gives -1");
+    ttau_set_atmosphere_(&tol0, NULL, &ierr);
+    check(ierr == -1, "TTAU_SET_ATMOSPHERE: null PRAD_TOP gives -1");
+    ttau_atmosphere_(&teff, &logg, &taus[0], power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    check(ierr == 0 && exp(lnp) > g * taus[0] / 0.37 * (1 + 1e-9), "after bad settings P(0) is still in");
+    /* A tighter tolerance costs more opacity calls. */
+    int calls_default = d.calls;
+    ttau_atmosphere_(&teff, &logg, &taus[3], power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    calls_default = d.calls - calls_default;
+    trampedach_set_atmosphere(&tol_fine, &on, &ierr);
+    check(ierr == 0, "TTAU_SET_ATMOSPHERE(1e-12, 1): 0");
+    int calls_fine = d.calls;
+    ttau_atmosphere_(&teff, &logg, &taus[3], power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
+    calls_fine = d.calls - calls_fine;
+    check(ierr == 0 && calls_fine > calls_default, "TOL = 1e-12 takes more opacity calls than the default");
+
+    /* Without P(0) (TTAU_SET_ATMOSPHERE(0, 0): the default tolerance, P(0) = 0),
+     * P = g tau / kappa exactly, with exact partials. */
+    ttau_set_atmosphere_(&tol0, &off, &ierr);
+    check(ierr == 0, "TTAU_SET_ATMOSPHERE(0, 0): 0");
     for (k = 0; k < 4; k++) {
         ttau_atmosphere_(&teff, &logg, &taus[k], power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
         check(ierr == 0 && fabs(exp(lnp) / (g * taus[k] / 0.37) - 1.0) < 1e-10, "constant kappa: P = g tau / kappa");
@@ -135,5 +193,5 @@ int main(void) {
     ttau_atmosphere_profile_(&teff, &logg, &n, NULL, power_law, &d, NULL, NULL, &ierr);
     check(ierr == 0, "profile: N = 0 is fine");
 
-    return summary(40);
+    return summary(60);
 }

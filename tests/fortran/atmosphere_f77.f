@@ -1,8 +1,9 @@
 C     TTAU_ATMOSPHERE and TTAU_ATMOSPHERE_PROFILE from Fortran 77: fixed
 C     form, implicit typing, EXTERNAL opacity routines, KDATA an array.
 C     The SYNTHETIC curved grid is named by TRAMPEDACH_DATA. Closed forms:
-C     constant kappa gives P = g tau/kappa; kappa = k0 P**a gives
-C     P**(1+a) = (1+a) g tau/k0.
+C     constant kappa gives P = g tau/kappa + P(0), P(0) = a T(0)**4/3
+C     by default (TTAU_PHOTOSPHERE's P), 0 after TTAU_SET_ATMOSPHERE(0, 0);
+C     kappa = k0 P**a with P(0) = 0 gives P**(1+a) = (1+a) g tau/k0.
       PROGRAM ATMF77
       IMPLICIT DOUBLE PRECISION (A-H,O-Z)
       EXTERNAL POWKAP, FAILKP
@@ -17,6 +18,27 @@ C     Constant kappa = 0.37: RDATA = (k0, a, calls).
       RDATA(2) = 0D0
       RDATA(3) = 0D0
       TAUB = 2D0/3D0
+C     By default P(0) = a T(0)**4/3: TTAU_PHOTOSPHERE's closed form.
+      CALL TTAU_ATMOSPHERE(TEFF, GLOG, TAUB, POWKAP, RDATA, PLN, TLN,
+     &     DPT, DPG, DPK, DTT, DTG, IERR)
+      CALL TTAU_PHOTOSPHERE(TEFF, GLOG, TAUB, 0.37D0, QLN, QTLN,
+     &     DQT, DQG, DQK, DQTT, DQTG, IERR2)
+      CALL CHECK(IERR .EQ. 0 .AND. IERR2 .EQ. 0 .AND.
+     &     ABS(PLN - QLN) .LT. 1D-10 .AND. ABS(DPT - DQT) .LT. 1D-10
+     &     .AND. ABS(DPG - DQG) .LT. 1D-10 .AND. DPT .GT. 1D-7,
+     &     'P(0) by default: the photosphere''s P and partials')
+C     TTAU_SET_ATMOSPHERE: bad arguments give -1 and a message.
+      CALL TTAU_SET_ATMOSPHERE(-1D0, 0, IERR)
+      CALL TTAU_ERRMSG(MSG)
+      CALL CHECK(IERR .EQ. -1 .AND. INDEX(MSG, 'tol') .GT. 0,
+     &     'TTAU_SET_ATMOSPHERE: TOL < 0 gives -1')
+      CALL TTAU_SET_ATMOSPHERE(0D0, 3, IERR)
+      CALL TTAU_ERRMSG(MSG)
+      CALL CHECK(IERR .EQ. -1 .AND. INDEX(MSG, 'prad_top') .GT. 0,
+     &     'TTAU_SET_ATMOSPHERE: PRAD_TOP = 3 gives -1')
+C     Without P(0): P = g tau/kappa.
+      CALL TTAU_SET_ATMOSPHERE(0D0, 0, IERR)
+      CALL CHECK(IERR .EQ. 0, 'TTAU_SET_ATMOSPHERE(0, 0): IERR 0')
       CALL TTAU_ATMOSPHERE(TEFF, GLOG, TAUB, POWKAP, RDATA, PLN, TLN,
      &     DPT, DPG, DPK, DTT, DTG, IERR)
       CALL CHECK(IERR .EQ. 0, 'constant kappa: IERR 0')
@@ -76,7 +98,7 @@ C     The radiative-gradient factor and HOPF_Q2 from F77.
       CALL TTAU_GRADR_FACTOR(TEFF, GLOG, 0.5D0, F, IERR2)
       CALL CHECK(IERR .EQ. 0 .AND. IERR2 .EQ. 0 .AND. F .EQ. 1D0 + DQ,
      &     'TTAU_GRADR_FACTOR = 1 + dq/dtau of HOPF_Q2')
-      CALL SUMMARY(14)
+      CALL SUMMARY(19)
       END
 C
 C     kappa = RDATA(1) * P**RDATA(2); counts its calls in RDATA(3).

@@ -42,6 +42,13 @@ program atmosphere_f90
   call check(ierr == ttau_ok, 'TTAU_INIT loads the synthetic grid')
   g = 10.0_dp**4.1_dp
   law = power_law(2e-3_dp, 1.0_dp)
+  ! The closed forms below are those of P(0) = 0.
+  call ttau_set_atmosphere(1e-15_dp, 0_ttau_int, ierr)
+  call check(ierr == ttau_invalid, 'ttau_set_atmosphere: tol < 1e-14 gives ttau_invalid')
+  call ttau_set_atmosphere(0.0_dp, -1_ttau_int, ierr)
+  call check(ierr == ttau_invalid, 'ttau_set_atmosphere: prad_top = -1 gives ttau_invalid')
+  call ttau_set_atmosphere(1e-10_dp, 0_ttau_int, ierr)
+  call check(ierr == ttau_ok, 'ttau_set_atmosphere(1e-10, 0): ttau_ok')
   call ttau_atmosphere(5400.0_dp, 4.1_dp, 3.0_dp, kap, c_loc(law), lnp, lnt, d(1), d(2), d(3), d(4), d(5), ierr)
   call check(ierr == ttau_ok, 'ttau_atmosphere: IERR 0')
   call check(abs(lnp - log(2 * g * 3 / 2e-3_dp) / 2) < 1e-9_dp, 'kappa ~ P: P^2 = 2 g tau / k0')
@@ -58,5 +65,5 @@ program atmosphere_f90
   call check(ierr == ttau_outside .and. lnp == lnp, 'outside the grid: ttau_outside, a value')
   call ttau_atmosphere(5400.0_dp, 4.1_dp, 0.0_dp, kap, c_loc(law), lnp, lnt, d(1), d(2), d(3), d(4), d(5), ierr)
   call check(ierr == ttau_invalid .and. lnp /= lnp, 'tau_base = 0: ttau_invalid, NaN')
-  call summary(12)
+  call summary(15)
 end program atmosphere_f90

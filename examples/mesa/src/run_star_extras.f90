@@ -23,7 +23,7 @@ module run_star_extras
   use const_def, only: dp, pi, ln10, boltz_sigma, crad
   use star_def
   use trampedach, only: alpha_interp, tau_of_t, t_of_tau, t_of_tau_d, ttau_photosphere, ttau_atmosphere, &
-       ttau_gradr_factor, ttau_errmsg, ttau_int
+       ttau_gradr_factor, ttau_errmsg, ttau_int, ttau_set_atmosphere
   implicit none
   private
   public :: extras_controls
@@ -54,7 +54,13 @@ contains
     integer, intent(in) :: id
     integer, intent(out) :: ierr
     type(star_info), pointer :: s
+    integer(ttau_int) :: e
     call star_ptr(id, s, ierr)
+    if (ierr /= 0) return
+    ! integrated() adds P(0) = a T(0)^4/3 itself (kap_data's prad0): the
+    ! library's own P(0) off, the default tolerance.
+    call ttau_set_atmosphere(0.0_dp, 0_ttau_int, e)
+    ierr = int(e)
     if (ierr /= 0) return
     s% extras_startup => extras_startup
     s% extras_check_model => extras_check_model
