@@ -4,7 +4,9 @@
 
 mod common;
 
-use common::opacity::{power_law, toy};
+use common::opacity::{A_RAD, h_minus_rad, power_law, toy};
+use std::f64::consts::LN_10;
+
 use trampedach::{Error, Grid, Opacity, Relation};
 
 fn grid() -> Grid {
@@ -42,7 +44,14 @@ fn constant_opacity_gives_g_tau_over_kappa_for_every_relation() {
         for &(teff, log_g) in &[SUN, GIANT] {
             let tau_eff = t.tau_eff(teff, log_g).unwrap().value;
             for tau_b in [2.0 / 3.0, tau_eff, 1.0, 10.0, 100.0] {
-                let b = t.atmosphere().base(teff, log_g, tau_b, power_law(kappa0, 0.0, 0.0)).unwrap().value;
+                // By default P(0) = a T(0)^4/3: the photosphere's closed form, partials and all.
+                let on = t.atmosphere().base(teff, log_g, tau_b, power_law(kappa0, 0.0, 0.0)).unwrap().value;
+                let ph = t.photosphere(teff, log_g, tau_b, kappa0).unwrap().value;
+                for (x, y) in [(on.lnp, ph.lnp), (on.dlnp_dlnteff, ph.dlnp_dlnteff), (on.dlnp_dlng, ph.dlnp_dlng), (on.dlnp_dlnkap, ph.dlnp_dlnkap), (on.lnt, ph.lnt)] {
+                    assert!((x - y).abs() < 1e-10, "{}: tau {tau_b}: {on:?} vs the photosphere {ph:?}", r.name());
+                }
+                assert!(on.dlnp_dlnteff > 1e-7, "P(0) moves with Teff");
+                let b = t.atmosphere().radiation_at_top(false).base(teff, log_g, tau_b, power_law(kappa0, 0.0, 0.0)).unwrap().value;
                 let exact = 10f64.powf(log_g) * tau_b / kappa0;
                 assert!((b.lnp.exp() / exact - 1.0).abs() < 1e-10, "{}: tau {tau_b}: P = {} vs {exact}", r.name(), b.lnp.exp());
                 // Exact partials: P does not see Teff, and ~ g / kappa.
@@ -64,12 +73,28 @@ fn pressure_power_law_has_its_closed_form() {
             for tau_b in [0.1, 2.0 / 3.0, 5.0, 100.0f64] {
                 let k0 = 1e-3;
                 let (teff, log_g) = SUN;
-                let b = grid.ttau(r).atmosphere().base(teff, log_g, tau_b, power_law(k0, a, 0.0)).unwrap().value;
+                let b = grid.ttau(r).atmosphere().radiation_at_top(false).base(teff, log_g, tau_b, power_law(k0, a, 0.0)).unwrap().value;
                 let g = 10f64.powf(log_g);
                 let exact = ((1.0 + a) * g * tau_b / k0).ln() / (1.0 + a);
                 assert!((b.lnp - exact).abs() < 1e-9, "a = {a}, tau {tau_b}: ln P {} vs {exact}", b.lnp);
                 let k = 1.0 / (1.0 + a);
                 assert!(b.dlnp_dlnteff.abs() < 1e-9 && (b.dlnp_dlng - k).abs() < 1e-9 && (b.dlnp_dlnkap + k).abs() < 1e-9, "{b:?}");
+                // With P(0) = (a/4) Teff^4 q(0): P^c = P(0)^c + c g tau / k0, c = 1 + a.
+                // The grid's q(0) moves with Teff and g: the closed form's partials are
+                // those of the analytic relations (q(0) fixed).
+                if r == Relation::Grid {
+                    continue;
+                }
+                let c = 1.0 + a;
+                let q0 = grid.ttau(r).hopf_q(teff, log_g, 1e-300).unwrap().value.q;
+                let p0c = (0.25 * A_RAD * teff.powi(4) * q0).powf(c);
+                let col = c * g * tau_b / k0;
+                let exact = (p0c + col).ln() / c;
+                let b = grid.ttau(r).atmosphere().base(teff, log_g, tau_b, power_law(k0, a, 0.0)).unwrap().value;
+                let f = col / (p0c + col);
+                assert!((b.lnp - exact).abs() < 1e-9, "P(0), a = {a}, tau {tau_b}: ln P {} vs {exact}", b.lnp);
+                let near = |x: f64, y: f64| (x - y).abs() < 1e-8;
+                assert!(near(b.dlnp_dlnteff, 4.0 * (1.0 - f)) && near(b.dlnp_dlng, f / c) && near(b.dlnp_dlnkap, -f / c), "P(0), {}, a = {a}, tau {tau_b}: {b:?} vs {} {} {}", r.name(), 4.0 * (1.0 - f), f / c, -f / c);
             }
         }
     }
@@ -103,53 +128,147 @@ fn temperature_power_law_against_an_independent_quadrature() {
                     integral += simpson(&tt, w[0], w[1], 1e-15 * integral.abs().max(1e-300));
                 }
                 let exact = (10f64.powf(log_g) / k0 * integral).ln();
-                let r = t.atmosphere().base(teff, log_g, tau_b, power_law(k0, 0.0, b)).unwrap().value;
+                let r = t.atmosphere().radiation_at_top(false).base(teff, log_g, tau_b, power_law(k0, 0.0, b)).unwrap().value;
+                // P(0) adds to the column: P = P(0) + (g/k0) integral.
+                let with = t.atmosphere().base(teff, log_g, tau_b, power_law(k0, 0.0, b)).unwrap().value;
+                let p0 = 0.25 * A_RAD * teff.powi(4) * q0;
+                assert!((with.lnp - (exact.exp() + p0).ln()).abs() < 1e-8, "b = {b}, with P(0): ln P {} vs {}", with.lnp, (exact.exp() + p0).ln());
                 assert!((r.lnp - exact).abs() < 1e-8, "b = {b}, ({teff}, {log_g}), tau {tau_b}: ln P {} vs {exact}", r.lnp);
             }
         }
     }
 }
 
-/// Centred finite differences of the library's own results at a tight
-/// tolerance, against the partials from the sensitivity equations, at
-/// points inside triangles (at a node or on an edge q(tau) has a kink across
-/// the grid, and the partials are one side's).
+type Kappa = fn(f64, f64) -> Result<Opacity, i64>;
+
+/// The two opacities of the accuracy tests: the toy (gas pressure only,
+/// here given the total P), and the H- law of an ideal gas with radiation
+/// (the problem of the comparison with MESA), which needs P(0).
+const OPACITIES: [(&str, Kappa); 2] = [("toy", toy), ("h_minus_rad", h_minus_rad)];
+
+/// Points inside triangles of the grid (at a node or on an edge q(tau)
+/// has a kink across the grid, and the partials are one side's): the Sun,
+/// a giant, a K dwarf.
+const POINTS: [(f64, f64); 3] = [(5700.0, 4.4), (4750.0, 2.5), (4400.0, 4.6)];
+
+/// Richardson-extrapolated centred difference: (4 D(h/2) - D(h)) / 3, error O(h^4).
+fn richardson(f: &dyn Fn(f64) -> f64, h: f64) -> f64 {
+    let d = |h: f64| (f(h) - f(-h)) / (2.0 * h);
+    (4.0 * d(h / 2.0) - d(h)) / 3.0
+}
+
+/// The partials at the default tolerance, with P(0) (the default) and
+/// without, against Richardson-extrapolated differences of the library's own
+/// ln P and ln T at tolerance 1e-13, for every relation: 1e-8.
 #[test]
-fn partials_match_finite_differences() {
+fn partials_match_richardson_differences_to_1e_8() {
     let grid = grid();
-    let h = 1e-4;
     let mut worst = 0.0f64;
-    for r in [Relation::Grid, Relation::GridSolar, Relation::TrampedachSolar] {
-        let atm = grid.ttau(r).atmosphere().tolerance(1e-12);
-        for &(teff, log_g) in &[(5700.0, 4.4), GIANT, (5400.0, 4.1), (6300.0, 4.3), (4400.0, 3.6)] {
-            for tau_b in [2.0 / 3.0, 3.0f64] {
-                let at = |lnteff: f64, lng: f64, f: f64| {
-                    let kap = |lnp: f64, lnt: f64| toy(lnp, lnt).map(|o| Opacity { kappa: o.kappa * f, ..o });
-                    atm.base(lnteff.exp(), lng / std::f64::consts::LN_10, tau_b, kap).unwrap().value
-                };
-                let (lt, lg) = (teff.ln(), log_g * std::f64::consts::LN_10);
-                let b = at(lt, lg, 1.0);
-                let fd = |up: trampedach::AtmosphereBase, down: trampedach::AtmosphereBase| {
-                    ((up.lnp - down.lnp) / (2.0 * h), (up.lnt - down.lnt) / (2.0 * h))
-                };
-                let (dp_dteff, dt_dteff) = fd(at(lt + h, lg, 1.0), at(lt - h, lg, 1.0));
-                let (dp_dg, dt_dg) = fd(at(lt, lg + h, 1.0), at(lt, lg - h, 1.0));
-                let (dp_dk, _) = fd(at(lt, lg, h.exp()), at(lt, lg, (-h).exp()));
-                for (name, exact, approx) in [
-                    ("dlnp_dlnteff", b.dlnp_dlnteff, dp_dteff),
-                    ("dlnp_dlng", b.dlnp_dlng, dp_dg),
-                    ("dlnp_dlnkap", b.dlnp_dlnkap, dp_dk),
-                    ("dlnt_dlnteff", b.dlnt_dlnteff, dt_dteff),
-                    ("dlnt_dlng", b.dlnt_dlng, dt_dg),
-                ] {
-                    let err = (exact - approx).abs() / exact.abs().max(1e-2);
-                    worst = worst.max(err);
-                    assert!(err < 1e-6, "{} ({teff}, {log_g}) tau {tau_b}: {name} = {exact} vs finite difference {approx}", r.name());
+    for r in Relation::ALL {
+        let t = grid.ttau(r);
+        for (name, kap) in OPACITIES {
+            for prad in [true, false] {
+                if name == "h_minus_rad" && !prad {
+                    continue; // its P includes radiation: P(0) = 0 has no gas at the top
+                }
+                for &(teff, log_g) in &POINTS {
+                    for tau_b in [2.0 / 3.0, 100.0f64] {
+                        let at = |tol: f64, lt: f64, lg: f64, f: f64| {
+                            let k = |lnp: f64, lnt: f64| kap(lnp, lnt).map(|o| Opacity { kappa: o.kappa * f, ..o });
+                            t.atmosphere().radiation_at_top(prad).tolerance(tol).base(lt.exp(), lg / LN_10, tau_b, k).unwrap().value
+                        };
+                        let (lt, lg) = (teff.ln(), log_g * LN_10);
+                        let b = at(trampedach::DEFAULT_TOLERANCE, lt, lg, 1.0);
+                        let h = 2e-3;
+                        for (what, exact, diff) in [
+                            ("dlnp_dlnteff", b.dlnp_dlnteff, richardson(&|e| at(1e-13, lt + e, lg, 1.0).lnp, h)),
+                            ("dlnp_dlng", b.dlnp_dlng, richardson(&|e| at(1e-13, lt, lg + e, 1.0).lnp, h)),
+                            ("dlnp_dlnkap", b.dlnp_dlnkap, richardson(&|e| at(1e-13, lt, lg, e.exp()).lnp, h)),
+                            ("dlnt_dlnteff", b.dlnt_dlnteff, richardson(&|e| at(1e-6, lt + e, lg, 1.0).lnt, h)),
+                            ("dlnt_dlng", b.dlnt_dlng, richardson(&|e| at(1e-6, lt, lg + e, 1.0).lnt, h)),
+                        ] {
+                            let err = (exact - diff).abs();
+                            worst = worst.max(err);
+                            assert!(err < 1e-8, "{} {name} P(0) {prad} ({teff}, {log_g}) tau {tau_b}: {what} = {exact} vs Richardson {diff}", r.name());
+                        }
+                    }
                 }
             }
         }
     }
-    eprintln!("partials vs centred differences: worst relative error {worst:.1e}");
+    eprintln!("partials vs Richardson differences: worst {worst:.1e}");
+}
+
+/// An independent integrator: classical RK4 in s = ln tau for z = ln(P - P(0)),
+/// P(0) = a T(0)^4/3 computed here from the relation's q at tau -> 0, from
+/// tau = 1e-14 tau_base (a crude start whose error has decayed 1e14-fold by
+/// the base), fixed steps of at most h, ending at every tabulated depth
+/// (q is C1 there), then Richardson between h and h/2.
+fn reference(t: &trampedach::Ttau, teff: f64, log_g: f64, tau_b: f64, prad: bool, kap: Kappa, breaks: &[f64]) -> f64 {
+    let g = 10f64.powf(log_g);
+    let p0 = if prad { 0.25 * A_RAD * teff.powi(4) * t.hopf_q(teff, log_g, 1e-300).unwrap().value.q } else { 0.0 };
+    let lnt = |tau: f64| t.t_of_tau(teff, log_g, tau).unwrap().value.t.ln();
+    let f = |s: f64, z: f64| {
+        let o = kap((p0 + z.exp()).ln(), lnt(s.exp())).unwrap();
+        s.exp() * g / (o.kappa * z.exp())
+    };
+    let tau0 = 1e-14 * tau_b;
+    let run = |h: f64| {
+        // The local power law kappa ~ Q^a at tau0, by fixed-point iteration.
+        let mut z = (g * tau0 / 1e-4).ln();
+        for _ in 0..60 {
+            let o = kap((p0 + z.exp()).ln(), lnt(tau0)).unwrap();
+            z = ((1.0 + o.dlnkap_dlnp * z.exp() / (p0 + z.exp())) * g * tau0 / o.kappa).ln();
+        }
+        let mut edges = vec![tau0.ln()];
+        edges.extend(breaks.iter().copied().filter(|&b| b > tau0.ln() && b < tau_b.ln()));
+        edges.push(tau_b.ln());
+        for w in edges.windows(2) {
+            let n = ((w[1] - w[0]) / h).ceil().max(1.0) as usize;
+            let hh = (w[1] - w[0]) / n as f64;
+            for i in 0..n {
+                let s = w[0] + i as f64 * hh;
+                let k1 = f(s, z);
+                let k2 = f(s + hh / 2.0, z + hh / 2.0 * k1);
+                let k3 = f(s + hh / 2.0, z + hh / 2.0 * k2);
+                let k4 = f(s + hh, z + hh * k3);
+                z += hh / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            }
+        }
+        (p0 + z.exp()).ln()
+    };
+    let (coarse, fine) = (run(0.02), run(0.01));
+    assert!((fine - coarse).abs() < 1e-9, "the reference itself: {:e} between steps 0.02 and 0.01", fine - coarse);
+    fine + (fine - coarse) / 15.0
+}
+
+#[test]
+fn ln_p_matches_an_independent_integrator_to_1e_8() {
+    let grid = grid();
+    let mut breaks: Vec<f64> = grid.log_tau().unwrap().iter().map(|x| x * LN_10).collect();
+    breaks.push(-5.0 * LN_10); // the hold of the Ball fit
+    breaks.sort_by(f64::total_cmp);
+    let mut worst = 0.0f64;
+    for r in Relation::ALL {
+        let t = grid.ttau(r);
+        for (name, kap) in OPACITIES {
+            for prad in [true, false] {
+                if name == "h_minus_rad" && !prad {
+                    continue;
+                }
+                for &(teff, log_g) in &POINTS {
+                    for tau_b in [2.0 / 3.0, 100.0] {
+                        let b = t.atmosphere().radiation_at_top(prad).base(teff, log_g, tau_b, kap).unwrap().value;
+                        let want = reference(&t, teff, log_g, tau_b, prad, kap, &breaks);
+                        let err = (b.lnp - want).abs();
+                        worst = worst.max(err);
+                        assert!(err < 1e-8, "{} {name} P(0) {prad} ({teff}, {log_g}) tau {tau_b}: ln P {} vs the reference {want}", r.name(), b.lnp);
+                    }
+                }
+            }
+        }
+    }
+    eprintln!("ln P vs the RK4 reference at the default tolerance: worst {worst:.1e}");
 }
 
 #[test]
@@ -279,9 +398,6 @@ fn every_error_of_the_atmosphere() {
     assert_eq!(e.code(), -3, "{e}");
 }
 
-/// The radiation density constant, erg cm^-3 K^-4, from its definition
-/// a = 4 sigma / c (CODATA 2018 sigma, exact c).
-const A_RAD: f64 = 4.0 * 5.670374419e-5 / 2.99792458e10;
 
 /// The simple photosphere against its closed form for the analytic
 /// relations, q(0) and q(tau) written out here: P = tau g/kappa +
