@@ -1,0 +1,110 @@
+"""make bench (mk/atmosphere.mk): the reference of the comparison with MESA's
+atm module (docs/performance.md, "Atmosphere"), written independently of the
+library: SciPy's DOP853 at rtol = atol = 1e-13 on the same problem (an ideal
+gas of mean molecular weight 0.6 with radiation, kappa = 2.5e-31 rho^(1/2)
+T^9, P(0) = a T(0)^4/3, T^4 = 3/4 Teff^4 (tau + q(tau)) with q of the
+Eddington or the solar Hopf (VAL C) relation), and its partials by
+Richardson-extrapolated differences of the reference's ln P.
+
+    python atm_reference.py OUT_EDDINGTON OUT_VAL_C
+
+reads what bench/atm_mesa.c printed for each relation and prints the table.
+"""
+import math
+import sys
+
+from scipy.integrate import solve_ivp
+
+A_RAD = 4.0 * 5.670374419e-5 / 2.99792458e10  # erg cm^-3 K^-4 (MESA's crad)
+K_B, M_U, MU = 1.380649e-16, 1.66053906660e-24, 0.6
+
+Q = {
+    "eddington": lambda tau: 2.0 / 3.0,
+    # MESA's solar_Hopf: the VAL C fit (Sonoi et al. 2019's coefficients, as the library's val_c).
+    "val_c": lambda tau: 1.0361 - 0.3134 * math.exp(-2.44799995 * tau) - 0.29589999 * math.exp(-30.0 * tau),
+}
+
+# MESA 26.4.1's atm_eval_T_tau_varying on this problem at its default errtol
+# 1e-7, as issue 29 reports it (ranges over the same 12 cases; measured
+# outside this repository, not by this script).
+MESA = "560-1350 calls, 260-630 us (hot path, -O2), ln P off by 8.5e-6 to 3.7e-3, partials by finite differences (3x the calls), dlnP/dlnkap = 0"
+
+
+def kappa(lnp, lnt):
+    p, t = math.exp(lnp), math.exp(lnt)
+    pgas = p - A_RAD * t**4 / 3.0
+    if not pgas > 0.0:
+        raise ValueError("no gas: P <= a T^4/3")
+    rho = pgas * MU * M_U / (K_B * t)
+    return 2.5e-31 * math.sqrt(rho) * t**9
+
+
+def ln_p(relation, lnteff, lng, lnf, tau_b):
+    """ln P at tau_b: DOP853 in s = ln tau for z = ln(P - P(0)), from
+    tau = 1e-14 tau_b, where the start's error decays 1e14-fold by tau_b."""
+    q, teff, g = Q[relation], math.exp(lnteff), math.exp(lng)
+    p0 = 0.25 * A_RAD * teff**4 * q(0.0)
+
+    def lnt(tau):
+        return lnteff + 0.25 * math.log(0.75 * (tau + q(tau)))
+
+    def rhs(s, z):
+        tau = math.exp(s)
+        k = math.exp(lnf) * kappa(math.log(p0 + math.exp(z[0])), lnt(tau))
+        return [tau * g / (k * math.exp(z[0]))]
+
+    tau0 = 1e-14 * tau_b
+    z = math.log(g * tau0 / 1e-10)
+    for _ in range(200):  # Q = (1 + a) g tau0 / kappa, a = 1/2 at the top
+        z = math.log(1.5 * g * tau0 / (math.exp(lnf) * kappa(math.log(p0 + math.exp(z)), lnt(tau0))))
+    sol = solve_ivp(rhs, (math.log(tau0), math.log(tau_b)), [z], method="DOP853", rtol=1e-13, atol=1e-13)
+    assert sol.success, sol.message
+    return math.log(p0 + math.exp(sol.y[0, -1]))
+
+
+def richardson(f, h=2e-3):
+    d = lambda h: (f(h) - f(-h)) / (2 * h)
+    return (4 * d(h / 2) - d(h)) / 3
+
+
+def main(paths):
+    cases, tols = [], []
+    for path in paths:
+        for line in open(path):
+            w = line.split()
+            if w[0] == "case":
+                cases.append(w[1:])
+            elif w[0] == "tol":
+                tols.append(w[1:])
+    print("TTAU_ATMOSPHERE on MESA's problem (ideal gas + radiation, mu = 0.6, kappa = 2.5e-31 rho^0.5 T^9),")
+    print("default tolerance, P(0) = a T(0)^4/3 in the library; errors against SciPy DOP853 at 1e-13")
+    print("(partials: Richardson differences of the reference). Times: opacity routine included, min of 21 runs of 20 calls.\n")
+    print(f"{'relation':10} {'star':8} {'tau_b':>6} {'calls':>6} {'us':>8} {'ln P error':>11} {'partial error':>14}")
+    worst = [0.0, 0.0]
+    ref_cache = {}
+    for rel, star, teff, logg, taub, calls, us, lnp, dte, dg, dk in cases:
+        lt, lg, tb = math.log(float(teff)), float(logg) * math.log(10), float(taub)
+        ref = ln_p(rel, lt, lg, 0.0, tb)
+        ref_cache[(rel, star, taub)] = ref
+        parts = [
+            (float(dte), richardson(lambda e: ln_p(rel, lt + e, lg, 0.0, tb))),
+            (float(dg), richardson(lambda e: ln_p(rel, lt, lg + e, 0.0, tb))),
+            (float(dk), richardson(lambda e: ln_p(rel, lt, lg, e, tb))),
+        ]
+        ep = max(abs(a - b) for a, b in parts)
+        el = abs(float(lnp) - ref)
+        worst = [max(worst[0], el), max(worst[1], ep)]
+        print(f"{rel:10} {star:8} {tb:6.3g} {calls:>6} {float(us):8.1f} {el:11.1e} {ep:14.1e}")
+    print(f"\nworst: ln P {worst[0]:.1e}, partials {worst[1]:.1e}")
+    print(f"MESA 26.4.1 atm_eval_T_tau_varying, errtol 1e-7 (issue 29's numbers): {MESA}\n")
+    print("What each tolerance costs (TTAU_SET_ATMOSPHERE(TOL, 1, IERR); tau_b = 2/3):\n")
+    print(f"{'relation':10} {'star':8} {'TOL':>8} {'calls':>6} {'us':>8} {'ln P error':>11}")
+    for rel, star, teff, logg, taub, tol, calls, us, lnp in tols:
+        ref = ref_cache.get((rel, star, taub))
+        if ref is None:
+            ref = ln_p(rel, math.log(float(teff)), float(logg) * math.log(10), 0.0, float(taub))
+        print(f"{rel:10} {star:8} {float(tol):8.0e} {calls:>6} {float(us):8.1f} {abs(float(lnp) - ref):11.1e}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
