@@ -4,26 +4,34 @@
 //! caller's opacity, with the partial derivatives a Newton (Henyey) solver
 //! needs from the sensitivity equations integrated alongside.
 //!
-//! In s = ln tau and y = ln P the equation is dy/ds = F = tau g / (kappa P).
-//! For a parameter theta of the problem (ln Teff, ln g, or ln f with kappa
-//! multiplied everywhere by a constant f) the sensitivity S = dy/dtheta obeys
+//! P starts from P(0) at tau -> 0: by default the radiation pressure of the
+//! relation's own T(0), a T(0)^4/3 = (a/4) Teff^4 q(0)
+//! ([`Atmosphere::radiation_at_top`]). The state is y = ln Q, Q = P - P(0)
+//! the weight of the column above; in s = ln tau the equation is dy/ds = F
+//! = tau g / (kappa Q), kappa at P = P(0) + Q. For a parameter theta of the
+//! problem (ln Teff, ln g, or ln f with kappa multiplied everywhere by a
+//! constant f) the sensitivity S = dy/dtheta obeys
 //!
-//!   dS/ds = dF/dy S + dF/dtheta,   dF/dy = -F (1 + a),   a = dln kappa/dln P,
+//!   dS/ds = dF/dy S + dF/dtheta,   dF/dy = -F (1 + a (1 - r)),
 //!
-//! with dF/dln Teff = -F b dln T/dln Teff, dF/dln g = F (1 - b dln T/dln g),
-//! dF/dln f = -F, b = dln kappa/dln T, and dln T/d(ln Teff, ln g) at fixed
-//! tau from the relation (including how q(tau) moves across the grid).
+//! a = dln kappa/dln P, r = P(0)/P, with dF/dln Teff = -F (b dln T/dln Teff
+//! + a r dln P(0)/dln Teff), dF/dln g = F (1 - b dln T/dln g - a r dln
+//! P(0)/dln g), dF/dln f = -F, b = dln kappa/dln T, and dln T/d(ln Teff,
+//! ln g) at fixed tau from the relation (including how q(tau) moves across
+//! the grid). At the base ln P = ln(P(0) + Q), dln P = (1 - r) S + r dln P(0).
 //!
-//! The start is at tau0 = min(1e-4 tau_base, 1e-4, tau_top) (by default;
-//! [`Atmosphere::start_factor`] sets the 1e-4), tau_top the depth above
+//! The start is at tau0 = min(1e-5 tau_base, 1e-5, tau_top) (by default;
+//! [`Atmosphere::start_factor`] sets the 1e-5), tau_top the depth above
 //! which q is constant (the top of a table, the hold of the Ball fit) or
 //! linear in tau (1 for the exponential fits). Above tau0 the temperature
 //! changes little, and hydrostatic equilibrium integrates to
-//! integral_0^P kappa(P', T(tau(P'))) dP' = g tau0: an 8-point
-//! Gauss-Laguerre quadrature in ln P (exact when kappa is a power law in P,
-//! each node at the depth that law gives it), solved for P by Newton's
-//! method. A remaining error decays like tau0/tau on the way down, and the
-//! tests check that moving tau0 changes nothing.
+//! integral_0^Q kappa(P(0) + Q', T(tau(Q'))) dQ' = g tau0: an 8-point
+//! Gauss-Laguerre quadrature in ln Q (exact when kappa is a power law in Q,
+//! each node at the depth that law gives it), solved for Q by Newton's
+//! method; the sensitivities there are the exact derivatives of that
+//! quadrature, each node with the temperature derivatives of its own depth.
+//! A remaining error decays like tau0/tau on the way down, and the tests
+//! check that moving tau0 changes nothing.
 //!
 //! The steps (Dormand-Prince 5(4), in ln tau) end at the depths where q(tau)
 //! is not smooth: the ends of a table and, inside it, the tabulated depths
@@ -79,8 +87,9 @@ pub type OpacityError = i64;
 /// README, Performance).
 pub const DEFAULT_TOLERANCE: f64 = 5e-9;
 
-/// Start depth tau0 = f min(shallowest depth wanted, top of the relation / f)
-/// with this f by default (module documentation).
+/// Start depth tau0 = f min(shallowest depth wanted, 1, top of the relation / f)
+/// with this f by default (module documentation): at 1e-4 the start's
+/// error reached 1e-7 in the partials (VAL C, the tests' toy opacity).
 pub const DEFAULT_START_FACTOR: f64 = 1e-5;
 
 /// A tabulated depth is a step boundary where the jump of d2q/dx2 there,
@@ -149,7 +158,7 @@ impl<'a> Atmosphere<'a> {
     /// The start depth: tau0 = factor min(shallowest depth wanted, 1,
     /// tau_top / [`DEFAULT_START_FACTOR`]), tau_top the depth above which
     /// q(tau) is constant or linear in tau (default factor
-    /// [`DEFAULT_START_FACTOR`]: tau0 = min(1e-4 tau, 1e-4, tau_top)).
+    /// [`DEFAULT_START_FACTOR`]: tau0 = min(1e-5 tau, 1e-5, tau_top)).
     pub fn start_factor(self, factor: f64) -> Atmosphere<'a> {
         Atmosphere { start_factor: factor, ..self }
     }
@@ -292,7 +301,7 @@ impl<'a> Atmosphere<'a> {
     }
 
     /// ln tau0, tau0 = f min(tau_first, 1, tau_top / f_default): by default
-    /// the smallest of 1e-4 tau_first, 1e-4 and tau_top, above which T^4 is
+    /// the smallest of 1e-5 tau_first, 1e-5 and tau_top, above which T^4 is
     /// linear in tau. In logarithms, so that a subnormal tau_first works.
     fn start_depth(&self, tau_first: f64, local: &Local<'_>) -> f64 {
         self.start_factor.ln() + tau_first.ln().min(0.0).min(local.top().ln() - DEFAULT_START_FACTOR.ln())

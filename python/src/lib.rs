@@ -220,8 +220,9 @@ impl Core {
     /// The atmosphere integrated with the opacity kappa(lnP, lnT) ->
     /// (kappa, dlnkap_dlnP, dlnkap_dlnT), a Python callable (so the loop
     /// holds the GIL). Its exception propagates as itself, with attributes
-    /// lnP and lnT where it was raised.
-    #[pyo3(signature = (teff, logg, tau_base, kappa, tolerance=None))]
+    /// lnP and lnT where it was raised. prad_top: P(0) = a T(0)^4/3 at the
+    /// top (true, the default) or 0.
+    #[pyo3(signature = (teff, logg, tau_base, kappa, tolerance=None, prad_top=true))]
     fn atmosphere<'py>(
         &self,
         py: Python<'py>,
@@ -230,12 +231,13 @@ impl Core {
         tau_base: PyReadonlyArray1<'py, f64>,
         kappa: Bound<'py, PyAny>,
         tolerance: Option<f64>,
+        prad_top: bool,
     ) -> PyResult<Bound<'py, PyTuple>> {
         let [t, g, x] = slices([&teff, &logg, &tau_base])?;
         if !kappa.is_callable() {
             return Err(PyTypeError::new_err("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)"));
         }
-        let mut atmosphere = self.grid.ttau(self.relation).atmosphere();
+        let mut atmosphere = self.grid.ttau(self.relation).atmosphere().radiation_at_top(prad_top);
         if let Some(tol) = tolerance {
             atmosphere = atmosphere.tolerance(tol);
         }

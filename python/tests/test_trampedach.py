@@ -290,10 +290,15 @@ def test_kappa_returning_nonsense_raises():
 
 
 def test_constant_kappa_atmosphere_is_g_tau_over_kappa():
-    # Hydrostatic equilibrium with a constant kappa: P = g tau / kappa.
-    b = tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: (0.3, 0.0, 0.0))
+    # Hydrostatic equilibrium with a constant kappa: P = g tau / kappa without
+    # P(0); with it (the default) the photosphere's P = g tau / kappa + a T(0)^4/3.
+    b = tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: (0.3, 0.0, 0.0), prad_top=False)
     assert abs(b.lnP - math.log(10 ** 4.438 * (2 / 3) / 0.3)) < 1e-9
     assert abs(b.dlnP_dlnkap + 1) < 1e-9
+    on = tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: (0.3, 0.0, 0.0))
+    ph = tr.photosphere(5772, 4.438, 2 / 3, 0.3)
+    assert abs(on.lnP - ph.lnP) < 1e-10 and abs(on.dlnP_dlnTeff - ph.dlnP_dlnTeff) < 1e-10
+    assert on.dlnP_dlnTeff > 1e-7
 
 
 def test_docstrings_on_every_function():

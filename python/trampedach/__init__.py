@@ -190,16 +190,19 @@ class Grid:
         P = tau g / kappa + a T(0)^4 / 3 and T from the relation, as a Boundary."""
         return _run(self._core.photosphere, "photosphere", (teff, logg, tau, kappa), Boundary)
 
-    def atmosphere(self, teff, logg, tau_base, kappa, tolerance=None):
+    def atmosphere(self, teff, logg, tau_base, kappa, tolerance=None, prad_top=True):
         """ln P and ln T at tau_base from hydrostatic equilibrium integrated from
         tau -> 0 with this relation and the opacity kappa(lnP, lnT) -> (kappa,
         dlnkap_dlnP, dlnkap_dlnT), a callable; returns a Boundary. An exception
         raised by kappa propagates as itself, with attributes lnP and lnT where
-        it was raised. tolerance: the integration's (default 1e-8)."""
+        it was raised. tolerance: the error allowed per step (default 5e-9).
+        prad_top: P(0) = a T(0)^4/3 at tau -> 0, the radiation pressure of the
+        relation's T(0) (True, the default, with its partials), or 0 (False:
+        for a kappa whose P is the column's weight alone)."""
         if not callable(kappa):
             raise TypeError("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)")
         flat, shape = _floats(teff, logg, tau_base)
-        *outs, invalid, outside = self._core.atmosphere(*flat, kappa, tolerance)
+        *outs, invalid, outside = self._core.atmosphere(*flat, kappa, tolerance, bool(prad_top))
         _warn(invalid, outside, "atmosphere")
         return Boundary(*[_shaped(o, shape) for o in outs])
 
@@ -262,6 +265,6 @@ def photosphere(teff, logg, tau, kappa):
     return _grid().photosphere(teff, logg, tau, kappa)
 
 
-def atmosphere(teff, logg, tau_base, kappa, tolerance=None):
+def atmosphere(teff, logg, tau_base, kappa, tolerance=None, prad_top=True):
     """The integrated atmosphere with the opacity callable kappa(lnP, lnT): Grid.atmosphere."""
-    return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance)
+    return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance, prad_top)
