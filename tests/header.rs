@@ -129,3 +129,25 @@ fn readme_documents_every_routine_and_code() {
         assert!(readme.contains(&format!("| `{code}` |")), "README IERR table lacks {code}");
     }
 }
+
+/// TTAU_SET_ATMOSPHERE(TOL, PRAD_TOP, IERR): a double and two INTEGERs, in
+/// that order, in the header (all three names) and in the Fortran module.
+#[test]
+fn the_atmosphere_setter_has_one_signature_everywhere() {
+    let header = repo("include/trampedach.h").replace('\n', " ");
+    let squeeze = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let header = squeeze(&header);
+    for name in ["ttau_set_atmosphere_", "ttau_set_atmosphere__", "trampedach_set_atmosphere"] {
+        let decl = format!("void {name}(const double *tol, const trampedach_int *prad_top, trampedach_int *ierr);");
+        assert!(header.contains(&decl), "header lacks `{decl}`");
+    }
+    let module = squeeze(&repo("fortran/trampedach.F90"));
+    for line in [
+        "subroutine ttau_set_atmosphere(tol, prad_top, ierr) bind(C, name='ttau_set_atmosphere_')",
+        "real(c_double), intent(in) :: tol",
+        "integer(ttau_int), intent(in) :: prad_top",
+    ] {
+        assert!(module.contains(line), "fortran/trampedach.F90 lacks `{line}`");
+    }
+    assert!(module.contains("public :: ttau_atmosphere, ttau_atmosphere_profile, ttau_photosphere, ttau_kap_fn, ttau_set_atmosphere"));
+}
