@@ -14,11 +14,12 @@
 //!
 //!   dS/ds = dF/dy S + dF/dtheta,   dF/dy = -F (1 + a (1 - r)),
 //!
-//! a = dln kappa/dln P, r = P(0)/P, with dF/dln Teff = -F (b dln T/dln Teff
-//! + a r dln P(0)/dln Teff), dF/dln g = F (1 - b dln T/dln g - a r dln
-//! P(0)/dln g), dF/dln f = -F, b = dln kappa/dln T, and dln T/d(ln Teff,
-//! ln g) at fixed tau from the relation (including how q(tau) moves across
-//! the grid). At the base ln P = ln(P(0) + Q), dln P = (1 - r) S + r dln P(0).
+//! a = dln kappa/dln P, r = P(0)/P, with dF/dln Teff = -F (b dln T/dln
+//! Teff plus a r dln P(0)/dln Teff), dF/dln g = F (1 - b dln T/dln g - a r
+//! dln P(0)/dln g), dF/dln f = -F, b = dln kappa/dln T, and dln T/d(ln
+//! Teff, ln g) at fixed tau from the relation (including how q(tau) moves
+//! across the grid). At the base ln P = ln(P(0) + Q) and dln P = (1 - r) S
+//! plus r dln P(0).
 //!
 //! The start is at tau0 = min(1e-5 tau_base, 1e-5, tau_top) (by default;
 //! [`Atmosphere::start_factor`] sets the 1e-5), tau_top the depth above

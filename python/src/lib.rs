@@ -223,6 +223,7 @@ impl Core {
     /// lnP and lnT where it was raised. prad_top: P(0) = a T(0)^4/3 at the
     /// top (true, the default) or 0.
     #[pyo3(signature = (teff, logg, tau_base, kappa, tolerance=None, prad_top=true))]
+    #[allow(clippy::too_many_arguments)] // one per argument of the Python signature
     fn atmosphere<'py>(
         &self,
         py: Python<'py>,

@@ -53,7 +53,7 @@ pub fn h_minus_rad(lnp: f64, lnt: f64) -> Result<Opacity, i64> {
     let (p, t) = (lnp.exp(), lnt.exp());
     let prad = A_RAD * t.powi(4) / 3.0;
     let pgas = p - prad;
-    if !(pgas > 0.0) {
+    if pgas.is_nan() || pgas <= 0.0 {
         return Err(1);
     }
     let rho = pgas * 0.6 * M_U / (K_B * t);

@@ -179,6 +179,11 @@ contains
     real(dp), target :: kd(2, 0:nthreads - 1)
     real(dp) :: lnp_s(m), lnp_p(m)
     integer :: j, e_s(m), e_p(m), t
+    integer(ttau_int) :: e
+    ! The closed form below is that of P(0) = 0 (set before the parallel
+    ! region, as the settings should be; the default restored at the end).
+    call ttau_set_atmosphere(0.0_dp, 0_ttau_int, e)
+    call check(e == 0, 'ttau_set_atmosphere(0, 0) before the parallel region')
     do t = 0, nthreads - 1
       kd(:, t) = [1e-3_dp * (1 + t), 0.1_dp * t]
     end do
@@ -200,6 +205,7 @@ contains
       if (abs(lnp_p(j) - log((1 + kd(2, t)) * 10.0_dp**4.1_dp * (1 + mod(j, 5)) / kd(1, t)) / (1 + kd(2, t))) > 1e-8_dp) e_p(j) = 99
     end do
     call check(all(e_p == 0), 'power-law atmospheres in parallel, each with its thread''s KDATA: closed form')
+    call ttau_set_atmosphere(0.0_dp, 1_ttau_int, e)
   end subroutine atmospheres
 
   ! Even j: the power law with KDATA kd; odd j: the T law without.
