@@ -7,8 +7,10 @@ Eddington or the solar Hopf (VAL C) relation), and its partials by
 Richardson-extrapolated differences of the reference's ln P.
 
     python atm_reference.py OUT_EDDINGTON OUT_VAL_C
+    python atm_reference.py --mesa OUT_MESA
 
-reads what bench/atm_mesa.c printed for each relation and prints the table.
+reads what bench/atm_mesa.c printed for each relation and prints the table;
+with --mesa, what bench/mesa_atm.f90 printed (MESA's own integration).
 """
 import math
 import sys
@@ -106,5 +108,28 @@ def main(paths):
         print(f"{rel:10} {star:8} {float(tol):8.0e} {calls:>6} {float(us):8.1f} {abs(float(lnp) - ref):11.1e}")
 
 
+def mesa(path):
+    """MESA's atm_eval_T_tau_varying (bench/mesa_atm.f90) against the reference."""
+    print("MESA 26.4.1 atm_eval_T_tau_varying on the same problem, errtol 1e-7 (its default), measured")
+    print("here; errors against the same reference. Its partials: d ln P/d ln Teff by centred")
+    print("differences in Teff; d ln P/d ln g and d ln P/d ln kappa as it returns them.\n")
+    print(f"{'relation':10} {'star':8} {'tau_b':>6} {'calls':>6} {'us':>8} {'ln P error':>11} {'dlnP/dlnTeff err':>17} {'dlnP/dlng':>18} {'dlnP/dlnkap':>19}")
+    for line in open(path):
+        w = line.split()
+        if w[0] != "case":
+            continue
+        rel, star, teff, logg, taub, calls, us, lnp, dte, dg, dk = w[1:]
+        lt, lg, tb = math.log(float(teff)), float(logg) * math.log(10), float(taub)
+        ref = ln_p(rel, lt, lg, 0.0, tb)
+        dte_ref = richardson(lambda e: ln_p(rel, lt + e, lg, 0.0, tb))
+        dg_ref = richardson(lambda e: ln_p(rel, lt, lg + e, 0.0, tb))
+        dk_ref = richardson(lambda e: ln_p(rel, lt, lg, e, tb))
+        print(f"{rel:10} {star:8} {tb:6.3g} {calls:>6} {float(us):8.1f} {abs(float(lnp) - ref):11.1e} "
+              f"{abs(float(dte) - dte_ref):17.1e} {float(dg):8.3g} (is {dg_ref:6.4f}) {float(dk):8.3g} (is {dk_ref:7.4f})")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    if sys.argv[1] == "--mesa":
+        mesa(sys.argv[2])
+    else:
+        main(sys.argv[1:])

@@ -17,7 +17,19 @@ bench-atmosphere: lib | $(BUILD)
 	  cat $(ATM_BENCH)/eddington.txt $(ATM_BENCH)/val_c.txt; \
 	  echo "bench-atmosphere: SciPy not installable (no reference for the errors)" >> $(BUILD)/skipped.txt; fi
 
-# make bench runs it too (as a prerequisite: before its own tables).
-bench: bench-atmosphere
+# MESA's own atm_eval_T_tau_varying side by side (bench/mesa_atm.f90, our
+# driver of its public interface): needs MESA_DIR, a built MESA 26.4.1 (its
+# lib/ and include/); without it, a message and nothing else.
+MESA_ATM_LIBS := -latm -leos -lchem -lnum -linterp_2d -linterp_1d -lmtx -lauto_diff -lmath -lutils -lconst -llapack -lblas
+bench-atmosphere-mesa: bench-atmosphere
+	@if [ -z "$(MESA_DIR)" ] || [ ! -f "$(MESA_DIR)/lib/libatm.a" ]; then \
+	  echo "(MESA_DIR unset or without lib/libatm.a: MESA's own atmosphere is not measured; set MESA_DIR to a built MESA 26.4.1)"; \
+	else $(FC) -O2 -fopenmp -Wno-unused-dummy-argument -I$(MESA_DIR)/include -J $(ATM_BENCH) -o $(ATM_BENCH)/mesa_atm \
+	    bench/mesa_atm.f90 -L$(MESA_DIR)/lib $(MESA_ATM_LIBS) \
+	  && OMP_NUM_THREADS=1 $(ATM_BENCH)/mesa_atm > $(ATM_BENCH)/mesa.txt \
+	  && echo && $(BENCH_VENV)/bin/python bench/atm_reference.py --mesa $(ATM_BENCH)/mesa.txt; fi
 
-.PHONY: bench-atmosphere
+# make bench runs both (as prerequisites: before its own tables).
+bench: bench-atmosphere bench-atmosphere-mesa
+
+.PHONY: bench-atmosphere bench-atmosphere-mesa
