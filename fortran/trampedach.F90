@@ -154,7 +154,8 @@ module trampedach
     end subroutine ttau_gradr_factor
 
     ! ln P and ln T at tau_base from the atmosphere integrated with the
-    ! T(tau) relation and the opacity routine kap, and their partials.
+    ! T(tau) relation and the opacity routine kap, and their partials; from
+    ! P(0) = a T(0)^4/3 at the top unless ttau_set_atmosphere turns it off.
     ! kdata: c_loc of anything, handed to kap untouched.
     subroutine ttau_atmosphere(teff, logg, tau_base, kap, kdata, lnp, lnt, &
          dlnp_dlnteff, dlnp_dlng, dlnp_dlnkap, dlnt_dlnteff, dlnt_dlng, ierr) bind(C, name='ttau_atmosphere_')

@@ -345,8 +345,9 @@ void trampedach_set_atmosphere(const double *tol,
 /*
  The outer boundary condition: ln P and ln T at optical depth TAUB from
  hydrostatic equilibrium dP/dtau = g/kappa integrated from tau -> 0
- (P -> 0) with the process's T(tau) relation and the caller's opacity
- KAP, with their partials. P in dyn cm^-2, T in K, natural logarithms,
+ (P -> P(0) = a T(0)^4/3, the radiation pressure of the relation's
+ T(0), or 0: TTAU_SET_ATMOSPHERE) with the process's T(tau) relation
+ and the caller's opacity KAP, with their partials (P(0)'s included). P in dyn cm^-2, T in K, natural logarithms,
  partials with respect to ln Teff and ln g (g in cm s^-2; LOGG is still
  log10 g), and DLNP_DLNKAP the response of ln P to multiplying kappa
  everywhere by one factor (-1 for a constant kappa).

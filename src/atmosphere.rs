@@ -60,8 +60,9 @@ pub struct Opacity {
 /// P and T at the base of the atmosphere, with their partial derivatives.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AtmosphereBase {
-    /// ln P at tau_base, P in dyn cm^-2 (the weight of the column above:
-    /// P -> 0 as tau -> 0).
+    /// ln P at tau_base, P in dyn cm^-2: the weight of the column above plus
+    /// P(0), the pressure at tau -> 0 (a T(0)^4/3 by default, 0 with
+    /// [`Atmosphere::radiation_at_top`]`(false)`).
     pub lnp: f64,
     /// ln T at tau_base, T in K.
     pub lnt: f64,
