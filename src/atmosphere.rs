@@ -109,6 +109,10 @@ const KINK_WEIGHT: f64 = 0.0025;
 const RELAX: f64 = 0.5;
 const RELAX_TAU: f64 = 0.1;
 
+/// How often the start moves its first guess up when the opacity routine
+/// refuses it (see `Problem::start`).
+const START_RETRIES: usize = 8;
+
 /// Gauss-Laguerre nodes and weights, 8 points: integral_0^inf e^-w f(w) dw.
 const LAGUERRE: [(f64, f64); 8] = [
     (0.170279632305101, 0.3691885893416332),
@@ -475,11 +479,22 @@ impl<'l, 'a> Problem<'l, 'a> {
         let ln_gt = self.ln_g + s0;
         let fail = |reason| Err(Error::Integration { tau_reached: tau0, tau_target: tau0, reason });
         // r(y) = y - ln((1 + a) g tau0 / kappa(y)), r' = 1 + a, a = d ln kappa / d ln Q.
-        let mut y = ln_gt;
-        let mut a = 0.0;
+        // First guess: the column of a kappa of 1 cm^2/g, or P(0) if larger
+        // (below P(0) an equation of state with radiation may see no gas at
+        // all); a guess the opacity routine refuses is moved up by e^3, up to
+        // START_RETRIES times, before its error stands.
+        let mut y = ln_add(ln_gt, self.ln_p0);
+        let (mut a, mut retries) = (0.0, 0);
         for k in 0.. {
             let p = self.pressure(y);
-            let o = kap(p.lnp, lnt0)?;
+            let o = match kap(p.lnp, lnt0) {
+                Ok(o) => o,
+                Err(_) if k == retries && retries < START_RETRIES => {
+                    (y, retries) = (y + 3.0, retries + 1);
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
             a = o.dlnkap_dlnp * (1.0 - p.r);
             if !(a > -1.0) {
                 return fail("d ln kappa / d ln P <= -1 at the top: no atmosphere starts from P = P(0)");

@@ -399,6 +399,31 @@ fn every_error_of_the_atmosphere() {
 }
 
 
+/// The start's first guess is P(0) plus the column of kappa = 1, and a guess
+/// the opacity routine refuses is moved up: a low-gravity star with an
+/// equation of state with radiation (which sees no gas below P(0) plus a
+/// little) starts, and an opacity routine that refuses its first call gives
+/// the same atmosphere.
+#[test]
+fn the_start_survives_an_opacity_routine_that_refuses_its_first_guess() {
+    let grid = grid();
+    for r in [Relation::ValC, Relation::KrishnaSwamy, Relation::Eddington] {
+        for &(teff, log_g) in &[(5000.0, 1.0), (4000.0, 0.0), (6000.0, 1.5)] {
+            let b = grid.ttau(r).atmosphere().base(teff, log_g, 2.0 / 3.0, h_minus_rad).unwrap().value;
+            assert!(b.lnp.is_finite(), "{} ({teff}, {log_g})", r.name());
+            // The toy opacity, refusing its first call.
+            let calls = std::cell::Cell::new(0);
+            let picky = |lnp: f64, lnt: f64| {
+                calls.set(calls.get() + 1);
+                if calls.get() == 1 { Err(3) } else { toy(lnp, lnt) }
+            };
+            let want = grid.ttau(r).atmosphere().base(teff, log_g, 2.0 / 3.0, toy).unwrap().value.lnp;
+            let got = grid.ttau(r).atmosphere().base(teff, log_g, 2.0 / 3.0, picky).unwrap().value.lnp;
+            assert!((got - want).abs() < 1e-9, "{} ({teff}, {log_g}): {got} vs {want}", r.name());
+        }
+    }
+}
+
 /// The simple photosphere against its closed form for the analytic
 /// relations, q(0) and q(tau) written out here: P = tau g/kappa +
 /// (a/4) Teff^4 q(0), T^4 = 3/4 Teff^4 (tau + q(tau)), and the partials of
