@@ -136,7 +136,7 @@ pub struct Atmosphere<'a> {
     prad_top: bool,
 }
 
-/// The state: ln P and its sensitivities to ln Teff, ln g, ln kappa.
+/// The state: ln Q = ln(P - P(0)) and its sensitivities to ln Teff, ln g, ln kappa.
 type State = [f64; 4];
 
 impl<'a> Atmosphere<'a> {
