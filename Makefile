@@ -369,3 +369,4 @@ clean:
 	$(CARGO) clean
 
 include mk/python.mk
+include mk/atmosphere.mk

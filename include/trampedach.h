@@ -106,10 +106,14 @@ typedef int trampedach_int;
 #define TRAMPEDACH_LOG_G_MAX 10.0
 
 /*
- The optical depths every routine takes, [`TAU_MIN`, `TAU_MAX`]: far
- above any atmosphere's top and below any star's centre (the Sun's is
- about 1e12 deep); a tau outside is a wrong argument. Inside, every
- formula of the relations and the atmosphere stays within the doubles.
+ The optical depths the routines work at, [`TAU_MIN`, `TAU_MAX`]. A tau
+ deeper than any star's centre (the Sun's is about 1e12 deep) is a wrong
+ argument. A positive tau above TAU_MIN is taken as TAU_MIN by the T(tau)
+ routines: q is constant that high (every relation holds it above
+ log10 tau = -5), so every value is the same to the last bit, and codes
+ that pass a tiny tau for "the top" keep working; the atmosphere's
+ depths must be in the range. Inside it every formula of the relations
+ and the atmosphere stays within the doubles.
  */
 #define TRAMPEDACH_TAU_MIN 1.0e-100
 
@@ -320,10 +324,49 @@ void trampedach_alpha_interp_vec(const trampedach_int *n,
                                  trampedach_int *ierr);
 
 /*
+ The settings of TTAU_ATMOSPHERE and TTAU_ATMOSPHERE_PROFILE for the
+ whole process: TOL the absolute error allowed per integration step in
+ ln P and each partial (0 for the default 5e-9, else 1e-14 to 1e-2;
+ docs/atmosphere.md gives what each costs), PRAD_TOP 1 for P(0) =
+ a T(0)^4/3 at tau -> 0 (the default: the radiation pressure of the
+ relation's T(0), a = 7.5657e-15 erg cm^-3 K^-4, with its partials),
+ 0 for P(0) = 0 (a caller that adds it itself).
+
+ Fortran: `CALL TTAU_SET_ATMOSPHERE(TOL, PRAD_TOP, IERR)`. IERR: 0, -1
+ bad argument (the settings are then unchanged). Call it at set-up,
+ before any parallel region: it may be called again at any time (it is
+ one atomic word, safe from any thread), and each integration uses the
+ settings it finds when it starts.
+
+ # Safety
+ Every pointer must be null or point to a valid variable of its type.
+ */
+void ttau_set_atmosphere_(const double *tol, const trampedach_int *prad_top, trampedach_int *ierr);
+
+/*
+ Alias of `ttau_set_atmosphere_`.
+
+ # Safety
+ As `ttau_set_atmosphere_`.
+ */
+void ttau_set_atmosphere__(const double *tol, const trampedach_int *prad_top, trampedach_int *ierr);
+
+/*
+ Alias of `ttau_set_atmosphere_`.
+
+ # Safety
+ As `ttau_set_atmosphere_`.
+ */
+void trampedach_set_atmosphere(const double *tol,
+                               const trampedach_int *prad_top,
+                               trampedach_int *ierr);
+
+/*
  The outer boundary condition: ln P and ln T at optical depth TAUB from
  hydrostatic equilibrium dP/dtau = g/kappa integrated from tau -> 0
- (P -> 0) with the process's T(tau) relation and the caller's opacity
- KAP, with their partials. P in dyn cm^-2, T in K, natural logarithms,
+ (P -> P(0) = a T(0)^4/3, the radiation pressure of the relation's
+ T(0), or 0: TTAU_SET_ATMOSPHERE) with the process's T(tau) relation
+ and the caller's opacity KAP, with their partials (P(0)'s included). P in dyn cm^-2, T in K, natural logarithms,
  partials with respect to ln Teff and ln g (g in cm s^-2; LOGG is still
  log10 g), and DLNP_DLNKAP the response of ln P to multiplying kappa
  everywhere by one factor (-1 for a constant kappa).

@@ -48,4 +48,5 @@ class Core:
         tau_base: _A,
         kappa: Callable[[float, float], Tuple[float, float, float]],
         tolerance: Optional[float] = None,
+        prad_top: bool = True,
     ) -> Tuple[_A, _A, _A, _A, _A, _A, _A, int, int, Optional[int], Optional[str]]: ...

@@ -134,6 +134,6 @@ def photosphere(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, kappa: ArrayLi
 
 @_for_module(Grid.atmosphere)
 def atmosphere(teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
-               tolerance: Optional[float] = None) -> Boundary:
-    return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance)
+               tolerance: Optional[float] = None, prad_top: bool = True) -> Boundary:
+    return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance, prad_top)
 

@@ -58,11 +58,13 @@ def _digest(path: str) -> Optional[str]:
 # --- the grid ------------------------------------------------------------------
 
 _TEFF = """teff : array_like
-        Effective temperature, K (finite, > 0).
+        Effective temperature, K (100 to 1e6: outside that physical window a
+        value is invalid, as what no star has).
     logg : array_like
-        The base-10 logarithm of the surface gravity g in cm s^-2 (finite)."""
+        The base-10 logarithm of the surface gravity g in cm s^-2 (-3 to 10)."""
 _TAU = """tau : array_like
-        Rosseland optical depth, linear (finite, > 0)."""
+        Rosseland optical depth, linear (> 0, at most 1e100; below 1e-100 it
+        is taken as 1e-100, where q is constant)."""
 _INVALID = """InvalidValueWarning
         Where an argument is invalid (NaN, infinite or out of its domain):
         the result is NaN there; the message counts those points and says
@@ -736,7 +738,13 @@ class Grid:
         Rosseland opacity in cm^2 g^-1 (finite, > 0) and its logarithmic
         derivatives (finite), at ln P (P in dyn cm^-2) and ln T (T in K).
     tolerance : float, optional
-        The integration's relative tolerance (finite, > 0); default 1e-8.
+        The error allowed per step (finite, > 0); default 5e-9, which gives
+        ln P to about 5e-9.
+    prad_top : bool, optional
+        Whether P starts at the radiation pressure of the relation's T(0),
+        P(0) = a T(0)^4 / 3, at tau -> 0 (True, the default, with its
+        partials), or at 0 (for an opacity whose P is the column's weight
+        alone).
 
     Returns
     -------
@@ -774,16 +782,19 @@ class Grid:
 
     Examples
     --------
-    A constant opacity gives P = g tau / kappa (plus a small radiation
-    pressure at the top):
+    A constant opacity gives P = g tau / kappa, and the radiation pressure
+    at the top, as the photosphere's closed form:
 
     >>> import math, trampedach
-    >>> b = trampedach.Grid().atmosphere(5772, 4.438, 2 / 3, lambda lnP, lnT: (0.3, 0.0, 0.0))
-    >>> round(math.exp(b.lnP) / (10 ** 4.438 * (2 / 3) / 0.3), 6)
+    >>> b = trampedach.Grid().atmosphere(5772, 4.438, 2 / 3, lambda lnP, lnT: (0.3, 0.0, 0.0), prad_top=False)
+    >>> round(math.exp(b.lnP) / (10 ** 4.438 * (2 / 3) / 0.3), 9)
     1.0
+    >>> on = trampedach.Grid().atmosphere(5772, 4.438, 2 / 3, lambda lnP, lnT: (0.3, 0.0, 0.0))
+    >>> abs(on.lnP - trampedach.photosphere(5772, 4.438, 2 / 3, 0.3).lnP) < 1e-9
+    True
     """)
     def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
-                   tolerance: Optional[float] = None) -> Boundary:
+                   tolerance: Optional[float] = None, prad_top: bool = True) -> Boundary:
         if not callable(kappa):
             raise TypeError("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)")
         if tolerance is not None:
@@ -795,7 +806,7 @@ class Grid:
                 raise ValueError(f"tolerance must be a finite number > 0, not {tolerance!r}")
             tolerance = tol
         return Boundary(*_run(self._core.atmosphere, "atmosphere", ("teff", "logg", "tau_base"),
-                              (teff, logg, tau_base), (kappa, tolerance)))
+                              (teff, logg, tau_base), (kappa, tolerance, bool(prad_top))))
 
 
 _doc(Grid.__doc__ or "")(Grid)

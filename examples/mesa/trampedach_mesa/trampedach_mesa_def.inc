@@ -38,9 +38,7 @@
   end type trampedach_mesa_point
   type(trampedach_mesa_point), save :: trampedach_mesa_state(max_star_handles)
 
-  ! What the opacity routine of the integrated boundary needs: the star and
-  ! the radiation pressure at tau -> 0 (trampedach_mesa_prad0).
+  ! What the opacity routine of the integrated boundary needs: the star.
   type :: trampedach_mesa_kap_data
     integer :: id
-    real(dp) :: prad0
   end type trampedach_mesa_kap_data

@@ -300,10 +300,13 @@
   ! The atmosphere integrated from tau -> 0 with MESA's EOS and opacity
   ! (mode 1, TTAU_ATMOSPHERE), at the iterate's (Teff, g): its partials
   ! include q's dependence on them, so nothing needs to be frozen. MESA's P
-  ! includes radiation: P = P_hyd + P_rad0 (trampedach_mesa_prad0), and the
-  ! EOS gets P - a T^4 / 3. d ln P/d ln kappa = 0: MESA multiplies it by
-  ! cell 1's kappa partials, and the integrated pressure does not depend on
-  ! cell 1's opacity, as MESA's own atm_T_tau_varying returns 0 there.
+  ! includes radiation, and so does the library's: its integration starts
+  ! at P(0) = a T(0)^4 / 3, the radiation pressure at tau -> 0 (the library's
+  ! default, TTAU_SET_ATMOSPHERE's PRAD_TOP = 1), with the exact partials of
+  ! P(0)'s dependence on Teff and g, along the column too; the EOS gets
+  ! P - a T^4 / 3. d ln P/d ln kappa = 0: MESA multiplies it by cell 1's
+  ! kappa partials, and the integrated pressure does not depend on cell 1's
+  ! opacity, as MESA's own atm_T_tau_varying returns 0 there.
   subroutine trampedach_mesa_integrated_pt(s, teff, logg, tau, lnT, lnP, d, ierr)
     use, intrinsic :: iso_c_binding, only: c_loc
     use trampedach, only: ttau_atmosphere, ttau_int
@@ -312,62 +315,23 @@
     real(dp), intent(out) :: lnT, lnP, d(5)
     integer, intent(out) :: ierr
     type(trampedach_mesa_kap_data), target :: kd
-    real(dp) :: lnp_hyd, dph(3), prad0_d(2), f_hyd
+    real(dp) :: dlnp_dlnkap
     integer(ttau_int) :: e
+    ierr = 0
     lnT = 0; lnP = 0; d = 0
     kd% id = s% id
-    call trampedach_mesa_prad0(s, teff, logg, kd% prad0, prad0_d, ierr)
-    if (ierr /= 0) return
-    call ttau_atmosphere(teff, logg, tau, trampedach_mesa_kap, c_loc(kd), lnp_hyd, lnT, &
-         dph(1), dph(2), dph(3), d(1), d(2), e)
+    call ttau_atmosphere(teff, logg, tau, trampedach_mesa_kap, c_loc(kd), lnP, lnT, &
+         d(3), d(4), dlnp_dlnkap, d(1), d(2), e)
     if (e < 0) then
       call trampedach_mesa_failed(s, ierr)
       return
     end if
-    lnP = log(exp(lnp_hyd) + kd% prad0)
-    ! d ln P = f_hyd d ln P_hyd + (1 - f_hyd) d ln P_rad0, f_hyd = P_hyd / P.
-    f_hyd = exp(lnp_hyd - lnP)
-    d(3) = f_hyd * dph(1) + (1 - f_hyd) * prad0_d(1)
-    d(4) = f_hyd * dph(2) + (1 - f_hyd) * prad0_d(2)
     d(5) = 0
   end subroutine trampedach_mesa_integrated_pt
 
-  ! ==== P_RAD0 OF THE INTEGRATED BOUNDARY (mode 1): the one routine to ====
-  ! ==== change when the library's TTAU_ATMOSPHERE includes P_rad0.     ====
-  ! The radiation pressure at tau -> 0, a T(0)^4 / 3, that this drop-in adds
-  ! to TTAU_ATMOSPHERE's pressure (and takes off again in trampedach_mesa_kap,
-  ! whose P_gas = P_hyd + prad0 - a T^4 / 3), with d ln P_rad0 / d ln Teff
-  ! and d ln P_rad0 / d ln g. Returning prad0 = 0 and zero partials here
-  ! turns the addition off everywhere (then TTAU_ATMOSPHERE's own P_rad0 is
-  ! the only one; or keep this and switch the library's off with its setter).
-  ! Mode 0's a T(0)^4 / 3 is the photosphere formula's and is not this; mode
-  ! 2 has hydro_Ttau's radiation term.
-  subroutine trampedach_mesa_prad0(s, teff, logg, prad0, dlnprad0, ierr)
-    use const_def, only: crad, ln10
-    use trampedach, only: t_of_tau_d, ttau_int
-    type(star_info), pointer :: s
-    real(dp), intent(in) :: teff, logg
-    real(dp), intent(out) :: prad0, dlnprad0(2)
-    integer, intent(out) :: ierr
-    real(dp) :: t0, dt0_dtau, dt0_dteff, dt0_dlogg
-    real(dp), parameter :: tau_top = 1d-30
-    integer(ttau_int) :: e
-    ierr = 0
-    prad0 = 0; dlnprad0 = 0
-    call t_of_tau_d(teff, logg, tau_top, t0, dt0_dtau, dt0_dteff, dt0_dlogg, e)
-    if (e < 0) then
-      call trampedach_mesa_failed(s, ierr)
-      return
-    end if
-    prad0 = crad * t0**4 / 3
-    dlnprad0(1) = 4 * dt0_dteff * teff / t0
-    dlnprad0(2) = 4 * dt0_dlogg / (t0 * ln10)
-  end subroutine trampedach_mesa_prad0
-  ! ==== end of P_RAD0 ====
-
   ! The opacity routine of the integrated boundary: MESA's EOS and opacity
-  ! for the surface composition at (ln P_hyd, ln T), kappa's partials
-  ! converted from (rho, T) to (P_hyd, T) with the EOS's chiRho and chiT.
+  ! for the surface composition at (ln P, ln T), P the total pressure, kappa's
+  ! partials converted from (rho, T) to (P, T) with the EOS's chiRho and chiT.
   subroutine trampedach_mesa_kap(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
     use, intrinsic :: iso_c_binding, only: c_double, c_ptr, c_f_pointer
     use const_def, only: crad, ln10
@@ -391,7 +355,7 @@
     call star_ptr(kd% id, s, mesa_ierr)
     ierr = mesa_ierr
     if (mesa_ierr /= 0) return
-    p = exp(lnp) + kd% prad0
+    p = exp(lnp)
     pgas = p - crad * exp(4 * lnt) / 3
     if (pgas <= 0) then
       ierr = 1
@@ -415,8 +379,8 @@
       return
     end if
     kappa = kap
-    ! At constant T: d ln rho = d ln P / chiRho, and d ln P = (P_hyd / P) d ln P_hyd.
-    dlnkap_dlnp = dlnkap_dlnrho / res(i_chiRho) * exp(lnp) / p
+    ! At constant T: d ln rho = d ln P / chiRho.
+    dlnkap_dlnp = dlnkap_dlnrho / res(i_chiRho)
     ! At constant P: d ln rho / d ln T = -chiT / chiRho.
     dlnkap_dlnt = dlnkap_dlnt_rho - dlnkap_dlnrho * res(i_chiT) / res(i_chiRho)
   end subroutine trampedach_mesa_kap
