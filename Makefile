@@ -45,7 +45,7 @@ LDLIBS64 := -L$(LIBDIR) -ltrampedach_ilp64 -Wl,-rpath,$(LIBDIR)
 NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
-.PHONY: all lib tool header check-header test test-summary fpe-test check-readme prereqs cargo-test clippy docs harness symbols demo check-data \
+.PHONY: all lib tool header check-header test test-summary fpe-test check-readme doc-examples prereqs cargo-test clippy docs harness symbols demo check-data \
         install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau python-test wheel
 
 all: lib
@@ -96,7 +96,7 @@ prereqs:
 	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
 
 test: prereqs check-data cargo-test clippy docs lib check-header symbols harness fpe-test install-test \
-      check-readme mesa-example astec-example python-test test-summary
+      check-readme mesa-example astec-example python-test doc-examples test-summary
 
 test-summary:
 	@n=$$(cat $(SKIPS) 2>/dev/null | wc -l); \
@@ -234,6 +234,13 @@ fpe-test: lib | $(BUILD)
 	@mkdir -p $(BUILD)/fpe
 	@$(FC) $(FFLAGS) $(FWERROR) -g -ffpe-trap=invalid,zero,overflow -J $(BUILD)/fpe -o $(BUILD)/fpe/fpe_f90 $(MODULE) tests/fortran/fpe_f90.f90 $(CHECK) $(LDLIBS)
 	$(call run_quiet,every routine under -ffpe-trap=invalid+zero+overflow: extreme and NaN inputs end normally,$(QUIET) $(BUILD)/fpe/fpe_f90)
+
+# Every complete program of README.md and docs/*.md, compiled and run, and
+# what it prints against what the doc shows (the Python ones with the wheel
+# python-test installed).
+doc-examples: lib
+	@echo "== the complete programs of the docs"
+	@$(QUIET) python3 scripts/doc_examples.py . $(PY_VENV)/bin/python
 
 # The docs name the version and SONAME Cargo.toml builds.
 check-readme:

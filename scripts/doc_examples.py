@@ -21,7 +21,9 @@ A block that is a complete program (C with main, Fortran with PROGRAM,
 Python importing trampedach outside a doctest) and carries no example marker
 fails the check: every complete program of the docs is run.
 
-Usage: doc_examples.py REPO PYTHON [DOC ...]   (DOC: only these files)
+Usage: doc_examples.py [--update] REPO PYTHON [DOC ...]   (DOC: only these files)
+--update rewrites each output block with what its program printed (for the
+writer of a doc, after checking the output; make test never passes it).
 """
 
 import os
@@ -116,13 +118,31 @@ def root_like(repo, work):
     return root
 
 
+def rewrite(doc, rewrites):
+    """Replace the bodies of the fenced blocks opening at the given lines."""
+    lines = open(doc, encoding="utf-8").read().split("\n")
+    for line, text in sorted(rewrites, reverse=True):
+        start = line - 1
+        fence = FENCE.match(lines[start]).group(2)
+        end = start + 1
+        while not lines[end].strip().startswith(fence):
+            end += 1
+        lines[start + 1:end] = text.rstrip("\n").split("\n")
+    open(doc, "w", encoding="utf-8").write("\n".join(lines))
+    print("updated %d output block(s) of %s" % (len(rewrites), doc))
+
+
 def main():
-    repo, python = os.path.abspath(sys.argv[1]), sys.argv[2]
+    args = sys.argv[1:]
+    update = args[:1] == ["--update"]
+    if update:
+        args = args[1:]
+    repo, python = os.path.abspath(args[0]), os.path.abspath(args[1])
     docs = [os.path.join(repo, "README.md")]
     ddir = os.path.join(repo, "docs")
     docs += sorted(os.path.join(ddir, f) for f in os.listdir(ddir) if f.endswith(".md"))
-    if len(sys.argv) > 3:
-        docs = [os.path.join(repo, d) for d in sys.argv[3:]]
+    if len(args) > 2:
+        docs = [os.path.join(repo, d) for d in args[2:]]
     passed = failed = 0
     scratch = tempfile.mkdtemp(prefix="trampedach-doc-")
     try:
@@ -133,6 +153,7 @@ def main():
             root_like(repo, work)
             env = environment(os.path.join(work, "home"))
             outputs = {}
+            rewrites = []
             for line, lang, text, mark in blocks(doc):
                 if mark is None:
                     if complete_program(lang, text):
@@ -145,7 +166,10 @@ def main():
                         f.write(text)
                     # Shell examples see the other files beside them.
                     shutil.copy(os.path.join(work, name), os.path.join(work, "root", name))
-                    out, err = build_and_run(repo, python, work, name, env)
+                    try:
+                        out, err = build_and_run(repo, python, work, name, env)
+                    except (OSError, subprocess.SubprocessError) as e:
+                        out, err = None, "could not run: %s" % e
                     if err:
                         print("FAIL: %s:%d: %s: %s" % (rel, line, name, err))
                         failed += 1
@@ -161,9 +185,14 @@ def main():
                     want = [l.rstrip() for l in text.rstrip("\n").split("\n")]
                     if got == want:
                         passed += 1
+                    elif update:
+                        rewrites.append((line, "\n".join(got) + "\n"))
+                        passed += 1
                     else:
                         print("FAIL: %s:%d: %s printed:\n%s\n  but the doc says:\n%s" % (rel, line, name, "\n".join(got), "\n".join(want)))
                         failed += 1
+            if rewrites:
+                rewrite(doc, rewrites)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     print("doc examples (README.md, docs/*.md): %d passed, %d failed" % (passed, failed))
