@@ -43,7 +43,7 @@ NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
 .PHONY: all lib tool header check-header test prereqs cargo-test clippy docs harness symbols demo check-data \
-        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau python-test
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example astec-example astec-ttau yrec-example python-test
 
 all: lib
 
@@ -84,7 +84,7 @@ check-header:
 prereqs:
 	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
 
-test: prereqs check-data cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example python-test
+test: prereqs check-data cargo-test clippy docs lib check-header symbols harness install-test mesa-example astec-example yrec-example python-test
 
 # --features tool: the ttau tool and its tests (the library never needs it).
 cargo-test:
@@ -364,3 +364,5 @@ uninstall:
 
 clean:
 	$(CARGO) clean
+
+include mk/yrec.mk
