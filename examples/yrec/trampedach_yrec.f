@@ -120,7 +120,7 @@ C  T(0), for the radiation pressure at the top.
          WRITE(IULOG,20) MODELW+1,DAGE,TEFF,GLA,CMIXL,TAUEFF,IERRS
          FLUSH(IULOG)
       ENDIF
-   20 FORMAT(I8,1P,E17.9,0P,F12.4,F10.5,F12.8,F12.8,I4)
+   20 FORMAT(I8,1P,E17.9,0P,F14.6,F12.8,F12.9,F12.9,I4)
       IF(LPRT) THEN
          WRITE(ISHORT,30)
          WRITE(ISTOR,30)
@@ -134,21 +134,35 @@ C  T(0), for the radiation pressure at the top.
       END
 c
 c  The opacity routine for TTAU_ATMOSPHERE: kappa at (ln P, ln T), P the
-c  library's column weight; XZ = (X, Z, the radiation pressure at the top).
+c  library's column weight; XZ = (X, Z, the radiation pressure at the
+c  top). YREC's own atmosphere starts at gas pressure CGAS*ATMD0*T
+c  (ATMD0 = 1e-10 by default, COMMON/INTATM/); its equation of state is
+c  not asked below that here either: the library's start (a quadrature
+c  in P above its first depth) gets kappa held at that pressure.
       SUBROUTINE TRYKAP(ALNP,ALNT,XZ,AKAP,DKDLP,DKDLT,IERR)
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
       INTEGER IERR
+      COMMON/CONST2/CGAS,CA3,CA3L,CSIG,CSIGL,CGL,CMKH,CMKHN
+      COMMON/INTATM/ATMERR,ATMD0,ATMBEG,ATMMIN,ATMMAX
       DIMENSION XZ(3),FXION(3)
-      PL = LOG10(EXP(ALNP) + XZ(3))
+      T = EXP(ALNT)
+      P = EXP(ALNP) + XZ(3)
+      PMIN = CGAS*ATMD0*T + CA3*T**4
+      LFLOOR = P.LT.PMIN
+      IF(LFLOOR) P = PMIN
+      PL = LOG10(P)
       TL = ALNT/LOG(10.0D0)
       CALL TRYEOS(PL,TL,XZ(1),XZ(2),DL,O,QOD,QOT,QDP,QDT,FXION,IOK)
       AKAP = O
 C  QDP = dln rho/dln P at T, QDT = dln rho/dln T at P (YREC's EQSTAT);
 C  QOD, QOT = dln kappa/dln rho, dln kappa/dln T (GETOPAC). The P of
 C  the library is P - CA3 T(0)**4: dln P/dln P_lib = P_lib/P.
-      FP = EXP(ALNP)/10.0D0**PL
-      DKDLP = QOD*QDP*FP
+      IF(LFLOOR) THEN
+         DKDLP = 0.0D0
+      ELSE
+         DKDLP = QOD*QDP*EXP(ALNP)/P
+      ENDIF
       DKDLT = QOT + QOD*QDT
       IERR = IOK
       END
@@ -237,8 +251,8 @@ c  Once per run: the switches, the log's header, one line on IOWR.
      *     'envelope; T(tau) relation ',REL(1:LEN_TRIM(REL)),
      *     ', P at tau_eff (T = Teff)'
          WRITE(IULOG,'(2A)') '# ',AMSG(1:LEN_TRIM(AMSG))
-         WRITE(IULOG,'(2A)') '#  model        age_Gyr      Teff_K',
-     *     '     log_g       alpha     tau_eff IERR'
+         WRITE(IULOG,'(2A)') '#  model        age_Gyr        Teff_K',
+     *     '       log_g        alpha      tau_eff IERR'
       ENDIF
       WRITE(IOWR,30) REL(1:LEN_TRIM(REL)),AMSG(1:LEN_TRIM(AMSG))
    30 FORMAT(' trampedach: the surface comes from the library',

@@ -27,6 +27,7 @@ C         same with a negative opacity.
       COMMON/CONST3/CDELRL,CMIXL,CMIXL2,CMIXL3,CLNDP,CSECYR
       COMMON/LUOUT/ILAST,IDEBUG,ITRACK,ISHORT,IMILNE,IMODPT,ISTOR,IOWR
       COMMON/THEAGE/DAGE
+      COMMON/INTATM/ATMERR,ATMD0,ATMBEG,ATMMIN,ATMMAX
       COMMON/MHD/LMHD,IOMHD1,IOMHD2,IOMHD3,IOMHD4,IOMHD5,IOMHD6,
      1           IOMHD7,IOMHD8
       COMMON/STANDK/AKAP0,AEXP,BEXP,AMU
@@ -41,6 +42,7 @@ C         same with a negative opacity.
       CA3 = 4D0*CSIG/(3D0*2.99792458D10)
       CGAS = 8.314510D7
       CMIXL = 1.9D0
+      ATMD0 = 1D-10
       IOWR = 6
       ISHORT = 6
       ISTOR = 6
@@ -159,9 +161,9 @@ C     alpha per envelope, the log, WRTOUT.
         K = NL - NENV0
         IF (K .EQ. 5) K = 1
         CALL ALPHA_INTERP(TE(K), GG(K), ALPHA, IERR2)
-        CALL CHECK(ABS(TEFF - TE(K)) .LT. 1D-4 .AND.
-     *    ABS(GL - GG(K)) .LT. 1D-5, 'log: Teff, log g')
-        CALL CHECK(ABS(ALF - 1.0355D0*ALPHA) .LT. 1D-8,
+        CALL CHECK(ABS(TEFF - TE(K)) .LT. 1D-6 .AND.
+     *    ABS(GL - GG(K)) .LT. 1D-8, 'log: Teff, log g')
+        CALL CHECK(ABS(ALF - 1.0355D0*ALPHA) .LT. 1D-9,
      *    'log: alpha')
         CALL CHECK(IERR .EQ. IERR2, 'log: IERR')
         CALL T_OF_TAU(TEFF, GL, TAUEFF, T, DTDT, IERR2)
