@@ -177,8 +177,10 @@ c  kappa and their derivatives; IOK = 1 unless all are finite, kappa > 0.
       DIMENSION FXION(3)
       DATA KSAHA/0/
       SAVE KSAHA
+C  LATMO = .FALSE.: YREC's Saha solver (EQSAHA) skips the derivatives
+C  QDT, QDP when LATMO is .TRUE. (its own atmosphere needs none).
       LDERIV = .TRUE.
-      LATMO = .TRUE.
+      LATMO = .FALSE.
       IF(LMHD) THEN
          CALL MEQOS(TL,T,PL,P,DL,D,X,Z,BETA,BETAI,BETA14,FXION,RMU,
      *     AMU,EMU,ETA,QDT,QDP,QCP,DELA,QDTT,QDTP,QAT,QAP,QCPT,QCPP)

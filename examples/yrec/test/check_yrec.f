@@ -277,7 +277,8 @@ C
       W(43) = A43
       END
 C
-C     Ideal gas and radiation, mean molecular weight AMU; P total.
+C     Ideal gas and radiation, mean molecular weight AMU; P total. As
+C     YREC's Saha solver, no derivatives (here NaN) with LATMO = .TRUE.
       SUBROUTINE EQSTAT(TL,T,PL,P,DL,D,X,Z,BETA,BETAI,BETA14,FXION,RMU,
      *  AMU,EMU,ETA,QDT,QDP,QCP,DELA,QDTT,QDTP,QAT,QAP,QCPT,QCPP,LDERIV,
      *  LATMO,KSAHA)
@@ -293,11 +294,16 @@ C     Ideal gas and radiation, mean molecular weight AMU; P total.
       DL = LOG10(D)
       QDP = P/PG
       QDT = -1D0 - 4D0*CA3*T**4/PG
+      IF (LATMO .OR. .NOT.LDERIV) THEN
+        QDP = 0
+        QDP = QDP/QDP
+        QDT = QDP
+      END IF
       FXION(1) = 0.25D0
       FXION(2) = 0.5D0
       FXION(3) = 0.125D0
       IF (.FALSE.) PRINT *, X,Z,BETA,BETAI,BETA14,RMU,AMU,EMU,ETA,QCP,
-     *  DELA,QDTT,QDTP,QAT,QAP,QCPT,QCPP,LDERIV,LATMO,KSAHA
+     *  DELA,QDTT,QDTP,QAT,QAP,QCPT,QCPP,KSAHA
       END
 C
       SUBROUTINE MEQOS(TL,T,PL,P,DL,D,X,Z,BETA,BETAI,BETA14,FXION,RMU,
