@@ -135,36 +135,48 @@ C  T(0), for the radiation pressure at the top.
 c
 c  The opacity routine for TTAU_ATMOSPHERE: kappa at (ln P, ln T), P the
 c  library's column weight; XZ = (X, Z, the radiation pressure at the
-c  top). YREC's own atmosphere starts at gas pressure CGAS*ATMD0*T
-c  (ATMD0 = 1e-10 by default, COMMON/INTATM/); its equation of state is
-c  not asked below that here either: the library's start (a quadrature
-c  in P above its first depth) gets kappa held at that pressure.
+c  top). d ln kappa/d ln P is a centred difference over +-0.02 in ln P,
+c  not YREC's analytic one: YREC's opacity tables are interpolated
+c  cell by cell, so its derivative jumps between cells, and the
+c  library's first guess of the starting pressure (a Newton iteration
+c  on the local power law kappa ~ P**a) can cycle across such a jump.
+c  The library uses the derivatives only for that guess and for the
+c  partials (not used here); P itself depends on kappa alone.
       SUBROUTINE TRYKAP(ALNP,ALNT,XZ,AKAP,DKDLP,DKDLT,IERR)
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
       INTEGER IERR
+      DIMENSION XZ(3)
+      PARAMETER(H=0.02D0)
+      CALL TRYK1(ALNP,ALNT,XZ,AKAP,DKDLT,IOK)
+      CALL TRYK1(ALNP+H,ALNT,XZ,AKP,DUM,IOK1)
+      CALL TRYK1(ALNP-H,ALNT,XZ,AKM,DUM,IOK2)
+      IERR = MAX(IOK,IOK1,IOK2)
+      DKDLP = 0.0D0
+      IF(IERR.EQ.0) DKDLP = LOG(AKP/AKM)/(2.0D0*H)
+      END
+c
+c  kappa and d ln kappa/d ln T at constant P at one (ln P, ln T) of the
+c  library. YREC's own atmosphere starts at gas pressure CGAS*ATMD0*T
+c  (ATMD0 = 1e-10 by default, COMMON/INTATM/); YREC's equation of state
+c  is not asked below that here either: kappa is held there (only the
+c  library's starting quadrature, above its first depth, goes so low).
+      SUBROUTINE TRYK1(ALNP,ALNT,XZ,AKAP,DKDLT,IOK)
+      IMPLICIT REAL*8(A-H,O-Z)
+      IMPLICIT LOGICAL*4(L)
       COMMON/CONST2/CGAS,CA3,CA3L,CSIG,CSIGL,CGL,CMKH,CMKHN
       COMMON/INTATM/ATMERR,ATMD0,ATMBEG,ATMMIN,ATMMAX
       DIMENSION XZ(3),FXION(3)
       T = EXP(ALNT)
       P = EXP(ALNP) + XZ(3)
-      PMIN = CGAS*ATMD0*T + CA3*T**4
-      LFLOOR = P.LT.PMIN
-      IF(LFLOOR) P = PMIN
+      P = MAX(P,CGAS*ATMD0*T + CA3*T**4)
       PL = LOG10(P)
       TL = ALNT/LOG(10.0D0)
       CALL TRYEOS(PL,TL,XZ(1),XZ(2),DL,O,QOD,QOT,QDP,QDT,FXION,IOK)
       AKAP = O
-C  QDP = dln rho/dln P at T, QDT = dln rho/dln T at P (YREC's EQSTAT);
-C  QOD, QOT = dln kappa/dln rho, dln kappa/dln T (GETOPAC). The P of
-C  the library is P - CA3 T(0)**4: dln P/dln P_lib = P_lib/P.
-      IF(LFLOOR) THEN
-         DKDLP = 0.0D0
-      ELSE
-         DKDLP = QOD*QDP*EXP(ALNP)/P
-      ENDIF
+C  QDT = dln rho/dln T at P (YREC's EQSTAT); QOD, QOT = dln kappa/dln
+C  rho, dln kappa/dln T (GETOPAC).
       DKDLT = QOT + QOD*QDT
-      IERR = IOK
       END
 c
 c  YREC's equation of state and opacity at (log10 P, log10 T): log10 rho,
