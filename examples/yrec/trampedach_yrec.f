@@ -37,7 +37,9 @@ c
 c  Environment: TRAMPEDACH_TTAU (the relation; default the grid, read by
 c  the library), TRAMPEDACH_YREC_ALPHA = f (a positive number; unset:
 c  CMIXL untouched), TRAMPEDACH_YREC_LOG = path (one line per envelope:
-c  model, age/Gyr, Teff, log g, alpha, tau_eff, IERR; '#' comments).
+c  model, age/Gyr, Teff, log g, alpha, tau_eff, IERR; '#' comments;
+c  model: the number of the last model YREC wrote plus one, 0 before
+c  its first).
 c  IERR = 1 (outside the grid: the nearest boundary point's q(tau) and
 c  alpha) is reported once per run on YREC's output unit IOWR; IERR < 0,
 c  or a bad TRAMPEDACH_YREC_ALPHA, stops the run (STOP 2) with the
@@ -292,5 +294,5 @@ c
       COMMON/TRYRC1/TXZ(3),TFPL,TFALF
       COMMON/TRYRC2/MODELW,IULOG,LTINIT,LTOUT
       DATA TXZ,TFPL,TFALF/0.7D0,0.02D0,0.0D0,1.0D0,0.0D0/
-      DATA MODELW,IULOG,LTINIT,LTOUT/0,0,.FALSE.,.FALSE./
+      DATA MODELW,IULOG,LTINIT,LTOUT/-1,0,.FALSE.,.FALSE./
       END

@@ -169,8 +169,8 @@ C     alpha per envelope, the log, WRTOUT.
         CALL T_OF_TAU(TEFF, GL, TAUEFF, T, DTDT, IERR2)
         CALL CHECK(ABS(T/TEFF - 1) .LT. 1D-6, 'log: tau_eff')
         IF (NL - NENV0 .LE. 4) THEN
-          CALL CHECK(MODL .EQ. 1 .AND. ABS(AGE - 0.5D0*K) .LT. 1D-9,
-     *      'log: model 1 (none written yet), age')
+          CALL CHECK(MODL .EQ. 0 .AND. ABS(AGE - 0.5D0*K) .LT. 1D-9,
+     *      'log: model 0 (none written yet), age')
         ELSE
           CALL CHECK(MODL .EQ. 42, 'log: model after WRTOUT of 41')
         END IF
