@@ -7,7 +7,7 @@
 #   FC        the Fortran compiler (default gfortran), as YREC's Makefile
 #   TARGET    YREC's Makefile target (default release)
 #   TRAMPEDACH_LIBDIR  where libtrampedach.so is (default: this
-#             repository's target/release, built with cargo if absent)
+#             repository's target/release, built with 'make lib' if absent)
 #
 # Changes to the user's tree, each said on stdout: the LROT fix in
 # src/main.f (YREC's check "LROT set to TRUE, but OMEGA(1) = 0" forgets to
@@ -75,8 +75,8 @@ make -C "$SRC" FC="$FC" -j2 "$TARGET" > "$SRC/build_yrec.log" 2>&1 \
 
 # 4. The library.
 if [ ! -f "$LIBDIR/libtrampedach.so" ]; then
-  echo "build.sh: no $LIBDIR/libtrampedach.so: cargo build --release --lib in $ROOT"
-  (cd "$ROOT" && cargo build --release --lib)
+  echo "build.sh: no $LIBDIR/libtrampedach.so: make lib in $ROOT"
+  make -C "$ROOT" lib
 fi
 
 # 5. YREC's objects but main.o in libyrec.a, with YREC's ENVINT and WRTOUT
