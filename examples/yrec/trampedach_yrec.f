@@ -13,7 +13,7 @@ c          ATMOS) for the duration of the call, whatever KTTAU the
 c          namelist names, keeps X, Z and FPL for SURFP, and calls
 c          YREC's own ENVINT, renamed YREC_ENVINT by build.sh (objcopy),
 c          then puts KTTAU back. Every envelope YREC integrates (SURFBC's
-c          three per model, STARIN's, the output routines') goes
+c          three per triangle, STARIN's, the output routines') goes
 c          through it.
 c  SURFP   YREC's name and interface: the photosphere where T = Teff,
 c          tau_eff = TAU_OF_T(Teff, log g, Teff) (2/3 for eddington),
@@ -25,7 +25,8 @@ c          reads at every call) = f * ALPHA_INTERP(Teff, log g) of this
 c          envelope. One log line per call with TRAMPEDACH_YREC_LOG.
 c  WRTOUT  YREC's name, the same 43 arguments: notes the model number
 c          and calls YREC's WRTOUT (renamed YREC_WRTOUT), for the log.
-c  TRYKAP  the opacity routine TTAU_ATMOSPHERE calls.
+c  TRYKAP  the opacity routine TTAU_ATMOSPHERE calls (TRYK1, TRYEOS:
+c          YREC's equation of state and opacity at one point).
 c
 c  log g is that of the envelope, GL + log10(FPL) (YREC's QATM uses the
 c  same effective gravity; FPL = 1 without rotation). The library's P is
