@@ -30,14 +30,7 @@ for tool in "$FC" make objcopy ar; do
   command -v "$tool" > /dev/null || { echo "build.sh: $tool not found" >&2; exit 1; }
 done
 
-# 1. YREC's own bug, fixed in the user's tree (and said so).
-if grep -q 'IF(OMEGA(1) \.EQ\. 0) THEN' "$SRC/main.f"; then
-  sed -i.orig 's/IF(OMEGA(1) \.EQ\. 0) THEN/IF(LROT .AND. OMEGA(1) .EQ. 0) THEN/' "$SRC/main.f"
-  echo "build.sh: applied the LROT fix to $SRC/main.f (IF(OMEGA(1) .EQ. 0) ->" \
-       "IF(LROT .AND. OMEGA(1) .EQ. 0), lines $(grep -n 'LROT .AND. OMEGA(1)' "$SRC/main.f" | cut -d: -f1 | tr '\n' ' ')); the original is main.f.orig"
-fi
-
-# 2. The interfaces trampedach_yrec.f was written for: the argument lists
+# 1. The interfaces trampedach_yrec.f was written for: the argument lists
 #    of YREC's routines it replaces or calls, and the common blocks it
 #    shares. A tree where one differs is refused rather than miscompiled.
 stmt() {  # the statement starting with $2 in file $1, blanks and case removed
@@ -67,6 +60,13 @@ check tpgrad.f 'COMMON/LUOUT/' 'COMMON/LUOUT/ILAST,IDEBUG,ITRACK,ISHORT,IMILNE,I
 check envint.f 'COMMON/MHD/' 'COMMON/MHD/LMHD,IOMHD1,IOMHD2,IOMHD3,IOMHD4,IOMHD5,IOMHD6,IOMHD7,IOMHD8'
 check main.f 'COMMON/THEAGE/' 'COMMON/THEAGE/DAGE'
 check envint.f 'COMMON/INTATM/' 'COMMON/INTATM/ATMERR,ATMD0,ATMBEG,ATMMIN,ATMMAX'
+
+# 2. YREC's own bug, fixed in the user's tree (and said so).
+if grep -q 'IF(OMEGA(1) \.EQ\. 0) THEN' "$SRC/main.f"; then
+  sed -i.orig 's/IF(OMEGA(1) \.EQ\. 0) THEN/IF(LROT .AND. OMEGA(1) .EQ. 0) THEN/' "$SRC/main.f"
+  echo "build.sh: applied the LROT fix to $SRC/main.f (IF(OMEGA(1) .EQ. 0) ->" \
+       "IF(LROT .AND. OMEGA(1) .EQ. 0), lines $(grep -n 'LROT .AND. OMEGA(1)' "$SRC/main.f" | cut -d: -f1 | tr '\n' ' ')); the original is main.f.orig"
+fi
 
 # 3. YREC's own program, as its Makefile builds it.
 echo "build.sh: make -C $SRC $TARGET (YREC's Makefile: $SRC/yrec)"
