@@ -30,10 +30,9 @@ c          YREC's equation of state and opacity at one point).
 c
 c  log g is that of the envelope, GL + log10(FPL) (YREC's QATM uses the
 c  same effective gravity; FPL = 1 without rotation). The library's P is
-c  the weight of the column above (P -> 0 as tau -> 0); YREC's P is the
-c  total pressure, so the callback and AP add the radiation pressure at
-c  the top, CA3 T(0)**4 (CA3 = a/3 from COMMON/CONST2): YREC's own
-c  atmosphere starts with that term too.
+c  the total pressure, as YREC's: its integration starts at the radiation
+c  pressure at the top, a T(0)**4/3 (TTAU_SET_ATMOSPHERE's default), as
+c  YREC's own atmosphere starts with CA3 T(0)**4.
 c
 c  Environment: TRAMPEDACH_TTAU (the relation; default the grid, read by
 c  the library), TRAMPEDACH_YREC_ALPHA = f (a positive number; unset:
@@ -89,16 +88,14 @@ C  The photosphere: T = Teff.
       CALL TAU_OF_T(TEFF,GLA,TEFF,TAUEFF,IERR)
       IF(IERR.LT.0) CALL TRYERR(IERR,'TAU_OF_T')
       IERRS = IERR
-C  T(0), for the radiation pressure at the top.
-      CALL T_OF_TAU(TEFF,GLA,1.0D-20,T0,DTDTAU,IERR)
-      IF(IERR.LT.0) CALL TRYERR(IERR,'T_OF_TAU')
-      TXZ(3) = CA3*T0**4
+C  The radiation pressure at the top is the library's own P(0).
+      TXZ(3) = 0.0D0
       CALL TTAU_ATMOSPHERE(TEFF,GLA,TAUEFF,TRYKAP,TXZ,ALNP,ALNT,
      *  D1,D2,D3,D4,D5,IERR)
       IF(IERR.LT.0) CALL TRYERR(IERR,'TTAU_ATMOSPHERE')
       IERRS = MAX(IERRS,IERR)
       TAU = LOG10(TAUEFF)
-      AP = LOG10(EXP(ALNP) + TXZ(3))
+      AP = ALNP/LOG(10.0D0)
       AT = ALNT/LOG(10.0D0)
       CALL TRYEOS(AP,AT,TXZ(1),TXZ(2),DL,O,QOD,QOT,QDP,QDT,FXION,IOK)
       AD = DL
@@ -137,8 +134,8 @@ C  T(0), for the radiation pressure at the top.
       END
 c
 c  The opacity routine for TTAU_ATMOSPHERE: kappa at (ln P, ln T), P the
-c  library's column weight; XZ = (X, Z, the radiation pressure at the
-c  top). d ln kappa/d ln P is a centred difference over +-0.02 in ln P,
+c  total pressure; XZ = (X, Z, a pressure added to P: 0, the library's P
+c  having the radiation pressure at the top in it). d ln kappa/d ln P is a centred difference over +-0.02 in ln P,
 c  not YREC's analytic one: YREC's opacity tables are interpolated
 c  cell by cell, so its derivative jumps between cells, and the
 c  library's first guess of the starting pressure (a Newton iteration
