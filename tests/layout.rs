@@ -191,3 +191,53 @@ fn only_ffi_holds_unsafe_code() {
         }
     }
 }
+
+/// The rooms of src/ffi/ (and of the tool, src/bin/ttau/) import each other
+/// one way too: no two files of a folder name each other, directly or round
+/// a loop (`super::NAME`, `crate::ffi::NAME`, `use NAME::` from main.rs).
+#[test]
+fn the_files_of_a_folder_import_each_other_one_way() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    for (dir, prefixes) in [("ffi", vec!["super::"]), ("bin/ttau", vec!["super::", "crate::"])] {
+        let folder = root.join(dir);
+        let mut files: BTreeMap<String, String> = BTreeMap::new();
+        for e in std::fs::read_dir(&folder).unwrap().map(Result::unwrap) {
+            let p = e.path();
+            if p.extension().is_some_and(|x| x == "rs") {
+                let name = p.file_stem().unwrap().to_string_lossy().to_string();
+                files.insert(name, without_tests(&std::fs::read_to_string(&p).unwrap()));
+            } else if p.is_dir() {
+                files.insert(p.file_name().unwrap().to_string_lossy().to_string(), String::new());
+            }
+        }
+        let names: BTreeSet<String> = files.keys().filter(|n| *n != "mod" && *n != "main").cloned().collect();
+        let mut edges: BTreeMap<String, BTreeSet<String>> = files.keys().map(|n| (n.clone(), BTreeSet::new())).collect();
+        for (from, text) in &files {
+            let code: String = text.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
+            for prefix in &prefixes {
+                for (k, _) in code.match_indices(prefix) {
+                    let rest = &code[k + prefix.len()..];
+                    let mut targets: Vec<String> = Vec::new();
+                    if let Some(group) = rest.strip_prefix('{') {
+                        let group = &group[..group.find('}').unwrap_or(group.len())];
+                        targets.extend(group.split(',').map(|n| n.trim().split("::").next().unwrap().trim().to_string()));
+                    } else {
+                        targets.push(rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect());
+                    }
+                    for t in targets {
+                        if names.contains(&t) && &t != from {
+                            edges.get_mut(from).unwrap().insert(t);
+                        }
+                    }
+                }
+            }
+        }
+        // mod.rs / main.rs own the folder: they may name every room, and no room is counted as naming them.
+        for top in ["mod", "main"] {
+            edges.remove(top);
+        }
+        if let Some(c) = cycle(&edges) {
+            panic!("the files of src/{dir}/ import each other in a loop: {}", c.join(" -> "));
+        }
+    }
+}

@@ -54,7 +54,7 @@ fn fill<const K: usize>(n: usize, mut f: impl FnMut(usize) -> Point<K>) -> Resul
                     o.push(x);
                 }
             }
-            Err(e @ (Error::InvalidArgument { .. } | Error::NoSolution { .. })) => {
+            Err(e @ (Error::InvalidArgument { .. } | Error::Unphysical { .. } | Error::NoSolution { .. })) => {
                 invalid += 1;
                 if first.is_none() {
                     first = Some((i, e));
@@ -81,6 +81,12 @@ fn point_message(e: &Error) -> String {
     match e {
         // Debug: the shortest text that reads back, with an exponent for big numbers.
         Error::InvalidArgument { name, value, expected } => format!("{} = {value:?}, expected {expected}", py_name(name)),
+        // The core's words, with the Python names.
+        Error::Unphysical { name, .. } => {
+            let text = e.description().to_string();
+            let text = text.strip_prefix("invalid argument: ").unwrap_or(&text).to_string();
+            text.replacen(name, py_name(name), 1)
+        }
         other => other.description().to_string(),
     }
 }
@@ -89,7 +95,11 @@ fn point_message(e: &Error) -> String {
 /// advice in the words of the Python API.
 fn to_py(py: Python<'_>, e: Error) -> PyErr {
     match e {
-        Error::UnknownName { .. } | Error::InvalidArgument { .. } => PyValueError::new_err(e.description().to_string()),
+        Error::UnknownName { .. }
+        | Error::InvalidArgument { .. }
+        | Error::Unphysical { .. }
+        | Error::NullArgument { .. }
+        | Error::BlankArgument { .. } => PyValueError::new_err(e.description().to_string()),
         Error::Parse { ref file, line, column, .. } => {
             DataError::new_err((e.description().to_string(), Some(file.to_string()), Some(line), column))
         }
