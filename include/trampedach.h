@@ -20,7 +20,7 @@
 #include <stddef.h>
 /* The library's version (trampedach_version_string() and TTAU_VERSION give
  * it at run time). */
-#define TRAMPEDACH_VERSION_STRING "0.2.0"
+#define TRAMPEDACH_VERSION_STRING "0.3.0"
 
 /* A Fortran default INTEGER: int for libtrampedach. Define TRAMPEDACH_ILP64
  * before including this header to use libtrampedach_ilp64, whose integers
@@ -136,7 +136,7 @@ typedef int trampedach_int;
 /*
  Minor version (`TRAMPEDACH_VERSION_MINOR`).
  */
-#define TRAMPEDACH_VERSION_MINOR 2
+#define TRAMPEDACH_VERSION_MINOR 3
 
 /*
  Patch version (`TRAMPEDACH_VERSION_PATCH`).
@@ -842,7 +842,7 @@ void ttau_version__(trampedach_int *major, trampedach_int *minor, trampedach_int
 void trampedach_version(trampedach_int *major, trampedach_int *minor, trampedach_int *patch);
 
 /*
- The library's version as a static C string, e.g. "0.2.0" (the
+ The library's version as a static C string, e.g. "0.3.0" (the
  header's TRAMPEDACH_VERSION_STRING).
 
  # Safety

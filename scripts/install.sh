@@ -121,7 +121,7 @@ CMAKE
 cat > "$DESTDIR$cmakedir/trampedachConfigVersion.cmake" <<CMAKE
 # What the SONAME says: libtrampedach.so.$major serves every $major.x up to
 # $VERSION, so a request for the same major that is not newer is met (0.1,
-# 0.2 and 0 all take 0.2.0); another major, or a newer version, is not.
+# 0.2 and 0 all take 0.2.0, say); another major, or a newer version, is not.
 # A range (min...max) is met when $VERSION lies in it and min has this major.
 set(PACKAGE_VERSION "$VERSION")
 set(PACKAGE_VERSION_COMPATIBLE FALSE)

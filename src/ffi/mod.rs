@@ -53,7 +53,7 @@ pub type KapFn = Option<
 /// Major version of the library (the header's `TRAMPEDACH_VERSION_MAJOR`).
 pub const VERSION_MAJOR: c_int = 0;
 /// Minor version (`TRAMPEDACH_VERSION_MINOR`).
-pub const VERSION_MINOR: c_int = 2;
+pub const VERSION_MINOR: c_int = 3;
 /// Patch version (`TRAMPEDACH_VERSION_PATCH`).
 pub const VERSION_PATCH: c_int = 0;
 

@@ -268,7 +268,7 @@ export! {
 }
 
 export! {
-    /// The library's version as a static C string, e.g. "0.2.0" (the
+    /// The library's version as a static C string, e.g. "0.3.0" (the
     /// header's TRAMPEDACH_VERSION_STRING).
     ///
     /// # Safety
