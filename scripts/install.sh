@@ -143,7 +143,7 @@ file $cmakedir/trampedachConfigVersion.cmake"
 put fortran/trampedach.F90 "$PREFIX/share/trampedach/fortran"
 put data/trampedach2014_table1.dat "$PREFIX/share/trampedach/data"
 [ -f data/TtauFeH0.dat ] && put data/TtauFeH0.dat "$PREFIX/share/trampedach/data"
-for doc in README.md LICENSE-MIT LICENSE-APACHE CITATION.cff CHANGELOG.md docs/method.md; do
+for doc in README.md LICENSE-MIT LICENSE-APACHE CITATION.cff CHANGELOG.md docs/*.md; do
   [ -f "$doc" ] && put "$doc" "$PREFIX/share/doc/trampedach"
 done
 [ -x "$built/ttau" ] && put "$built/ttau" "$PREFIX/bin" 0755
