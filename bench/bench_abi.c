@@ -3,20 +3,27 @@
  * (make bench: the real data/TtauFeH0.dat; `depths` mode: a SYNTHETIC grid
  * on a non-uniform depth grid, another layout).
  *
- *   bench_abi all GRID COLD_START_EXE   every table
- *   bench_abi depths GRID               the q(tau) rows only (another depth grid)
+ *   bench_abi all GRID MESH COLD_START_EXE   every table (MESH: the routine's
+ *                                           triangles, tests/data/routine_mesh.txt)
+ *   bench_abi depths GRID                    the q(tau) rows only (another depth grid)
+ *   BENCH_BASELINE=path/libtrampedach.so     also before/after against that build
  *
  * Workloads, 1e6 calls each, 7 repetitions: min, median, max ns per call.
  *   (a) points uniform inside the convex hull of the grid
  *   (b) an evolution-track-like path across the grid in small steps
  *   (c) tau log-uniform in 1e-5..1e4 (TAU_OF_T: at the T of those tau)
  *   (d) outside the hull, inside its bounding box; (e) far away
+ *   mix: (a) and (d) in turn, two thirds outside (ALPHA_INTERP_VEC)
  *   chain: each call's input depends on the previous result, as in a Newton
  *   iteration, so calls cannot overlap in the processor
- *   floor: an exported function of another shared library that does nothing.
+ *   floor: an exported function of another shared library that does nothing,
+ *   timed again before every row; every row is printed as a multiple of the
+ *   least of those times, with its target where issue 29 set one.
+ *   routine's recipe: bench/recipe.c, the routine's walk and interpolation.
  * The grid is loaded once per process, hence one process per depth grid. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <dlfcn.h>
 #include <pthread.h>
 #include <spawn.h>
 #include <stdio.h>
@@ -26,10 +33,28 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "recipe.h"
 #include "trampedach.h"
 
 extern char **environ;
 void noop_(const double *teff, const double *logg, double *alpha, int *ierr);
+
+/* The routines timed, called through pointers (the library linked, or
+ * with BENCH_BASELINE=path an older build of it, dlopen'ed beside it, for
+ * the before/after table): the same indirect call for every row, the
+ * floor included. */
+typedef void (*alpha_fn)(const double *, const double *, double *, int *);
+typedef void (*vec_fn)(const int *, const double *, const double *, double *, int *);
+typedef void (*depth_fn)(const double *, const double *, const double *, double *, double *, int *);
+typedef void (*tau_fn)(const double *, const double *, const double *, double *, int *);
+struct api {
+    alpha_fn noop, alpha;
+    vec_fn alpha_vec;
+    depth_fn hopf, t_of_tau;
+    tau_fn tau_of_t;
+};
+static struct api lib = {noop_, alpha_interp_, alpha_interp_vec_, hopf_q_, t_of_tau_, tau_of_t_};
+static struct api cur; /* what the workloads call */
 
 #define N 1000000
 #define REPS 7
@@ -53,7 +78,7 @@ static int cmp(const void *a, const void *b) {
     return x < y ? -1 : x > y;
 }
 
-static double teff_a[N], logg_a[N], teff_b[N], logg_b[N], teff_d[N], logg_d[N], teff_e[N], logg_e[N];
+static double teff_m[N], logg_m[N], teff_a[N], logg_a[N], teff_b[N], logg_b[N], teff_d[N], logg_d[N], teff_e[N], logg_e[N];
 static double tau_c[N], t_c[N], t_b[N];
 static volatile double sink;
 
@@ -66,7 +91,7 @@ static void run_noop(const double *teff, const double *logg, const double *x) {
     double a, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
-        noop_(&teff[i], &logg[i], &a, &ierr);
+        cur.noop(&teff[i], &logg[i], &a, &ierr);
         s += a;
     }
     sink = s;
@@ -76,7 +101,7 @@ static void run_alpha(const double *teff, const double *logg, const double *x) {
     double a, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
-        alpha_interp_(&teff[i], &logg[i], &a, &ierr);
+        cur.alpha(&teff[i], &logg[i], &a, &ierr);
         s += a;
     }
     sink = s;
@@ -87,7 +112,7 @@ static void chain_alpha(const double *teff, const double *logg, const double *x)
     int ierr;
     for (int i = 0; i < N; i++) {
         double t = teff[i] + 1e-300 * a; /* depends on the last result, changes nothing */
-        alpha_interp_(&t, &logg[i], &a, &ierr);
+        cur.alpha(&t, &logg[i], &a, &ierr);
     }
     sink = a;
 }
@@ -99,7 +124,7 @@ static void run_alpha_vec(const double *teff, const double *logg, const double *
     int n = BATCH;
     double s = 0;
     for (int i = 0; i < N; i += BATCH) {
-        alpha_interp_vec_(&n, &teff[i], &logg[i], a, ierr);
+        cur.alpha_vec(&n, &teff[i], &logg[i], a, ierr);
         s += a[0];
     }
     sink = s;
@@ -108,7 +133,7 @@ static void run_hopf(const double *teff, const double *logg, const double *x) {
     double q, d, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
-        hopf_q_(&teff[i], &logg[i], &x[i], &q, &d, &ierr);
+        cur.hopf(&teff[i], &logg[i], &x[i], &q, &d, &ierr);
         s += q;
     }
     sink = s;
@@ -118,7 +143,7 @@ static void chain_hopf(const double *teff, const double *logg, const double *x) 
     int ierr;
     for (int i = 0; i < N; i++) {
         double tau = x[i] + 1e-300 * q;
-        hopf_q_(&teff[i], &logg[i], &tau, &q, &d, &ierr);
+        cur.hopf(&teff[i], &logg[i], &tau, &q, &d, &ierr);
     }
     sink = q;
 }
@@ -126,7 +151,7 @@ static void run_t(const double *teff, const double *logg, const double *x) {
     double t, d, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
-        t_of_tau_(&teff[i], &logg[i], &x[i], &t, &d, &ierr);
+        cur.t_of_tau(&teff[i], &logg[i], &x[i], &t, &d, &ierr);
         s += t;
     }
     sink = s;
@@ -136,7 +161,7 @@ static void chain_t(const double *teff, const double *logg, const double *x) {
     int ierr;
     for (int i = 0; i < N; i++) {
         double tau = x[i] + 1e-300 * t;
-        t_of_tau_(&teff[i], &logg[i], &tau, &t, &d, &ierr);
+        cur.t_of_tau(&teff[i], &logg[i], &tau, &t, &d, &ierr);
     }
     sink = t;
 }
@@ -144,7 +169,7 @@ static void run_tau(const double *teff, const double *logg, const double *x) {
     double tau, s = 0;
     int ierr;
     for (int i = 0; i < N; i++) {
-        tau_of_t_(&teff[i], &logg[i], &x[i], &tau, &ierr);
+        cur.tau_of_t(&teff[i], &logg[i], &x[i], &tau, &ierr);
         s += tau;
     }
     sink = s;
@@ -154,7 +179,7 @@ static void chain_tau(const double *teff, const double *logg, const double *x) {
     int ierr;
     for (int i = 0; i < N; i++) {
         double t = x[i] + 1e-300 * tau;
-        tau_of_t_(&teff[i], &logg[i], &t, &tau, &ierr);
+        cur.tau_of_t(&teff[i], &logg[i], &t, &tau, &ierr);
     }
     sink = tau;
 }
@@ -172,12 +197,19 @@ static void run_photosphere(const double *teff, const double *logg, const double
 
 /* ---- timing ---- */
 
-static double floor_min;
-
-static void row(const char *routine, const char *what, const double *ns) {
-    printf("| %-17s | %-44s | %6.1f | %6.1f | %6.1f | %6.1f |\n", routine, what, ns[0], ns[REPS / 2], ns[REPS - 1],
-           ns[0] / floor_min);
-}
+/* Every row is kept and printed at the end, as a multiple of the floor:
+ * the least time of the no-op over the whole run (it is measured again
+ * before every row, so that a quiet moment anywhere in the run counts). */
+#define MAXROWS 64
+struct result {
+    const char *routine;
+    char what[64];
+    double ns[REPS];
+    double target; /* the most multiples of the floor allowed; 0: none */
+};
+static struct result results[MAXROWS];
+static int nresults;
+static double floor_min = INFINITY;
 
 static void time_workload(workload w, const double *teff, const double *logg, const double *x, double *ns) {
     w(teff, logg, x); /* warm up */
@@ -189,12 +221,53 @@ static void time_workload(workload w, const double *teff, const double *logg, co
     qsort(ns, REPS, sizeof ns[0], cmp);
 }
 
-static void report(const char *routine, const char *what, workload w, const double *teff, const double *logg,
-                   const double *x) {
+static void measure_floor(void) {
     double ns[REPS];
+    time_workload(run_noop, teff_a, logg_a, NULL, ns);
+    if (ns[0] < floor_min) floor_min = ns[0];
+}
+
+static struct result *keep(const char *routine, const char *what, const double *ns, double target) {
+    struct result *r = &results[nresults < MAXROWS - 1 ? nresults++ : nresults];
+    r->routine = routine;
+    snprintf(r->what, sizeof r->what, "%s", what);
+    memcpy(r->ns, ns, sizeof r->ns);
+    r->target = target;
+    return r;
+}
+
+static double report_target(const char *routine, const char *what, workload w, const double *teff,
+                            const double *logg, const double *x, double target) {
+    double ns[REPS];
+    measure_floor();
     time_workload(w, teff, logg, x, ns);
-    if (floor_min == 0) floor_min = ns[0];
-    row(routine, what, ns);
+    keep(routine, what, ns, target);
+    return ns[0];
+}
+
+static double report(const char *routine, const char *what, workload w, const double *teff, const double *logg,
+                     const double *x) {
+    return report_target(routine, what, w, teff, logg, x, 0);
+}
+
+static int missed;
+
+static void print_results(void) {
+    printf("| routine           | workload                                       |  min   | median |  max   | min/floor | target |\n");
+    printf("| ----------------- | ---------------------------------------------- | -----: | -----: | -----: | --------: | -----: |\n");
+    for (int k = 0; k < nresults; k++) {
+        const struct result *r = &results[k];
+        double m = r->ns[0] / floor_min;
+        char target[24] = "";
+        if (r->target > 0) {
+            snprintf(target, sizeof target, "<= %.1f %s", r->target, m <= r->target ? "ok" : "MISS");
+            missed += m > r->target;
+        }
+        printf("| %-17s | %-46s | %6.1f | %6.1f | %6.1f | %9.2f | %s |\n", r->routine, r->what, r->ns[0],
+               r->ns[REPS / 2], r->ns[REPS - 1], m, target);
+    }
+    printf("\nThe floor: %.2f ns, the least of %d runs of the no-op over this run.\n", floor_min, REPS * (nresults + 1));
+    nresults = 0;
 }
 
 /* The minimum of a workload's runs, in ns per call, into a file for the Python benches. */
@@ -231,7 +304,7 @@ static void report_threads(const char *routine, const char *what, workload w, co
         ns[r] = (now() - t0) / N;
     }
     qsort(ns, REPS, sizeof ns[0], cmp);
-    row(routine, what, ns);
+    keep(routine, what, ns, 0);
 }
 
 static void report_hopf_vec(void) {
@@ -249,7 +322,7 @@ static void report_hopf_vec(void) {
         ns[r] = (now() - t0) / ((double)CALLS * DEPTHS);
     }
     qsort(ns, REPS, sizeof ns[0], cmp);
-    row("HOPF_Q_VEC", "(a), 100 depths per call: per depth", ns);
+    keep("HOPF_Q_VEC", "(a), 100 depths per call: per depth", ns, 0);
 }
 
 /* ---- the atmosphere, with the toy opacity of tests/README.md ---- */
@@ -396,6 +469,11 @@ static void make_points(void) {
             logg_d[j++] = logg;
         }
     }
+    /* mix: one point of (a) and two of (d) in turn (two thirds outside). */
+    for (int i = 0; i < N; i++) {
+        teff_m[i] = i % 3 == 0 ? teff_a[i] : teff_d[i];
+        logg_m[i] = i % 3 == 0 ? logg_a[i] : logg_d[i];
+    }
     /* (e) far away: Teff 2000-50000 K, log g -1..8, outside the box. */
     for (int i = 0; i < N;) {
         double teff = pow(10.0, log10(2000.0) + (log10(50000.0) - log10(2000.0)) * uniform());
@@ -426,29 +504,113 @@ static void make_points(void) {
     }
 }
 
-static void header(void) {
-    printf("| routine           | workload                                     |  min   | median |  max   | min/floor |\n");
-    printf("| ----------------- | -------------------------------------------- | -----: | -----: | -----: | ------: |\n");
+/* ---- the routine's recipe (bench/recipe.c) ---- */
+
+static void run_recipe(const double *teff, const double *logg, const double *x) {
+    (void)x;
+    double s = 0;
+    int ierr;
+    for (int i = 0; i < N; i++) s += recipe_alpha(teff[i], logg[i], &ierr);
+    sink = s;
 }
+
+/* The recipe's alpha against the library's at the points of (a), (b), (d). */
+static double recipe_agreement(void) {
+    double worst = 0;
+    const double *sets[3][2] = {{teff_a, logg_a}, {teff_b, logg_b}, {teff_d, logg_d}};
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < N; i += 97) {
+            int e1, e2;
+            double a;
+            alpha_interp_(&sets[k][0][i], &sets[k][1][i], &a, &e1);
+            double b = recipe_alpha(sets[k][0][i], sets[k][1][i], &e2);
+            if (k < 2 && fabs(a - b) > worst) worst = fabs(a - b);
+        }
+    return worst;
+}
+
+/* ---- before and after: an older build of the library in the same process ---- */
+
+static int load_baseline(const char *path, const char *grid, struct api *old) {
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        printf("BENCH_BASELINE: cannot load %s: %s\n", path, dlerror());
+        return 1;
+    }
+    *old = (struct api){noop_, (alpha_fn)dlsym(h, "alpha_interp_"), (vec_fn)dlsym(h, "alpha_interp_vec_"),
+                        (depth_fn)dlsym(h, "hopf_q_"), (depth_fn)dlsym(h, "t_of_tau_"), (tau_fn)dlsym(h, "tau_of_t_")};
+    void (*init)(const char *, size_t, int *) = (void (*)(const char *, size_t, int *))dlsym(h, "ttau_init_c");
+    int ierr = 1;
+    if (init) init(grid, strlen(grid), &ierr);
+    if (ierr != 0 || !old->alpha || !old->alpha_vec || !old->hopf || !old->t_of_tau || !old->tau_of_t) {
+        printf("BENCH_BASELINE: %s lacks a routine or cannot load %s\n", path, grid);
+        return 1;
+    }
+    return 0;
+}
+
+/* One workload, the two libraries in turn, run by run: min ns of each. */
+static void compare_row(const struct api *old, const char *routine, const char *what, workload w,
+                        const double *teff, const double *logg, const double *x) {
+    double ns[2][REPS];
+    const struct api *which[2] = {old, &lib};
+    for (int k = 0; k < 2; k++) {
+        cur = *which[k];
+        w(teff, logg, x);
+    }
+    for (int r = 0; r < REPS; r++)
+        for (int k = 0; k < 2; k++) {
+            cur = *which[k];
+            double t0 = now();
+            w(teff, logg, x);
+            ns[k][r] = (now() - t0) / N;
+        }
+    cur = lib;
+    for (int k = 0; k < 2; k++) qsort(ns[k], REPS, sizeof ns[k][0], cmp);
+    printf("| %-12s | %-34s | %7.1f | %7.1f | %6.2f | %7.2f | %7.2f |\n", routine, what, ns[0][0], ns[1][0],
+           ns[0][0] / ns[1][0], ns[0][0] / floor_min, ns[1][0] / floor_min);
+}
+
+static void compare(const char *path, const char *grid) {
+    struct api old;
+    if (load_baseline(path, grid, &old)) return;
+    printf("\nBefore and after: BENCH_BASELINE=%s against the library linked, alternating run by run in this\n"
+           "process (min of %d runs each; the floor as above):\n\n", path, REPS);
+    printf("| routine      | workload                           |  before |   after | before/after | before/floor | after/floor |\n");
+    printf("| ------------ | ---------------------------------- | ------: | ------: | -----: | ------: | ------: |\n");
+    compare_row(&old, "ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL);
+    compare_row(&old, "ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL);
+    compare_row(&old, "ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, teff_d, logg_d, NULL);
+    compare_row(&old, "ALPHA_INTERP", "(e) far outside", run_alpha, teff_e, logg_e, NULL);
+    compare_row(&old, "ALPHA_..._VEC", "mix, 2/3 outside: per point", run_alpha_vec, teff_m, logg_m, NULL);
+    compare_row(&old, "HOPF_Q", "(a) + (c)", run_hopf, teff_a, logg_a, tau_c);
+    compare_row(&old, "HOPF_Q", "(b) + (c)", run_hopf, teff_b, logg_b, tau_c);
+    compare_row(&old, "T_OF_TAU", "(a) + (c)", run_t, teff_a, logg_a, tau_c);
+    compare_row(&old, "TAU_OF_T", "(a) + T of (c)", run_tau, teff_a, logg_a, t_c);
+    compare_row(&old, "TAU_OF_T", "(b) + T of (c)", run_tau, teff_b, logg_b, t_b);
+}
+
+/* ---- the tables ---- */
 
 static void q_rows(const char *grid) {
     char what[96];
     snprintf(what, sizeof what, "(a) + (c), %s", grid);
-    report("HOPF_Q", what, run_hopf, teff_a, logg_a, tau_c);
-    report("HOPF_Q", "(b) + (c)", run_hopf, teff_b, logg_b, tau_c);
+    report_target("HOPF_Q", what, run_hopf, teff_a, logg_a, tau_c, 11);
+    report_target("HOPF_Q", "(b) + (c)", run_hopf, teff_b, logg_b, tau_c, 11);
     report("HOPF_Q", "(a) + (c), chain", chain_hopf, teff_a, logg_a, tau_c);
-    report("T_OF_TAU", "(a) + (c)", run_t, teff_a, logg_a, tau_c);
-    report("T_OF_TAU", "(b) + (c)", run_t, teff_b, logg_b, tau_c);
+    report_target("T_OF_TAU", "(a) + (c)", run_t, teff_a, logg_a, tau_c, 14);
+    report_target("T_OF_TAU", "(b) + (c)", run_t, teff_b, logg_b, tau_c, 14);
     report("T_OF_TAU", "(a) + (c), chain", chain_t, teff_a, logg_a, tau_c);
-    report("TAU_OF_T", "(a) + T of (c)", run_tau, teff_a, logg_a, t_c);
-    report("TAU_OF_T", "(b) + T of (c)", run_tau, teff_b, logg_b, t_b);
+    report_target("TAU_OF_T", "(a) + T of (c)", run_tau, teff_a, logg_a, t_c, 27);
+    report_target("TAU_OF_T", "(b) + T of (c)", run_tau, teff_b, logg_b, t_b, 27);
     report("TAU_OF_T", "(a) + T of (c), chain", chain_tau, teff_a, logg_a, t_c);
 }
 
 int main(int argc, char **argv) {
-    int all = argc == 4 && strcmp(argv[1], "all") == 0, depths = argc == 3 && strcmp(argv[1], "depths") == 0;
+    int all = argc == 5 && strcmp(argv[1], "all") == 0, depths = argc == 3 && strcmp(argv[1], "depths") == 0;
     if (!all && !depths) {
-        printf("usage: bench_abi all GRID COLD_START_EXE | bench_abi depths GRID\n");
+        printf("usage: bench_abi all GRID MESH COLD_START_EXE | bench_abi depths GRID\n"
+               "  BENCH_BASELINE=path/libtrampedach.so: also the before/after table against that build\n");
         return 2;
     }
     int ierr;
@@ -457,30 +619,47 @@ int main(int argc, char **argv) {
         printf("cannot load %s\n", argv[2]);
         return 1;
     }
+    cur = lib;
     make_points();
     const char *name = strrchr(argv[2], '/') ? strrchr(argv[2], '/') + 1 : argv[2];
-    header();
-    report("(noop)", "exported no-op in a .so: the floor", run_noop, teff_a, logg_a, NULL);
     if (depths) {
         q_rows(name);
-        return 0;
+        print_results();
+        return missed != 0;
     }
-    report("ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL);
-    report("ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL);
+    if (recipe_load(argv[2], argv[3])) {
+        printf("cannot read the routine's triangles from %s and %s\n", argv[2], argv[3]);
+        return 1;
+    }
+    double a = report_target("ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL, 4.5);
+    double b = report_target("ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL, 3);
     report("ALPHA_INTERP", "(a), chain", chain_alpha, teff_a, logg_a, NULL);
-    report("ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, teff_d, logg_d, NULL);
+    report_target("ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, teff_d, logg_d, NULL, 9);
     report("ALPHA_INTERP", "(e) far outside", run_alpha, teff_e, logg_e, NULL);
     report_threads("ALPHA_INTERP", "(a), two threads at once, per thread", run_alpha, teff_a, logg_a, NULL);
     report("ALPHA_INTERP_VEC", "(a), batches of 1000: per point", run_alpha_vec, teff_a, logg_a, NULL);
+    report_target("ALPHA_INTERP_VEC", "mix, 2/3 outside, batches of 1000: per point", run_alpha_vec, teff_m, logg_m,
+                  NULL, 3);
+    double ra = report("routine's recipe", "(a): walk from the last triangle, libm log10", run_recipe, teff_a, logg_a, NULL);
+    double rb = report("routine's recipe", "(b) track", run_recipe, teff_b, logg_b, NULL);
+    report("routine's recipe", "(d) outside the hull", run_recipe, teff_d, logg_d, NULL);
     q_rows(name);
     report_threads("HOPF_Q", "(a) + (c), two threads at once, per thread", run_hopf, teff_a, logg_a, tau_c);
     report_hopf_vec();
     report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);
+    measure_floor();
+    print_results();
+    double agree = recipe_agreement();
+    printf("\nALPHA_INTERP against the routine's recipe (bench/recipe.c; its alpha equals the library's to %.1e\n"
+           "inside): %.1fx faster at random points (target >= 15), %.1fx along the track (target >= 5): %s.\n",
+           agree, ra / a, rb / b, ra / a >= 15 && rb / b >= 5 ? "ok" : "MISS");
+    missed += !(ra / a >= 15 && rb / b >= 5);
+    const char *baseline = getenv("BENCH_BASELINE");
+    if (baseline && *baseline) compare(baseline, argv[2]);
 
     /* The alpha costs for bench/scipy_alpha.py. */
     write_min("target/harness/bench_alpha_min_ns.txt", run_alpha, teff_a, logg_a);
     write_min("target/harness/bench_alpha_vec_min_ns.txt", run_alpha_vec, teff_a, logg_a);
-
     printf("\nTTAU_ATMOSPHERE with partials, default tolerance, tau_base = 2/3, toy opacity (min of %d runs):\n\n",
            REPS);
     printf("| star                         | evals | us/call  | callback | library  | FD evals | FD us/call | P (dyn/cm2) |\n");
@@ -490,14 +669,15 @@ int main(int argc, char **argv) {
     report_atmosphere("F dwarf (6500 K, 4.3)", 6500.0, 4.3);
 
     double base_p, base_i, emb_p, emb_i, file_p, file_i, tab_p, tab_i;
-    cold(argv[3], "none", &base_p, &base_i);
-    cold(argv[3], "embedded", &emb_p, &emb_i);
-    cold(argv[3], argv[2], &file_p, &file_i);
-    cold(argv[3], "table1", &tab_p, &tab_i);
+    cold(argv[4], "none", &base_p, &base_i);
+    cold(argv[4], "embedded", &emb_p, &emb_i);
+    cold(argv[4], argv[2], &file_p, &file_i);
+    cold(argv[4], "table1", &tab_p, &tab_i);
     printf("\n| cold start (min of 21 fresh processes) | main() to first ALPHA_INTERP | whole process minus an empty one |\n");
     printf("| -------------------------------------- | ---------------------------: | -------------------------------: |\n");
     printf("| embedded TtauFeH0.dat (the default)    | %25.3f ms | %29.3f ms |\n", emb_i / 1e6, (emb_p - base_p) / 1e6);
     printf("| the grid file GRID (TTAU_INIT)         | %25.3f ms | %29.3f ms |\n", file_i / 1e6, (file_p - base_p) / 1e6);
     printf("| table1 (TTAU_INIT, alpha only)         | %25.3f ms | %29.3f ms |\n", tab_i / 1e6, (tab_p - base_p) / 1e6);
+    if (missed) printf("\n%d target(s) missed on this run (see MISS above).\n", missed);
     return 0;
 }
