@@ -5,6 +5,7 @@
  *
  *   bench_abi all GRID MESH COLD_START_EXE   every table (MESH: the routine's
  *                                           triangles, tests/data/routine_mesh.txt)
+ *   bench_abi quick GRID MESH                alpha and q rows only
  *   bench_abi depths GRID                    the q(tau) rows only (another depth grid)
  *   BENCH_BASELINE=path/libtrampedach.so     also before/after against that build
  *
@@ -607,9 +608,10 @@ static void q_rows(const char *grid) {
 }
 
 int main(int argc, char **argv) {
-    int all = argc == 5 && strcmp(argv[1], "all") == 0, depths = argc == 3 && strcmp(argv[1], "depths") == 0;
+    int quick = argc == 4 && strcmp(argv[1], "quick") == 0;
+    int all = (argc == 5 && strcmp(argv[1], "all") == 0) || quick, depths = argc == 3 && strcmp(argv[1], "depths") == 0;
     if (!all && !depths) {
-        printf("usage: bench_abi all GRID MESH COLD_START_EXE | bench_abi depths GRID\n"
+        printf("usage: bench_abi all GRID MESH COLD_START_EXE | bench_abi quick GRID MESH | bench_abi depths GRID\n"
                "  BENCH_BASELINE=path/libtrampedach.so: also the before/after table against that build\n");
         return 2;
     }
@@ -644,6 +646,14 @@ int main(int argc, char **argv) {
     double rb = report("routine's recipe", "(b) track", run_recipe, teff_b, logg_b, NULL);
     report("routine's recipe", "(d) outside the hull", run_recipe, teff_d, logg_d, NULL);
     q_rows(name);
+    if (quick) {
+        measure_floor();
+        print_results();
+        printf("\nrecipe ratio: %.1fx random, %.1fx track\n", ra / a, rb / b);
+        const char *baseline = getenv("BENCH_BASELINE");
+        if (baseline && *baseline) compare(baseline, argv[2]);
+        return 0;
+    }
     report_threads("HOPF_Q", "(a) + (c), two threads at once, per thread", run_hopf, teff_a, logg_a, tau_c);
     report_hopf_vec();
     report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);

@@ -45,9 +45,6 @@ const SINGLE_MARGIN: f64 = 2.0 * NEAR_EDGE;
 /// column, for u) on every side.
 const ENLARGE: f64 = 1e-6;
 
-/// Blocks of BLOCK.0 columns x BLOCK.1 rows share their outside lists.
-const BLOCK: (usize, usize) = (8, 16);
-
 /// At most this many triangles are kept per cell (a point of a cell that
 /// meets more, clear inside none of these, is located exactly: slower,
 /// never wrong).
@@ -77,18 +74,20 @@ pub(crate) enum Lookup<'a> {
 /// cell has l = 1 and margin 0; a split cell (two triangles and the edge
 /// between them, clear of their other edges) has l the first triangle's
 /// barycentric coordinate across that edge; a mixed or outside cell has an
-/// infinite margin (never clear: the general path reads `kind`).
+/// infinite margin (never clear: the rest of the path reads its [`Kind`]
+/// from `Cells::kinds`, by the record's index `me`). 32 bytes, aligned: a
+/// record is one load of one cache line, and the records of the real grid
+/// take 10 KB.
 #[derive(Clone, Copy, Debug)]
-#[repr(C)]
+#[repr(C, align(32))]
 pub(crate) struct Record {
     a: f64,
     b: f64,
     c: f64,
-    margin: f64,
+    /// Rounded up from the f64 margin (a larger margin only sends more
+    /// points the longer way).
+    margin: f32,
     pair: [u16; 2],
-    kind: Kind,
-    /// Index into `triangles` (mixed) or `lists` (outside).
-    list: u16,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -107,11 +106,18 @@ impl Record {
     pub(crate) fn clear(&self, u: f64, v: f64) -> Option<u32> {
         let l = self.a + self.b * u + self.c * v;
         let t = if l >= 0.0 { self.pair[0] } else { self.pair[1] };
-        (l.abs() >= self.margin).then_some(t as u32)
+        (l.abs() >= self.margin as f64).then_some(t as u32)
     }
 
-    fn of_kind(kind: Kind, list: u16) -> Record {
-        Record { a: 1.0, b: 0.0, c: 0.0, margin: f64::INFINITY, pair: [0; 2], kind, list }
+    /// A record never clear (mixed, crowded, outside).
+    fn never_clear() -> Record {
+        Record { a: 1.0, b: 0.0, c: 0.0, margin: f32::INFINITY, pair: [0; 2] }
+    }
+
+    fn new(l: Line, margin: f64, pair: [u16; 2]) -> Record {
+        // Rounded up: f32 rounding is within 6e-8 relative.
+        let margin = if margin > 0.0 { (margin * (1.0 + 1e-6)) as f32 } else { 0.0 };
+        Record { a: l.0, b: l.1, c: l.2, margin, pair }
     }
 }
 
@@ -182,11 +188,17 @@ pub(crate) struct Cells {
     /// v at the lower edge of row 0, and rows per unit of v.
     v0: f64,
     v_scale: f64,
-    /// Per cell, row by row (cell (c, j) at j MAX_COLUMNS + c; columns past
-    /// the last are never read), the index of its record.
+    /// v past the last row (v0 + ROWS / v_scale): a point is checked
+    /// against [v0, v_end) before any arithmetic on it.
+    v_end: f64,
+    /// Per cell, row by row (cell (c, j) at j columns + c), the index of
+    /// its record: 2 bytes a cell, 22 KB for the real grid.
     cell: Vec<u16>,
     /// Records 0..triangles are the single-triangle ones, by triangle.
     records: Vec<Record>,
+    /// Per record, what it is, and the index into `triangles` (mixed,
+    /// crowded) or `lists` (outside): read only off the fast path.
+    kinds: Vec<(Kind, u16)>,
     /// Triangles that meet each mixed cell, deduplicated.
     triangles: Vec<Vec<u16>>,
     /// Candidate boundary edges of outside cells, deduplicated.
@@ -223,9 +235,7 @@ struct Builder<'a> {
     cells: Cells,
     seen_mixed: HashMap<([u16; KEEP], u8, bool), u16, Cheap>,
     seen_split: HashMap<[u16; 2], u16, Cheap>,
-    /// Blocks of cells across, and each block's outside record once made.
-    blocks: usize,
-    block_record: Vec<Option<u16>>,
+    seen_outside: HashMap<Vec<u8>, u16, Cheap>,
 }
 
 impl Builder<'_> {
@@ -260,13 +270,13 @@ impl Builder<'_> {
             return Some(t);
         }
         if count == 0 {
-            return self.outside_record((i / BLOCK.0, j / BLOCK.1));
+            return self.outside_record((i, j));
         }
         if let Some(record) = split_of(self.g, &self.rows, &self.grid.rectangle((i, j), (1, 1)), &s.meets[..count]) {
             if let Some(&r) = self.seen_split.get(&record.pair) {
                 return Some(r);
             }
-            let r = self.cells.push(record)?;
+            let r = self.cells.push(record, (Kind::Split, 0))?;
             self.seen_split.insert(record.pair, r);
             return Some(r);
         }
@@ -280,22 +290,22 @@ impl Builder<'_> {
         }
         self.cells.triangles.push(meets[..count].to_vec());
         let kind = if complete { Kind::Mixed } else { Kind::Crowded };
-        let r = self.cells.push(Record::of_kind(kind, u16::try_from(self.cells.triangles.len() - 1).ok()?))?;
+        let r = self.cells.push(Record::never_clear(), (kind, u16::try_from(self.cells.triangles.len() - 1).ok()?))?;
         self.seen_mixed.insert((meets, count as u8, complete), r);
         Some(r)
     }
 
     /// No triangle meets the enlarged cell: outside them all, with the
-    /// boundary edges of its block.
-    fn outside_record(&mut self, b: (usize, usize)) -> Option<u16> {
-        let k = b.1 * self.blocks + b.0;
-        if let Some(r) = self.block_record[k] {
+    /// boundary edges that can hold the nearest boundary point of a point
+    /// of the cell (most often one edge, or the two at a boundary node).
+    fn outside_record(&mut self, cell: (usize, usize)) -> Option<u16> {
+        let list = outside_candidates(self.g.boundary, &self.grid.rectangle(cell, (1, 1)));
+        if let Some(&r) = self.seen_outside.get(&list) {
             return Some(r);
         }
-        let list = outside_candidates(self.g.boundary, &self.grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
-        self.cells.lists.push(list);
-        let r = self.cells.push(Record::of_kind(Kind::Outside, u16::try_from(self.cells.lists.len() - 1).ok()?))?;
-        self.block_record[k] = Some(r);
+        self.cells.lists.push(list.clone());
+        let r = self.cells.push(Record::never_clear(), (Kind::Outside, u16::try_from(self.cells.lists.len() - 1).ok()?))?;
+        self.seen_outside.insert(list, r);
         Some(r)
     }
 }
@@ -314,10 +324,19 @@ impl Cells {
         let columns = Columns::new(g.lo.0, g.hi.0)?;
         let ncols = columns.count();
         let widest = columns.bounds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-        let singles = (0..g.triangles.len() as u16).map(|t| Record { a: 1.0, b: 0.0, c: 0.0, margin: 0.0, pair: [t, t], kind: Kind::Single, list: 0 });
-        let cells = Cells { columns: columns.clone(), v0: g.lo.1, v_scale: 1.0 / size_v, cell: vec![0; MAX_COLUMNS * ROWS], records: singles.collect(), triangles: Vec::new(), lists: Vec::new() };
+        let singles = (0..g.triangles.len() as u16).map(|t| Record::new((1.0, 0.0, 0.0), 0.0, [t, t]));
+        let cells = Cells {
+            columns: columns.clone(),
+            v0: g.lo.1,
+            v_scale: 1.0 / size_v,
+            v_end: g.lo.1 + ROWS as f64 * size_v,
+            cell: vec![0; ncols * ROWS],
+            records: singles.collect(),
+            kinds: vec![(Kind::Single, 0); g.triangles.len()],
+            triangles: Vec::new(),
+            lists: Vec::new(),
+        };
         let grid = Raster { columns: &columns, enlarge_u: ENLARGE * widest, lo_v: g.lo.1, size_v };
-        let blocks = ncols.div_ceil(BLOCK.0);
         let mut b = Builder {
             g,
             spans: g.triangles.iter().map(|t| grid.rows(t)).collect(),
@@ -327,24 +346,24 @@ impl Cells {
             cells,
             seen_mixed: HashMap::default(),
             seen_split: HashMap::default(),
-            blocks,
-            block_record: vec![None; blocks * (ROWS / BLOCK.1)],
+            seen_outside: HashMap::default(),
         };
         // Row by row: what meets each cell of the row, then what each holds.
         let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; ncols];
         for j in 0..ROWS {
             b.scan(j, &mut scratch);
             for (i, s) in scratch.iter().enumerate() {
-                b.cells.cell[j * MAX_COLUMNS + i] = b.record((i, j), s)?;
+                b.cells.cell[j * ncols + i] = b.record((i, j), s)?;
             }
         }
         Some(b.cells)
     }
 
     /// Add a record; its index, or None past what a cell can hold.
-    fn push(&mut self, record: Record) -> Option<u16> {
+    fn push(&mut self, record: Record, kind: (Kind, u16)) -> Option<u16> {
         let r = u16::try_from(self.records.len()).ok()?;
         self.records.push(record);
+        self.kinds.push(kind);
         Some(r)
     }
 
@@ -354,10 +373,15 @@ impl Cells {
         self.columns.of_x(x)
     }
 
-    /// The record of the cell in `column` at v, or None beyond the table
-    /// (or NaN).
+    /// The record of the cell in `column` at v, and its index, or None
+    /// beyond the table (or NaN). v is compared before any arithmetic on
+    /// it (log g = 1e308 times the rows' scale would overflow: a trap for
+    /// codes that run with floating-point exceptions enabled).
     #[inline(always)]
-    pub(crate) fn record(&self, column: usize, v: f64) -> Option<&Record> {
+    pub(crate) fn record(&self, column: usize, v: f64) -> Option<(&Record, u16)> {
+        if !((v >= self.v0) & (v < self.v_end)) {
+            return None;
+        }
         let y = (v - self.v0) * self.v_scale;
         if !((y >= 0.0) & (y < ROWS as f64)) {
             return None;
@@ -367,34 +391,36 @@ impl Cells {
         // even, so a point on a row border may go to either row, and both
         // hold it with their margin.
         let row = (((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (ROWS - 1);
-        if column >= self.columns.count() {
+        let ncols = self.columns.count();
+        if column >= ncols {
             return None;
         }
         // get, not indexing: the fast path has no panic to unwind from.
-        let r = *self.cell.get(row * MAX_COLUMNS + column)?;
-        self.records.get(r as usize)
+        let r = *self.cell.get(row * ncols + column)?;
+        Some((self.records.get(r as usize)?, r))
     }
 
     /// The cell of (u, v).
     #[inline(always)]
     pub(crate) fn lookup(&self, column: usize, v: f64) -> Lookup<'_> {
         match self.record(column, v) {
-            Some(r) => self.kind(r),
+            Some((r, me)) => self.kind(r, me),
             None => Lookup::Beyond,
         }
     }
 
-    /// What a record holds.
+    /// What record `me` (`r`) holds.
     #[inline(always)]
-    pub(crate) fn kind<'a>(&'a self, r: &'a Record) -> Lookup<'a> {
+    pub(crate) fn kind<'a>(&'a self, r: &'a Record, me: u16) -> Lookup<'a> {
         // get, not indexing (a list is always there): the fast paths have
         // no panic to unwind from, so their catch_unwind costs nothing.
-        match r.kind {
+        let Some(&(kind, list)) = self.kinds.get(me as usize) else { return Lookup::Beyond };
+        match kind {
             Kind::Single => Lookup::Single(r.pair[0] as u32),
             Kind::Split => Lookup::Mixed(&r.pair),
-            Kind::Mixed => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l)),
-            Kind::Crowded => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Crowded(l)),
-            Kind::Outside => self.lists.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
+            Kind::Mixed => self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l)),
+            Kind::Crowded => self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Crowded(l)),
+            Kind::Outside => self.lists.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
         }
     }
 
@@ -471,8 +497,7 @@ fn split_of(g: &Geometry, rows: &[[Line; 3]], corners: &[(f64, f64); 4], meets: 
                 continue;
             }
             let area = |t: &[(f64, f64); 3]| (t[1].0 - t[0].0) * (t[2].1 - t[0].1) - (t[1].1 - t[0].1) * (t[2].0 - t[0].0);
-            let l = rp[kp];
-            return Some(Record { a: l.0, b: l.1, c: l.2, margin: SINGLE_MARGIN * (area(tq) / area(tp)).max(1.0), pair: [p, q], kind: Kind::Split, list: 0 });
+            return Some(Record::new(rp[kp], SINGLE_MARGIN * (area(tq) / area(tp)).max(1.0), [p, q]));
         }
     }
     None
@@ -702,16 +727,15 @@ pub(crate) mod tests {
     pub(crate) fn memory(cells: &Cells) -> usize {
         let vec = std::mem::size_of::<Vec<u8>>();
         cells.cell.len() * 2
-            + cells.records.len() * std::mem::size_of::<Record>()
+            + cells.records.len() * (std::mem::size_of::<Record>() + std::mem::size_of::<(Kind, u16)>())
             + cells.triangles.iter().map(|l| 2 * l.len() + vec).sum::<usize>()
             + cells.lists.iter().map(|l| l.len() + vec).sum::<usize>()
     }
 
     /// Fractions of single-triangle, split, mixed (crowded included) and outside cells.
     pub(crate) fn census(cells: &Cells) -> [f64; 4] {
-        let used = |k: &usize| k % MAX_COLUMNS < cells.columns.count();
-        let n = (0..cells.cell.len()).filter(used).count() as f64;
-        let count = |kind: Kind| (0..cells.cell.len()).filter(used).filter(|&k| cells.records[cells.cell[k] as usize].kind == kind).count() as f64 / n;
+        let n = cells.cell.len() as f64;
+        let count = |kind: Kind| (0..cells.cell.len()).filter(|&k| cells.kinds[cells.cell[k] as usize].0 == kind).count() as f64 / n;
         let [single, split, mixed, crowded, outside] = [Kind::Single, Kind::Split, Kind::Mixed, Kind::Crowded, Kind::Outside].map(count);
         [single, split, mixed + crowded, outside]
     }

@@ -9,7 +9,7 @@ use std::sync::Arc;
 use crate::data::{self, Node};
 use crate::error::{self, Error};
 use crate::hopf::HopfTable;
-use crate::locate::{Locator, Weights};
+use crate::locate::{Locator, Probe, Weights};
 use crate::located::{Interp, Location};
 use crate::triangulation::{Plane, Topology, Triangulation, TriangulationError};
 
@@ -257,14 +257,33 @@ impl Grid {
         Ok((w, Location::of(teff, log_g, w.outside)))
     }
 
-    /// A quantity at a point clear inside a triangle by its cell's record
-    /// alone: the path of most calls, kept short. None for any other point,
-    /// NaN, Inf and Teff <= 0 included.
+    /// A quantity at a point its cell's record places clear inside a
+    /// triangle: the path of most calls, kept short (`Ok`). Otherwise what
+    /// [`Grid::value_rest`] goes on from: u = log10 Teff and the probe, or
+    /// None (NaN, Inf, Teff <= 0: the general path's).
     #[inline(always)]
-    pub(crate) fn value_if_clear(&self, teff: f64, log_g: f64, q: Quantity) -> Option<f64> {
-        let u = crate::fastlog::log10_fast(teff)?;
-        let t = self.locator.clear_triangle(teff, u, log_g)?;
-        Some(self.planes.get(t as usize)?.get(q as usize)?.at(u, log_g))
+    pub(crate) fn value_first(&self, teff: f64, log_g: f64, q: Quantity) -> Result<f64, Option<(f64, Probe<'_>)>> {
+        let Some(u) = crate::fastlog::log10_fast(teff) else { return Err(None) };
+        match self.locator.probe(teff, u, log_g) {
+            Probe::Clear(t) => self.plane_value(t, u, log_g, q).ok_or(None),
+            p => Err(Some((u, p))),
+        }
+    }
+
+    /// The plane of triangle t at (u, v), without a panic.
+    #[inline(always)]
+    fn plane_value(&self, t: u32, u: f64, v: f64, q: Quantity) -> Option<f64> {
+        Some(self.planes.get(t as usize)?.get(q as usize)?.at(u, v))
+    }
+
+    /// [`Grid::value_by_cells`] after [`Grid::value_first`] did not answer.
+    #[inline(never)]
+    pub(crate) fn value_rest(&self, u: f64, p: Probe<'_>, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
+        match self.locator.rest(p, u, log_g)? {
+            Ok(t) => Some((self.plane_value(t, u, log_g, q)?, None)),
+            // Outside (never clear inside a triangle): value_at's sum.
+            Err(w) => Some((self.weighted(&w, q)?, w.outside)),
+        }
     }
 
     /// A quantity where the cell table answers alone: clear inside a
@@ -274,11 +293,10 @@ impl Grid {
     /// point, NaN, Inf and Teff <= 0 included.
     #[inline(always)]
     pub(crate) fn value_by_cells(&self, teff: f64, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
-        let u = crate::fastlog::log10_fast(teff)?;
-        match self.locator.locate_by_cells(teff, u, log_g)? {
-            Ok(t) => Some((self.planes.get(t as usize)?.get(q as usize)?.at(u, log_g), None)),
-            // Outside (never clear inside a triangle): value_at's sum.
-            Err(w) => Some((self.weighted(&w, q)?, w.outside)),
+        match self.value_first(teff, log_g, q) {
+            Ok(v) => Some((v, None)),
+            Err(Some((u, p))) => self.value_rest(u, p, log_g, q),
+            Err(None) => None,
         }
     }
 

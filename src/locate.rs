@@ -17,6 +17,18 @@
 //! decision made in advance, with a margin.
 
 use crate::cells::{Cells, Geometry, Lookup, NEAR_EDGE, Record};
+
+/// What the first look at a point's cell found (see [`Locator::probe`]).
+#[derive(Clone, Copy)]
+pub(crate) enum Probe<'a> {
+    /// Clear inside this triangle.
+    Clear(u32),
+    /// In the table, not clear inside a triangle by the record alone: the
+    /// record and its index.
+    Cell(&'a Record, u16),
+    /// Not in the table (beyond its box, or NaN), or no table.
+    Beyond,
+}
 use crate::triangulation::{Triangle, Triangulation};
 
 /// The `tri` of weights outside every triangle.
@@ -163,19 +175,29 @@ impl Locator {
     // -----------------------------------------------------------------------
     // The fast path: what the cell table says alone, without a panic.
 
+    /// The first look of the fast paths at a point (u = log10 teff): its
+    /// cell, found from teff's bits (not from u, so that the lookup does not
+    /// wait for the logarithm) and v, and whether the cell's record places
+    /// it clear inside a triangle, without a branch on what the cell holds.
+    #[inline(always)]
+    pub(crate) fn probe(&self, teff: f64, u: f64, v: f64) -> Probe<'_> {
+        let Some(cells) = self.cells.as_ref() else { return Probe::Beyond };
+        let Some((record, me)) = cells.record(cells.column_of_x(teff), v) else { return Probe::Beyond };
+        match record.clear(u, v) {
+            Some(t) => Probe::Clear(t),
+            None => Probe::Cell(record, me),
+        }
+    }
+
     /// The triangle of a point clear inside one (else None: near an edge or
     /// a node, outside, or in no cell), for the callers that interpolate by
-    /// planes: from its cell's record without a branch on what the cell
-    /// holds, or in a cell of several triangles from their list, one call
-    /// away. u is log10 teff, and the cell is found from teff's bits, not
-    /// from u, so that the lookup does not wait for the logarithm.
+    /// planes: [`Locator::probe`], then in a cell of several triangles
+    /// their list, one call away.
     #[inline(always)]
     pub(crate) fn clear_triangle(&self, teff: f64, u: f64, v: f64) -> Option<u32> {
-        let cells = self.cells.as_ref()?;
-        let record = cells.record(cells.column_of_x(teff), v)?;
-        match record.clear(u, v) {
-            Some(t) => Some(t),
-            None => self.clear_in_mixed(cells, record, u, v),
+        match self.probe(teff, u, v) {
+            Probe::Clear(t) => Some(t),
+            p => self.rest(p, u, v)?.ok(),
         }
     }
 
@@ -183,16 +205,32 @@ impl Locator {
     /// triangle it is clear inside (`Ok`), or, outside the triangles, the
     /// weights of its nearest boundary point (`Err`), exactly as
     /// [`Locator::locate`] gives them. None for every other point (near an
-    /// edge or a node, NaN v): the general path's.
+    /// edge or a node, NaN v, beyond the table and the physical window):
+    /// the general path's.
     #[inline(always)]
     pub(crate) fn locate_by_cells(&self, teff: f64, u: f64, v: f64) -> Option<Result<u32, Weights>> {
+        match self.probe(teff, u, v) {
+            Probe::Clear(t) => Some(Ok(t)),
+            p => self.rest(p, u, v),
+        }
+    }
+
+    /// [`Locator::locate_by_cells`] after a probe that did not place the
+    /// point clear inside a triangle: the cell's candidates (a cell of
+    /// several triangles), its boundary edges (outside), or, beyond the
+    /// table, outside the bounding box within the physical window.
+    #[inline(never)]
+    pub(crate) fn rest(&self, p: Probe<'_>, u: f64, v: f64) -> Option<Result<u32, Weights>> {
         let cells = self.cells.as_ref()?;
-        let Some(record) = cells.record(cells.column_of_x(teff), v) else {
-            return self.far(u, v).map(Err);
-        };
-        match record.clear(u, v) {
-            Some(t) => Some(Ok(t)),
-            None => self.not_clear(cells, record, u, v),
+        match p {
+            Probe::Clear(t) => Some(Ok(t)),
+            Probe::Cell(record, me) => match cells.kind(record, me) {
+                Lookup::Single(t) => Some(Ok(t)),
+                Lookup::Mixed(candidates) | Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
+                Lookup::Outside(edges) => Some(Err(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)))),
+                Lookup::Beyond => None,
+            },
+            Probe::Beyond => self.far(u, v).map(Err),
         }
     }
 
@@ -214,40 +252,28 @@ impl Locator {
 
     /// The weights of (u, v) in triangle t, without a panic.
     #[inline(always)]
-    fn weights_if_in(&self, t: u32, u: f64, v: f64) -> Option<Weights> {
+    pub(crate) fn weights_if_in(&self, t: u32, u: f64, v: f64) -> Option<Weights> {
         let tri = self.triangle(t)?;
         Some(Weights { nodes: tri.nodes(), w: tri.barycentric(u, v), outside: None, tri: t })
     }
 
-    /// [`Locator::locate_by_cells`] beyond the table: outside the bounding box
-    /// (so outside the triangles), unless a coordinate is NaN.
-    #[inline(never)]
+    /// [`Locator::locate_by_cells`] beyond the table: outside the bounding
+    /// box (so outside the triangles), within the physical window (the
+    /// general path answers every other point, NaN included: ordered
+    /// comparisons fail on it, and nothing is computed before them).
     fn far(&self, u: f64, v: f64) -> Option<Weights> {
-        (!self.in_box(u, v) && v.is_finite() && u.is_finite()).then(|| self.outside(u, v))
+        use crate::error::{LOG_G_MAX, LOG_G_MIN};
+        // log10 of the Teff window's ends, with a margin (the general path
+        // decides at the ends).
+        const U_MIN: f64 = 2.000001;
+        const U_MAX: f64 = 5.999999;
+        let window = u >= U_MIN && u <= U_MAX && v >= LOG_G_MIN && v <= LOG_G_MAX;
+        (window && !self.in_box(u, v)).then(|| self.outside(u, v))
     }
 
     #[inline(always)]
     fn in_box(&self, u: f64, v: f64) -> bool {
         u >= self.lo.0 && u <= self.hi.0 && v >= self.lo.1 && v <= self.hi.1
-    }
-
-    /// [`Locator::locate_by_cells`] in a cell that is not one clear triangle.
-    #[inline(never)]
-    fn not_clear(&self, cells: &Cells, record: &Record, u: f64, v: f64) -> Option<Result<u32, Weights>> {
-        match cells.kind(record) {
-            Lookup::Mixed(candidates) | Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
-            Lookup::Outside(edges) => Some(Err(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)))),
-            _ => None,
-        }
-    }
-
-    /// The triangle of a mixed cell's candidates that (u, v) is clear inside.
-    #[inline(never)]
-    fn clear_in_mixed(&self, cells: &Cells, record: &Record, u: f64, v: f64) -> Option<u32> {
-        match cells.kind(record) {
-            Lookup::Mixed(candidates) | Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| t),
-            _ => None,
-        }
     }
 
     /// The first of `candidates` that holds (u, v) clear of its edges: the

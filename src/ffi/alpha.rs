@@ -28,11 +28,7 @@ export! {
     aka [alpha_interp__, trampedach_alpha_interp]
     fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
-        unsafe {
-            if !fast::alpha(teff, logg, alpha, ierr, |g, t, l| g.value_if_clear(t, l, Quantity::Alpha)) {
-                fast::alpha_general(teff, logg, alpha, ierr, Quantity::Alpha)
-            }
-        }
+        unsafe { fast::alpha(teff, logg, alpha, ierr, Quantity::Alpha) }
     }
 }
 
@@ -47,11 +43,7 @@ export! {
     aka [alpha_sigma__, trampedach_alpha_sigma]
     fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
-        unsafe {
-            if !fast::alpha(teff, logg, sigma, ierr, |g, t, l| g.value_if_clear(t, l, Quantity::Sigma)) {
-                fast::alpha_general(teff, logg, sigma, ierr, Quantity::Sigma)
-            }
-        }
+        unsafe { fast::alpha(teff, logg, sigma, ierr, Quantity::Sigma) }
     }
 }
 

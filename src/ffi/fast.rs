@@ -17,6 +17,7 @@ use super::boundary::{guarded, record_outside, scalar};
 use super::process::{LOADED, grid, grid_relation_fixed, ttau};
 use crate::error::IERR_OK;
 use crate::grid::{Grid, Quantity};
+use crate::locate::Probe;
 use crate::located::{Interp, Outside};
 use crate::relation::Relation;
 use crate::ttau::Ttau;
@@ -64,31 +65,70 @@ unsafe fn short<const M: usize, const N: usize>(
     }
 }
 
-/// ALPHA_INTERP or ALPHA_SIGMA at a point clear inside a triangle, from
-/// its triangle's plane (`value`, each export's own closure: one inlined
-/// copy per export, so that each keeps its short path without a call):
-/// true when it answered.
+/// ALPHA_INTERP or ALPHA_SIGMA: inline, for a loaded grid, non-null
+/// pointers and a point its cell's record places clear inside a triangle,
+/// the value from the triangle's plane; every other call goes on, with what
+/// was found so far, in [`alpha_rest`] (one call, out of line).
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, value: impl FnOnce(&Grid, f64, f64) -> Option<f64>) -> bool {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe { short([teff, logg], [out], ierr, |g, [t, l]| Some(([value(g, t, l)?], None))) }
+pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
+    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+        // SAFETY: the pointers are null or valid (caller contract).
+        return unsafe { alpha_rest(teff, logg, out, ierr, q, None) };
+    };
+    if teff.is_null() || logg.is_null() || out.is_null() || ierr.is_null() {
+        // SAFETY: as above.
+        return unsafe { alpha_rest(teff, logg, out, ierr, q, None) };
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    let (t, l) = unsafe { (*teff, *logg) };
+    // Not under catch_unwind: value_first has no call and no panic in it
+    // (every table is read with `get`), as the disassembly of the export
+    // shows (make bench's figures are of that code).
+    match grid.value_first(t, l, q) {
+        Ok(value) => {
+            // SAFETY: non-null (checked) and valid for writes (caller contract).
+            unsafe {
+                *out = value;
+                *ierr = IERR_OK as FInt;
+            }
+        }
+        // SAFETY: as above.
+        Err(first) => unsafe { alpha_rest(teff, logg, out, ierr, q, first.map(|(u, p)| (grid, u, p))) },
+    }
 }
 
-/// ALPHA_INTERP or ALPHA_SIGMA where the short path did not answer: the
-/// cell table's other answers, then the general path.
+/// ALPHA_INTERP or ALPHA_SIGMA where [`alpha`] did not answer: from its
+/// probe (`first`: the grid, u = log10 Teff and what the cell held), the
+/// cell table's other answers (a cell of several triangles, outside the
+/// triangles), then the general path, which gives every other answer and
+/// error.
 ///
 /// # Safety
-/// As the exports: every pointer null or valid.
+/// As the exports: every pointer null or valid, and non-null when `first`
+/// is given.
 #[inline(never)]
-pub(super) unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe {
-        if short([teff, logg], [out], ierr, |g, [t, l]| g.value_by_cells(t, l, q).map(|(a, n)| ([a], n))) {
+unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, first: Option<(&'static Grid, f64, Probe<'static>)>) {
+    if let Some((grid, u, p)) = first {
+        // SAFETY: non-null when `first` is given, valid (caller contract).
+        let (t, l) = unsafe { (*teff, *logg) };
+        if let Ok(Some((value, nearest))) = guarded(|| grid.value_rest(u, p, l, q)) {
+            let code = match nearest {
+                None => IERR_OK as FInt,
+                Some(n) => record_outside(Outside::new(t, l, n)),
+            };
+            // SAFETY: as above.
+            unsafe {
+                *out = value;
+                *ierr = code;
+            }
             return;
         }
+    }
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
         scalar(ierr, [out], || {
             let (t, l) = point(teff, logg)?;
             grid()?.value_general(t, l, q)
