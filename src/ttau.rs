@@ -57,11 +57,24 @@ pub(crate) fn ln_temperature(ln_teff: f64, tau: f64, q: f64) -> f64 {
     ln_teff + 0.25 * (0.75 * (tau + q)).ln()
 }
 
-/// tau + q(tau) where the relation gives T: (4/3) (T/Teff)^4.
+/// tau + q(tau) where the relation gives T: (4/3) (T/Teff)^4, or None
+/// where that is not a finite double (T/Teff beyond about 1e77). Nothing
+/// overflows on the way: each product is made only once it is known to
+/// stay finite (codes trap overflow: -ffpe-trap).
 #[inline(always)]
-fn tau_plus_q(teff: f64, t: f64) -> f64 {
+fn tau_plus_q(teff: f64, t: f64) -> Option<f64> {
+    // t, teff > 0 (checked by the callers); with t < 1e300 and
+    // teff >= 1e-8 (the physical window is far inside), t/teff < 1e308.
+    if !(teff >= 1e-8 && t < 1e300) {
+        return None;
+    }
     let ratio = t / teff;
-    4.0 / 3.0 * (ratio * ratio) * (ratio * ratio)
+    if !(ratio < 1e77) {
+        return None;
+    }
+    let r2 = ratio * ratio;
+    // 4/3 r2^2 < f64::MAX for r2 < 1.15e154.
+    (r2 < 1.15e154).then(|| 4.0 / 3.0 * r2 * r2)
 }
 
 /// Where q comes from at one point (Teff, log g).
@@ -341,10 +354,7 @@ impl<'a> Ttau<'a> {
         }
         let table = self.grid.hopf_if_any()?;
         let w = self.grid.locator().weights_by_cells(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
-        let r = tau_plus_q(teff, t);
-        if !r.is_finite() {
-            return None;
-        }
+        let r = tau_plus_q(teff, t)?;
         Some((HopfAt::new(table, &w).solve(r).ok()?, w.outside))
     }
 
@@ -352,11 +362,10 @@ impl<'a> Ttau<'a> {
     pub(crate) fn tau_of_t_general(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
         let t = error::positive("t", t)?;
         let l = self.local(teff, log_g, false)?;
-        let r = tau_plus_q(teff, t);
-        if !r.is_finite() {
+        let Some(r) = tau_plus_q(teff, t) else {
             // tau would be about r: beyond the range of a double.
             return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e77, so that tau is finite" });
-        }
+        };
         match l.solve(r) {
             Ok(tau) => Ok(Interp { value: tau, location: l.location }),
             Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),
