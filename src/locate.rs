@@ -192,8 +192,9 @@ impl Locator {
     /// The triangle of a point clear inside one (else None: near an edge or
     /// a node, outside, or in no cell), for the callers that interpolate by
     /// planes: [`Locator::probe`], then in a cell of several triangles
-    /// their list, one call away.
-    #[inline(always)]
+    /// their list, one call away (for the tests: the short paths take the
+    /// probe's answer alone).
+    #[cfg(test)]
     pub(crate) fn clear_triangle(&self, teff: f64, u: f64, v: f64) -> Option<u32> {
         match self.probe(teff, u, v) {
             Probe::Clear(t) => Some(t),
@@ -243,11 +244,14 @@ impl Locator {
         }
     }
 
-    /// The weights of a point clear inside a triangle (see
-    /// [`Locator::clear_triangle`]), else None.
+    /// The weights of a point its cell's record places clear inside a
+    /// triangle ([`Locator::probe`] alone: no call), else None.
     #[inline(always)]
-    pub(crate) fn clear_weights(&self, teff: f64, u: f64, v: f64) -> Option<Weights> {
-        self.weights_if_in(self.clear_triangle(teff, u, v)?, u, v)
+    pub(crate) fn weights_if_clear(&self, teff: f64, u: f64, v: f64) -> Option<Weights> {
+        match self.probe(teff, u, v) {
+            Probe::Clear(t) => self.weights_if_in(t, u, v),
+            _ => None,
+        }
     }
 
     /// The weights of (u, v) in triangle t, without a panic.

@@ -225,7 +225,10 @@ impl<'a> Ttau<'a> {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
-        let w = self.grid.locator().clear_weights(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        let u = crate::fastlog::log10_fast(teff)?;
+        // The cell's record alone: no call on this path (a cell of several
+        // triangles is the next path's).
+        let w = self.grid.locator().weights_if_clear(teff, u, log_g)?;
         HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10(tau))
     }
 

@@ -164,15 +164,43 @@ pub(super) unsafe fn depth<const N: usize>(
     grid_relation_fixed() && unsafe { short(inputs, outs, ierr, |g, x| f(g.ttau(Relation::Grid), x)) }
 }
 
-/// HOPF_Q or T_OF_TAU clear inside a triangle (`values`, each export's
-/// own closure, as for [`alpha`]): true when it answered.
+/// HOPF_Q or T_OF_TAU (`what`, a constant in each export) clear inside a
+/// triangle: true when it answered. Not under catch_unwind, as
+/// [`alpha`]'s: the `*_if_clear` paths have no
+/// call and no panic in it, as the export's disassembly shows; a guard
+/// around it would not be inlined, and would cost a call and its spills.
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, values: impl FnOnce(Ttau<'static>, f64, f64, f64) -> Option<[f64; 2]>) -> bool {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe { depth(inputs, outs, ierr, |r, [t, l, x]| Some((values(r, t, l, x)?, None))) }
+pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, what: AtDepth) -> bool {
+    if !grid_relation_fixed() {
+        return false;
+    }
+    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+        return false;
+    };
+    if ierr.is_null() || inputs.iter().any(|p| p.is_null()) || outs.iter().any(|p| p.is_null()) {
+        return false;
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    let [t, l, x] = inputs.map(|p| unsafe { *p });
+    let r = grid.ttau(Relation::Grid);
+    let values = match what {
+        AtDepth::Hopf => r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]),
+        AtDepth::Temperature => r.t_of_tau_if_clear(t, l, x).map(|v| [v.t, v.dt_dtau]),
+        AtDepth::Tau => None,
+    };
+    let Some(v) = values else {
+        return false;
+    };
+    // SAFETY: non-null (checked) and valid for writes (caller contract).
+    unsafe {
+        *outs[0] = v[0];
+        *outs[1] = v[1];
+        *ierr = IERR_OK as FInt;
+    }
+    true
 }
 
 /// HOPF_Q, T_OF_TAU or TAU_OF_T where the short path did not answer: the

@@ -35,8 +35,7 @@ export! {
     fn hopf_q_(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
-            let short = |r: crate::Ttau<'static>, t, l, x| r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]);
-            if !fast::depth_if_clear([teff, logg, tau], [q, dqdtau], ierr, short) {
+            if !fast::depth_if_clear([teff, logg, tau], [q, dqdtau], ierr, AtDepth::Hopf) {
                 fast::depth_general(teff, logg, tau, [q, dqdtau], ierr, AtDepth::Hopf)
             }
         }
@@ -109,8 +108,7 @@ export! {
     fn t_of_tau_(teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
         unsafe {
-            let short = |r: crate::Ttau<'static>, te, l, x| r.t_of_tau_if_clear(te, l, x).map(|v| [v.t, v.dt_dtau]);
-            if !fast::depth_if_clear([teff, logg, tau], [t, dtdtau], ierr, short) {
+            if !fast::depth_if_clear([teff, logg, tau], [t, dtdtau], ierr, AtDepth::Temperature) {
                 fast::depth_general(teff, logg, tau, [t, dtdtau], ierr, AtDepth::Temperature)
             }
         }
