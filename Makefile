@@ -364,3 +364,5 @@ uninstall:
 
 clean:
 	$(CARGO) clean
+
+include mk/speed.mk

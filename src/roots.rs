@@ -1,5 +1,11 @@
 //! Root finding shared by every T(tau) relation: a bracketed Newton
-//! iteration that cannot leave its bracket, and a binary search.
+//! iteration that cannot leave its bracket, and a binary search; for the
+//! grid's q(tau), the brackets of a root's depth by the bits of r, and the
+//! root on one interval solved in log10 tau without a logarithm per step.
+
+use std::f64::consts::LN_10;
+
+use crate::hermite::Cubic;
 
 /// The root of g in [a, b], where g(a) < 0 < g(b): Newton steps from
 /// `start`, bisection whenever a step would leave the shrinking bracket,
@@ -49,6 +55,147 @@ pub(crate) fn partition(n: usize, below: impl Fn(usize) -> bool) -> usize {
         }
     }
     lo
+}
+
+/// At most this many bins of r (4 KB).
+const MAX_BRACKETS: usize = 1024;
+
+/// For r between the envelope's ends, bins uniform in the bits of r (so
+/// that finding one is a shift and a subtraction, as for the columns of the
+/// cell table), each with the depths [a, b] between which the first depth
+/// with tau + q >= r lies for any r of the bin and any row.
+#[derive(Clone, Debug)]
+pub(crate) struct Brackets {
+    shift: u32,
+    base: u64,
+    /// r <= r_lo: depth 0; r > r_hi: none (past the table).
+    r_lo: f64,
+    r_hi: f64,
+    bins: Vec<(u16, u16)>,
+}
+
+impl Brackets {
+    pub(crate) fn new(lo: &[f64], hi: &[f64]) -> Option<Brackets> {
+        let (r_lo, r_hi) = (*lo.first()?, *hi.last()?);
+        if !(r_lo.is_normal() && r_hi.is_normal() && r_lo > 0.0 && r_hi > r_lo && lo.len() <= u16::MAX as usize) {
+            return None;
+        }
+        let (b_lo, b_hi) = (r_lo.to_bits(), r_hi.to_bits());
+        let shift = (30..63).find(|&s| ((b_hi >> s) - (b_lo >> s) + 1) as usize <= MAX_BRACKETS)?;
+        let base = b_lo >> shift;
+        let count = (b_hi >> shift) - base + 1;
+        let bins = (0..count)
+            .map(|k| {
+                let (start, end) = (f64::from_bits((base + k) << shift), f64::from_bits((base + k + 1) << shift));
+                (first_at_least(hi, start) as u16, first_at_least(lo, end) as u16)
+            })
+            .collect();
+        Some(Brackets { shift, base, r_lo, r_hi, bins })
+    }
+
+    /// [a, b] holding the first depth with tau + q >= r, for any row.
+    #[inline(always)]
+    pub(crate) fn of(&self, r: f64, n: usize) -> Option<(usize, usize)> {
+        if r <= self.r_lo {
+            return Some((0, 0));
+        }
+        if r > self.r_hi {
+            return Some((n, n));
+        }
+        let &(a, b) = self.bins.get(((r.to_bits() >> self.shift).wrapping_sub(self.base)) as usize)?;
+        Some((a as usize, b as usize))
+    }
+}
+
+/// The first i with a[i] >= r (a.len() if none), a increasing: a binary
+/// search without a branch on the comparisons (they are not predictable
+/// from call to call), and without a panic.
+#[inline(always)]
+pub(crate) fn first_at_least(a: &[f64], r: f64) -> usize {
+    let (mut base, mut size) = (0usize, a.len());
+    if size == 0 {
+        return 0;
+    }
+    while size > 1 {
+        let half = size / 2;
+        let mid = base + half;
+        base = if a.get(mid).is_some_and(|&x| x < r) { mid } else { base };
+        size -= half;
+    }
+    base + a.get(base).is_some_and(|&x| x < r) as usize
+}
+
+/// The widest interval (c = h ln 10) [`root_in_s`] takes: |z| <= c/2 = 1/4
+/// keeps its series' remainder below 2e-16.
+const MAX_C: f64 = 0.5;
+
+/// e^z for |z| <= 1/4, by its Taylor series to z^11 (remainder below
+/// z^12/12! < 1.2e-16 relative): no libm call, no table.
+#[inline(always)]
+fn exp_series(z: f64) -> f64 {
+    const INV_FACT: [f64; 12] = {
+        let mut c = [1.0; 12];
+        let mut k = 1;
+        while k < 12 {
+            c[k] = c[k - 1] / k as f64;
+            k += 1;
+        }
+        c
+    };
+    let mut e = INV_FACT[11];
+    for k in (0..11).rev() {
+        e = e * z + INV_FACT[k];
+    }
+    e
+}
+
+/// The root of tau + q = r on an interval [a, b] of tau, with q the
+/// interval's cubic, solved in s = (x - x0)/h in [0, 1] (x = log10 tau):
+/// tau = tau_m e^(c (s - 1/2)) with tau_m = sqrt(a b) (tau at the middle in
+/// x) and c = h ln 10, the exponential by its series, so that each Newton
+/// step costs a polynomial and a division, no logarithm. Newton from the
+/// secant, kept inside a shrinking bracket, to the resolution of a double.
+/// None for an interval wider than [`MAX_C`], or when the steps do not
+/// settle (then the caller iterates in tau).
+#[inline]
+pub(crate) fn root_in_s(q: &Cubic, a: f64, b: f64, r: f64) -> Option<f64> {
+    let c = q.h * LN_10;
+    if !(c <= MAX_C) {
+        return None;
+    }
+    let tau_m = (a * b).sqrt();
+    // q in s (slopes times h).
+    let qs = Cubic { x0: 0.0, h: 1.0, inv_h: 1.0, y0: q.y0, m0: q.m0 * q.h, y1: q.y1, m1: q.m1 * q.h };
+    let (ga, gb) = (a + q.y0 - r, b + q.y1 - r);
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    let mut s = (-ga / (gb - ga)).clamp(0.0, 1.0);
+    let mut previous = f64::INFINITY;
+    for _ in 0..16 {
+        let tau = tau_m * exp_series(c * (s - 0.5));
+        let (qv, dq) = qs.eval(s);
+        let g = tau + qv - r;
+        if g == 0.0 {
+            return Some(tau);
+        }
+        if g < 0.0 {
+            lo = s;
+        } else {
+            hi = s;
+        }
+        let newton = s - g / (c * tau + dq);
+        let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+        let step = (next - s).abs();
+        s = next;
+        // Converged, or (two Newton steps in a row converging
+        // quadratically) predicted to be after this step: the error after
+        // it is about step^3 / previous^2.
+        let settled = next == newton && previous.is_finite() && step * step * step <= 1e-17 * previous * previous;
+        if step <= 2e-16 || hi - lo <= 2e-16 || settled {
+            return Some((tau_m * exp_series(c * (s - 0.5))).clamp(a, b));
+        }
+        previous = if next == newton { step } else { f64::INFINITY };
+    }
+    None
 }
 
 #[cfg(test)]
