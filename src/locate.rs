@@ -271,7 +271,7 @@ impl Locator {
         // decides at the ends).
         const U_MIN: f64 = 2.000001;
         const U_MAX: f64 = 5.999999;
-        let window = u >= U_MIN && u <= U_MAX && v >= LOG_G_MIN && v <= LOG_G_MAX;
+        let window = (U_MIN..=U_MAX).contains(&u) && (LOG_G_MIN..=LOG_G_MAX).contains(&v);
         (window && !self.in_box(u, v)).then(|| self.outside(u, v))
     }
 

@@ -107,7 +107,7 @@ impl Brackets {
     }
 }
 
-/// The first i with a[i] >= r (a.len() if none), a increasing: a binary
+/// The first i with a\[i\] >= r (a.len() if none), a increasing: a binary
 /// search without a branch on the comparisons (they are not predictable
 /// from call to call), and without a panic.
 #[inline(always)]
