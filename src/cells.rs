@@ -236,7 +236,15 @@ struct Builder<'a> {
     seen_mixed: HashMap<([u16; KEEP], u8, bool), u16, Cheap>,
     seen_split: HashMap<[u16; 2], u16, Cheap>,
     seen_outside: HashMap<Vec<u8>, u16, Cheap>,
+    /// Blocks of BLOCK.0 x BLOCK.1 cells across, and the candidate edges of
+    /// each block once found: a cell's are found among its block's.
+    blocks: usize,
+    block_edges: Vec<Option<Vec<u8>>>,
+    block_record: Vec<Option<u16>>,
 }
+
+/// Blocks of cells for the outside candidates (see [`Builder::block_edges`]).
+const BLOCK: (usize, usize) = (8, 16);
 
 impl Builder<'_> {
     /// What meets each cell of row j.
@@ -299,7 +307,31 @@ impl Builder<'_> {
     /// boundary edges that can hold the nearest boundary point of a point
     /// of the cell (most often one edge, or the two at a boundary node).
     fn outside_record(&mut self, cell: (usize, usize)) -> Option<u16> {
-        let list = outside_candidates(self.g.boundary, &self.grid.rectangle(cell, (1, 1)));
+        let (bi, bj) = (cell.0 / BLOCK.0, cell.1 / BLOCK.1);
+        let k = bj * self.blocks + bi;
+        if self.block_edges.get(k)?.is_none() {
+            let all: Vec<u8> = (0..self.g.boundary.len()).map(|e| e as u8).collect();
+            self.block_edges[k] = Some(outside_candidates(self.g.boundary, &all, &self.grid.rectangle((bi * BLOCK.0, bj * BLOCK.1), BLOCK)));
+        }
+        let block = self.block_edges[k].as_deref()?;
+        // Two edges cost little at run time: only longer lists are cut per
+        // cell, and a block of two or fewer has one record for all its cells.
+        let whole = block.len() <= 2;
+        if whole {
+            if let Some(r) = self.block_record[k] {
+                return Some(r);
+            }
+        }
+        let list = if whole { block.to_vec() } else { outside_candidates(self.g.boundary, block, &self.grid.rectangle(cell, (1, 1))) };
+        let r = self.outside_list_record(list)?;
+        if whole {
+            self.block_record[k] = Some(r);
+        }
+        Some(r)
+    }
+
+    /// The outside record of a list of edges, made or found.
+    fn outside_list_record(&mut self, list: Vec<u8>) -> Option<u16> {
         if let Some(&r) = self.seen_outside.get(&list) {
             return Some(r);
         }
@@ -347,6 +379,9 @@ impl Cells {
             seen_mixed: HashMap::default(),
             seen_split: HashMap::default(),
             seen_outside: HashMap::default(),
+            blocks: ncols.div_ceil(BLOCK.0),
+            block_edges: vec![None; ncols.div_ceil(BLOCK.0) * ROWS.div_ceil(BLOCK.1)],
+            block_record: vec![None; ncols.div_ceil(BLOCK.0) * ROWS.div_ceil(BLOCK.1)],
         };
         // Row by row: what meets each cell of the row, then what each holds.
         let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; ncols];
@@ -637,14 +672,20 @@ fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)>
 /// edges' greatest distances (distance to an edge is convex, so its
 /// greatest value over the rectangle is at a corner). Squared distances
 /// throughout. Any polygon will do, convex or not.
-fn outside_candidates(boundary: &[(f64, f64)], corners: &[(f64, f64); 4]) -> Vec<u8> {
+///
+/// Only the edges `among` are considered: all of them, or those of a
+/// rectangle that holds this one (the nearest edge of any of its points is
+/// among them, and the bound over fewer edges is only larger).
+fn outside_candidates(boundary: &[(f64, f64)], among: &[u8], corners: &[(f64, f64); 4]) -> Vec<u8> {
     let n = boundary.len();
     let edge = |k: usize| (boundary[k], boundary[(k + 1) % n]);
-    let bound = (0..n)
+    let among = among.iter().map(|&k| k as usize);
+    let bound = among
+        .clone()
         .map(|k| corners.iter().map(|&p| point_segment2(p, edge(k))).fold(0.0, f64::max))
         .fold(f64::INFINITY, f64::min)
         * (1.0 + 1e-9);
-    (0..n)
+    among
         .filter(|&k| {
             let (a, b) = edge(k);
             let near = if segment_meets_rectangle(a, b, corners) {
