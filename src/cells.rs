@@ -19,6 +19,10 @@
 
 use std::collections::HashMap;
 
+mod geometry;
+
+use geometry::outside_candidates;
+
 /// Rows of cells, uniform in v (a power of two).
 pub(crate) const ROWS: usize = 128;
 
@@ -664,80 +668,6 @@ fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)>
         }
     }
     (lo <= hi).then_some((lo, hi))
-}
-
-/// The boundary edges that can hold the nearest boundary point of any
-/// point of the rectangle (corners counter-clockwise from the lower left):
-/// those whose least distance to the rectangle is within the least of the
-/// edges' greatest distances (distance to an edge is convex, so its
-/// greatest value over the rectangle is at a corner). Squared distances
-/// throughout. Any polygon will do, convex or not.
-///
-/// Only the edges `among` are considered: all of them, or those of a
-/// rectangle that holds this one (the nearest edge of any of its points is
-/// among them, and the bound over fewer edges is only larger).
-fn outside_candidates(boundary: &[(f64, f64)], among: &[u8], corners: &[(f64, f64); 4]) -> Vec<u8> {
-    let n = boundary.len();
-    let edge = |k: usize| (boundary[k], boundary[(k + 1) % n]);
-    let among = among.iter().map(|&k| k as usize);
-    let bound = among
-        .clone()
-        .map(|k| corners.iter().map(|&p| point_segment2(p, edge(k))).fold(0.0, f64::max))
-        .fold(f64::INFINITY, f64::min)
-        * (1.0 + 1e-9);
-    among
-        .filter(|&k| {
-            let (a, b) = edge(k);
-            let near = if segment_meets_rectangle(a, b, corners) {
-                0.0
-            } else {
-                corners
-                    .iter()
-                    .map(|&p| point_segment2(p, (a, b)))
-                    .chain([a, b].iter().map(|&q| point_rectangle2(q, corners)))
-                    .fold(f64::INFINITY, f64::min)
-            };
-            near <= bound
-        })
-        .map(|k| k as u8)
-        .collect()
-}
-
-/// Whether the segment from a to b meets the rectangle (Liang-Barsky clip).
-fn segment_meets_rectangle(a: (f64, f64), b: (f64, f64), corners: &[(f64, f64); 4]) -> bool {
-    let (lo, hi) = (corners[0], corners[2]);
-    let (du, dv) = (b.0 - a.0, b.1 - a.1);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [(-du, a.0 - lo.0), (du, hi.0 - a.0), (-dv, a.1 - lo.1), (dv, hi.1 - a.1)] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return false;
-            }
-        } else {
-            let r = q / p;
-            if p < 0.0 {
-                t0 = t0.max(r);
-            } else {
-                t1 = t1.min(r);
-            }
-        }
-    }
-    t0 <= t1
-}
-
-fn point_segment2(p: (f64, f64), (a, b): ((f64, f64), (f64, f64))) -> f64 {
-    let (eu, ev) = (b.0 - a.0, b.1 - a.1);
-    let s = (((p.0 - a.0) * eu + (p.1 - a.1) * ev) / (eu * eu + ev * ev)).clamp(0.0, 1.0);
-    let (du, dv) = (p.0 - a.0 - s * eu, p.1 - a.1 - s * ev);
-    du * du + dv * dv
-}
-
-/// Squared distance from q to the rectangle (zero inside it).
-fn point_rectangle2(q: (f64, f64), corners: &[(f64, f64); 4]) -> f64 {
-    let (lo, hi) = (corners[0], corners[2]);
-    let du = (lo.0 - q.0).max(q.0 - hi.0).max(0.0);
-    let dv = (lo.1 - q.1).max(q.1 - hi.1).max(0.0);
-    du * du + dv * dv
 }
 
 #[cfg(test)]
