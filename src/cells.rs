@@ -192,9 +192,9 @@ pub(crate) struct Cells {
     /// v at the lower edge of row 0, and rows per unit of v.
     v0: f64,
     v_scale: f64,
-    /// v past the last row (v0 + ROWS / v_scale): a point is checked
-    /// against [v0, v_end) before any arithmetic on it.
-    v_end: f64,
+    /// The rows' extent in v (ROWS / v_scale): a point is checked
+    /// against it before any arithmetic that could overflow.
+    v_span: f64,
     /// Per cell, row by row (cell (c, j) at j columns + c), the index of
     /// its record: 2 bytes a cell, 22 KB for the real grid.
     cell: Vec<u16>,
@@ -365,7 +365,7 @@ impl Cells {
             columns: columns.clone(),
             v0: g.lo.1,
             v_scale: 1.0 / size_v,
-            v_end: g.lo.1 + ROWS as f64 * size_v,
+            v_span: ROWS as f64 * size_v,
             cell: vec![0; ncols * ROWS],
             records: singles.collect(),
             kinds: vec![(Kind::Single, 0); g.triangles.len()],
@@ -418,18 +418,19 @@ impl Cells {
     /// codes that run with floating-point exceptions enabled).
     #[inline(always)]
     pub(crate) fn record(&self, column: usize, v: f64) -> Option<(&Record, u16)> {
-        if !((v >= self.v0) & (v < self.v_end)) {
+        // v - v0 cannot overflow (v0 is a grid's log g); the product is
+        // made only once d is known to lie within the rows.
+        let d = v - self.v0;
+        if !((d >= 0.0) & (d < self.v_span)) {
             return None;
         }
-        let y = (v - self.v0) * self.v_scale;
-        if !((y >= 0.0) & (y < ROWS as f64)) {
-            return None;
-        }
+        let y = d * self.v_scale;
         // floor by rounding y - 1/2 to an integer, adding 1.5 2^52 (whose
         // last place is 1, so the low bits are the integer): ties go to
         // even, so a point on a row border may go to either row, and both
         // hold it with their margin.
-        let row = (((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (ROWS - 1);
+        // (The last row for a y that rounded up to ROWS.)
+        let row = ((((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (2 * ROWS - 1)).min(ROWS - 1);
         let ncols = self.columns.count();
         if column >= ncols {
             return None;
