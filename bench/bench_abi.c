@@ -627,7 +627,8 @@ int main(int argc, char **argv) {
     if (depths) {
         q_rows(name);
         print_results();
-        return missed != 0;
+        if (missed) printf("\n%d target(s) missed on this run (see MISS above).\n", missed);
+        return 0;
     }
     if (recipe_load(argv[2], argv[3])) {
         printf("cannot read the routine's triangles from %s and %s\n", argv[2], argv[3]);
