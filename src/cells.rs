@@ -21,7 +21,7 @@ use std::collections::HashMap;
 
 mod geometry;
 
-use geometry::outside_candidates;
+use geometry::{outside_candidates, section, slopes};
 
 /// Rows of cells, uniform in v (a power of two).
 pub(crate) const ROWS: usize = 128;
@@ -61,7 +61,9 @@ pub(crate) enum Lookup<'a> {
     /// Every triangle that meets the cell, in increasing order: a point
     /// clear inside one of them is in that one, and a point in none of them
     /// is outside the triangles.
-    Mixed(&'a [u16]),
+    /// Outside them all (every barycentric coordinate in one of them below
+    /// -NEAR_EDGE), the nearest boundary point is on one of these edges.
+    Mixed(&'a [u16], &'a [u8]),
     /// The first few of the triangles that meet the cell (more do): a
     /// point clear inside one of them is in that one.
     Crowded(&'a [u16]),
@@ -203,6 +205,9 @@ pub(crate) struct Cells {
     /// Per record, what it is, and the index into `triangles` (mixed,
     /// crowded) or `lists` (outside): read only off the fast path.
     kinds: Vec<(Kind, u16)>,
+    /// Per record, for a mixed cell on the boundary, the index into `lists`
+    /// of the edges its outside points are nearest to (u16::MAX: none).
+    edges_of: Vec<u16>,
     /// Triangles that meet each mixed cell, deduplicated.
     triangles: Vec<Vec<u16>>,
     /// Candidate boundary edges of outside cells, deduplicated.
@@ -298,12 +303,18 @@ impl Builder<'_> {
         let mut meets = s.meets;
         meets[..count].sort_unstable();
         if let Some(&r) = self.seen_mixed.get(&(meets, count as u8, complete)) {
+            if complete {
+                self.add_mixed_edges(r, (i, j))?;
+            }
             return Some(r);
         }
         self.cells.triangles.push(meets[..count].to_vec());
         let kind = if complete { Kind::Mixed } else { Kind::Crowded };
         let r = self.cells.push(Record::never_clear(), (kind, u16::try_from(self.cells.triangles.len() - 1).ok()?))?;
         self.seen_mixed.insert((meets, count as u8, complete), r);
+        if complete {
+            self.add_mixed_edges(r, (i, j))?;
+        }
         Some(r)
     }
 
@@ -311,12 +322,7 @@ impl Builder<'_> {
     /// boundary edges that can hold the nearest boundary point of a point
     /// of the cell (most often one edge, or the two at a boundary node).
     fn outside_record(&mut self, cell: (usize, usize)) -> Option<u16> {
-        let (bi, bj) = (cell.0 / BLOCK.0, cell.1 / BLOCK.1);
-        let k = bj * self.blocks + bi;
-        if self.block_edges.get(k)?.is_none() {
-            let all: Vec<u8> = (0..self.g.boundary.len()).map(|e| e as u8).collect();
-            self.block_edges[k] = Some(outside_candidates(self.g.boundary, &all, &self.grid.rectangle((bi * BLOCK.0, bj * BLOCK.1), BLOCK)));
-        }
+        let k = self.block_of(cell)?;
         let block = self.block_edges[k].as_deref()?;
         // Two edges cost little at run time: only longer lists are cut per
         // cell, and a block of two or fewer has one record for all its cells.
@@ -332,6 +338,34 @@ impl Builder<'_> {
             self.block_record[k] = Some(r);
         }
         Some(r)
+    }
+
+    /// The block of a cell, its candidate edges found.
+    fn block_of(&mut self, cell: (usize, usize)) -> Option<usize> {
+        let (bi, bj) = (cell.0 / BLOCK.0, cell.1 / BLOCK.1);
+        let k = bj * self.blocks + bi;
+        if self.block_edges.get(k)?.is_none() {
+            let all: Vec<u8> = (0..self.g.boundary.len()).map(|e| e as u8).collect();
+            self.block_edges[k] = Some(outside_candidates(self.g.boundary, &all, &self.grid.rectangle((bi * BLOCK.0, bj * BLOCK.1), BLOCK)));
+        }
+        Some(k)
+    }
+
+    /// Mixed record r, on cell `cell` too: its edges grow by the cell's
+    /// (a record shared by cells holds the union, in increasing order).
+    fn add_mixed_edges(&mut self, r: u16, cell: (usize, usize)) -> Option<()> {
+        let k = self.block_of(cell)?;
+        let mut list = outside_candidates(self.g.boundary, self.block_edges[k].as_deref()?, &self.grid.rectangle(cell, (1, 1)));
+        let old = *self.cells.edges_of.get(r as usize)?;
+        list.extend(self.cells.lists.get(old as usize).map_or(&[][..], |l| &l[..]));
+        list.sort_unstable();
+        list.dedup();
+        if self.cells.lists.get(old as usize) == Some(&list) {
+            return Some(());
+        }
+        self.cells.lists.push(list);
+        self.cells.edges_of[r as usize] = u16::try_from(self.cells.lists.len() - 1).ok()?;
+        Some(())
     }
 
     /// The outside record of a list of edges, made or found.
@@ -369,6 +403,7 @@ impl Cells {
             cell: vec![0; ncols * ROWS],
             records: singles.collect(),
             kinds: vec![(Kind::Single, 0); g.triangles.len()],
+            edges_of: vec![u16::MAX; g.triangles.len()],
             triangles: Vec::new(),
             lists: Vec::new(),
         };
@@ -403,6 +438,7 @@ impl Cells {
         let r = u16::try_from(self.records.len()).ok()?;
         self.records.push(record);
         self.kinds.push(kind);
+        self.edges_of.push(u16::MAX);
         Some(r)
     }
 
@@ -457,8 +493,11 @@ impl Cells {
         let Some(&(kind, list)) = self.kinds.get(me as usize) else { return Lookup::Beyond };
         match kind {
             Kind::Single => Lookup::Single(r.pair[0] as u32),
-            Kind::Split => Lookup::Mixed(&r.pair),
-            Kind::Mixed => self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l)),
+            Kind::Split => Lookup::Mixed(&r.pair, &[]),
+            Kind::Mixed => {
+                let edges = self.edges_of.get(me as usize).and_then(|&e| self.lists.get(e as usize)).map_or(&[][..], |e| &e[..]);
+                self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l, edges))
+            }
             Kind::Crowded => self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Crowded(l)),
             Kind::Outside => self.lists.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
         }
@@ -642,33 +681,6 @@ impl Raster<'_> {
     fn clear(&self, l: &[Line; 3], cell: (usize, usize)) -> bool {
         self.rectangle(cell, (1, 1)).iter().all(|&p| l.iter().all(|l| at(l, p) >= SINGLE_MARGIN))
     }
-}
-
-/// du/dv of each edge of a triangle, from corner k to k + 1 (unused where
-/// the edge is horizontal).
-fn slopes(t: &[(f64, f64); 3]) -> [f64; 3] {
-    std::array::from_fn(|k| {
-        let (a, b) = (t[k], t[(k + 1) % 3]);
-        // No division by zero (a caller may trap it): 0 for a horizontal edge.
-        if b.1 == a.1 { 0.0 } else { (b.0 - a.0) / (b.1 - a.1) }
-    })
-}
-
-/// The u-interval where the horizontal line v = c cuts the triangle, if it does.
-/// `slopes[k]` is du/dv of the edge from corner k to k + 1 (see [`slopes`]).
-fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)> {
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for k in 0..3 {
-        let (a, b) = (t[k], t[(k + 1) % 3]);
-        if (a.1 - c) * (b.1 - c) <= 0.0 {
-            let u = if a.1 == b.1 { a.0.min(b.0) } else { a.0 + (c - a.1) * slopes[k] };
-            let w = if a.1 == b.1 { a.0.max(b.0) } else { u };
-            lo = lo.min(u);
-            hi = hi.max(w);
-        }
-    }
-    (lo <= hi).then_some((lo, hi))
 }
 
 #[cfg(test)]

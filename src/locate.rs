@@ -150,7 +150,7 @@ impl Locator {
     fn in_cell(&self, lookup: Lookup<'_>, u: f64, v: f64) -> Weights {
         match lookup {
             Lookup::Single(t) => self.weights_in(t, u, v),
-            Lookup::Mixed(candidates) => match self.clear_among(candidates, u, v) {
+            Lookup::Mixed(candidates, _) => match self.clear_among(candidates, u, v) {
                 Some((t, w)) => Weights { nodes: self.tri.triangles()[t as usize].nodes(), w, outside: None, tri: t },
                 // Every triangle that meets the cell is a candidate.
                 None => self.exact_among(candidates.iter().map(|&t| t as u32), u, v),
@@ -227,7 +227,16 @@ impl Locator {
             Probe::Clear(t) => Some(Ok(t)),
             Probe::Cell(record, me) => match cells.kind(record, me) {
                 Lookup::Single(t) => Some(Ok(t)),
-                Lookup::Mixed(candidates) | Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
+                Lookup::Mixed(candidates, edges) => match self.clear_among(candidates, u, v) {
+                    Some((t, _)) => Some(Ok(t)),
+                    // Clearly outside every triangle that meets the cell:
+                    // outside them all, nearest to one of the cell's edges.
+                    None if !edges.is_empty() && self.clear_of_all(candidates, u, v) => {
+                        Some(Err(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize))))
+                    }
+                    None => None,
+                },
+                Lookup::Crowded(candidates) => self.clear_among(candidates, u, v).map(|(t, _)| Ok(t)),
                 Lookup::Outside(edges) => Some(Err(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)))),
                 Lookup::Beyond => None,
             },
@@ -278,6 +287,12 @@ impl Locator {
     #[inline(always)]
     fn in_box(&self, u: f64, v: f64) -> bool {
         u >= self.lo.0 && u <= self.hi.0 && v >= self.lo.1 && v <= self.hi.1
+    }
+
+    /// Whether (u, v) is beyond an edge of each of `candidates` by more than
+    /// NEAR_EDGE in barycentric coordinates: clearly outside them all.
+    fn clear_of_all(&self, candidates: &[u16], u: f64, v: f64) -> bool {
+        candidates.iter().all(|&t| self.triangle(t as u32).is_some_and(|tri| tri.barycentric(u, v).iter().any(|&l| l < -NEAR_EDGE)))
     }
 
     /// The first of `candidates` that holds (u, v) clear of its edges: the

@@ -1,5 +1,6 @@
-//! Distances between the cell table's rectangles and the grid's boundary
-//! edges, for the outside cells' candidate edges (`cells.rs`).
+//! The plane geometry the cell table is built with (`cells.rs`): where a
+//! horizontal line cuts a triangle, and the distances between the table's
+//! rectangles and the grid's boundary edges, for the outside candidates.
 
 /// The boundary edges that can hold the nearest boundary point of any
 /// point of the rectangle (corners counter-clockwise from the lower left):
@@ -73,4 +74,31 @@ fn point_rectangle2(q: (f64, f64), corners: &[(f64, f64); 4]) -> f64 {
     let du = (lo.0 - q.0).max(q.0 - hi.0).max(0.0);
     let dv = (lo.1 - q.1).max(q.1 - hi.1).max(0.0);
     du * du + dv * dv
+}
+
+/// du/dv of each edge of a triangle, from corner k to k + 1 (unused where
+/// the edge is horizontal).
+pub(super) fn slopes(t: &[(f64, f64); 3]) -> [f64; 3] {
+    std::array::from_fn(|k| {
+        let (a, b) = (t[k], t[(k + 1) % 3]);
+        // No division by zero (a caller may trap it): 0 for a horizontal edge.
+        if b.1 == a.1 { 0.0 } else { (b.0 - a.0) / (b.1 - a.1) }
+    })
+}
+
+/// The u-interval where the horizontal line v = c cuts the triangle, if it does.
+/// `slopes[k]` is du/dv of the edge from corner k to k + 1 (see [`slopes`]).
+pub(super) fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)> {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for k in 0..3 {
+        let (a, b) = (t[k], t[(k + 1) % 3]);
+        if (a.1 - c) * (b.1 - c) <= 0.0 {
+            let u = if a.1 == b.1 { a.0.min(b.0) } else { a.0 + (c - a.1) * slopes[k] };
+            let w = if a.1 == b.1 { a.0.max(b.0) } else { u };
+            lo = lo.min(u);
+            hi = hi.max(w);
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
 }
