@@ -197,7 +197,8 @@ pub(crate) struct Cells {
     /// The rows' extent in v (ROWS / v_scale): a point is checked
     /// against it before any arithmetic that could overflow.
     v_span: f64,
-    /// Per cell, row by row (cell (c, j) at j columns + c), the index of
+    /// Per cell, column by column (cell (c, j) at c ROWS + j: a shift, where
+    /// rows of the columns' width would need a multiplication), the index of
     /// its record: 2 bytes a cell, 22 KB for the real grid.
     cell: Vec<u16>,
     /// Records 0..triangles are the single-triangle ones, by triangle.
@@ -427,7 +428,7 @@ impl Cells {
         for j in 0..ROWS {
             b.scan(j, &mut scratch);
             for (i, s) in scratch.iter().enumerate() {
-                b.cells.cell[j * ncols + i] = b.record((i, j), s)?;
+                b.cells.cell[i * ROWS + j] = b.record((i, j), s)?;
             }
         }
         Some(b.cells)
@@ -472,7 +473,7 @@ impl Cells {
             return None;
         }
         // get, not indexing: the fast path has no panic to unwind from.
-        let r = *self.cell.get(row * ncols + column)?;
+        let r = *self.cell.get(column * ROWS + row)?;
         Some((self.records.get(r as usize)?, r))
     }
 
