@@ -2,14 +2,15 @@
 //! ALPHA_SIGMA, HOPF_Q, T_OF_TAU and TAU_OF_T. The only hot-path file of
 //! the boundary.
 //!
-//! Each export first tries [`alpha`] or [`depth`]: inline, for a loaded
-//! grid, non-null pointers and a point the cell table places clear inside
-//! a triangle (alpha's path has no call that can unwind, so its panic
-//! boundary costs nothing). When that does not answer, one call out of line
-//! ([`alpha_general`], [`depth_general`]) takes the cell table's other
-//! answers (a cell of several triangles, outside the triangles) and then the
-//! general path, which gives every other answer and error. The export thus
-//! keeps only the short path's registers and a small stack frame.
+//! Each export first tries [`alpha`] or [`depth_if_clear`]: inline, for a
+//! loaded grid, non-null pointers and a point its cell's record places
+//! clear inside a triangle, with no call and no panic in it (so with no
+//! catch_unwind around it). When that does not answer, one call out of line
+//! ([`alpha_rest`], with the record already found; [`depth_general`]) takes
+//! the cell table's other answers (a cell of several triangles, outside the
+//! triangles) and then the general path, which gives every other answer and
+//! error, under catch_unwind. The export thus keeps only the short path's
+//! registers and a small stack frame.
 
 use super::FInt;
 use super::args::{arg, point};
