@@ -19,6 +19,10 @@
 
 use std::collections::HashMap;
 
+mod geometry;
+
+use geometry::{outside_candidates, section, slopes};
+
 /// Rows of cells, uniform in v (a power of two).
 pub(crate) const ROWS: usize = 128;
 
@@ -45,9 +49,6 @@ const SINGLE_MARGIN: f64 = 2.0 * NEAR_EDGE;
 /// column, for u) on every side.
 const ENLARGE: f64 = 1e-6;
 
-/// Blocks of BLOCK.0 columns x BLOCK.1 rows share their outside lists.
-const BLOCK: (usize, usize) = (8, 16);
-
 /// At most this many triangles are kept per cell (a point of a cell that
 /// meets more, clear inside none of these, is located exactly: slower,
 /// never wrong).
@@ -60,7 +61,9 @@ pub(crate) enum Lookup<'a> {
     /// Every triangle that meets the cell, in increasing order: a point
     /// clear inside one of them is in that one, and a point in none of them
     /// is outside the triangles.
-    Mixed(&'a [u16]),
+    /// Outside them all (every barycentric coordinate in one of them below
+    /// -NEAR_EDGE), the nearest boundary point is on one of these edges.
+    Mixed(&'a [u16], &'a [u8]),
     /// The first few of the triangles that meet the cell (more do): a
     /// point clear inside one of them is in that one.
     Crowded(&'a [u16]),
@@ -77,18 +80,20 @@ pub(crate) enum Lookup<'a> {
 /// cell has l = 1 and margin 0; a split cell (two triangles and the edge
 /// between them, clear of their other edges) has l the first triangle's
 /// barycentric coordinate across that edge; a mixed or outside cell has an
-/// infinite margin (never clear: the general path reads `kind`).
+/// infinite margin (never clear: the rest of the path reads its [`Kind`]
+/// from `Cells::kinds`, by the record's index `me`). 32 bytes, aligned: a
+/// record is one load of one cache line, and the records of the real grid
+/// take 10 KB.
 #[derive(Clone, Copy, Debug)]
-#[repr(C)]
+#[repr(C, align(32))]
 pub(crate) struct Record {
     a: f64,
     b: f64,
     c: f64,
-    margin: f64,
+    /// Rounded up from the f64 margin (a larger margin only sends more
+    /// points the longer way).
+    margin: f32,
     pair: [u16; 2],
-    kind: Kind,
-    /// Index into `triangles` (mixed) or `lists` (outside).
-    list: u16,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -107,11 +112,18 @@ impl Record {
     pub(crate) fn clear(&self, u: f64, v: f64) -> Option<u32> {
         let l = self.a + self.b * u + self.c * v;
         let t = if l >= 0.0 { self.pair[0] } else { self.pair[1] };
-        (l.abs() >= self.margin).then_some(t as u32)
+        (l.abs() >= self.margin as f64).then_some(t as u32)
     }
 
-    fn of_kind(kind: Kind, list: u16) -> Record {
-        Record { a: 1.0, b: 0.0, c: 0.0, margin: f64::INFINITY, pair: [0; 2], kind, list }
+    /// A record never clear (mixed, crowded, outside).
+    fn never_clear() -> Record {
+        Record { a: 1.0, b: 0.0, c: 0.0, margin: f32::INFINITY, pair: [0; 2] }
+    }
+
+    fn new(l: Line, margin: f64, pair: [u16; 2]) -> Record {
+        // Rounded up: f32 rounding is within 6e-8 relative.
+        let margin = if margin > 0.0 { (margin * (1.0 + 1e-6)) as f32 } else { 0.0 };
+        Record { a: l.0, b: l.1, c: l.2, margin, pair }
     }
 }
 
@@ -182,11 +194,21 @@ pub(crate) struct Cells {
     /// v at the lower edge of row 0, and rows per unit of v.
     v0: f64,
     v_scale: f64,
-    /// Per cell, row by row (cell (c, j) at j MAX_COLUMNS + c; columns past
-    /// the last are never read), the index of its record.
+    /// The rows' extent in v (ROWS / v_scale): a point is checked
+    /// against it before any arithmetic that could overflow.
+    v_span: f64,
+    /// Per cell, column by column (cell (c, j) at c ROWS + j: a shift, where
+    /// rows of the columns' width would need a multiplication), the index of
+    /// its record: 2 bytes a cell, 22 KB for the real grid.
     cell: Vec<u16>,
     /// Records 0..triangles are the single-triangle ones, by triangle.
     records: Vec<Record>,
+    /// Per record, what it is, and the index into `triangles` (mixed,
+    /// crowded) or `lists` (outside): read only off the fast path.
+    kinds: Vec<(Kind, u16)>,
+    /// Per record, for a mixed cell on the boundary, the index into `lists`
+    /// of the edges its outside points are nearest to (u16::MAX: none).
+    edges_of: Vec<u16>,
     /// Triangles that meet each mixed cell, deduplicated.
     triangles: Vec<Vec<u16>>,
     /// Candidate boundary edges of outside cells, deduplicated.
@@ -223,10 +245,16 @@ struct Builder<'a> {
     cells: Cells,
     seen_mixed: HashMap<([u16; KEEP], u8, bool), u16, Cheap>,
     seen_split: HashMap<[u16; 2], u16, Cheap>,
-    /// Blocks of cells across, and each block's outside record once made.
+    seen_outside: HashMap<Vec<u8>, u16, Cheap>,
+    /// Blocks of BLOCK.0 x BLOCK.1 cells across, and the candidate edges of
+    /// each block once found: a cell's are found among its block's.
     blocks: usize,
+    block_edges: Vec<Option<Vec<u8>>>,
     block_record: Vec<Option<u16>>,
 }
+
+/// Blocks of cells for the outside candidates (see [`Builder::block_edges`]).
+const BLOCK: (usize, usize) = (8, 16);
 
 impl Builder<'_> {
     /// What meets each cell of row j.
@@ -260,13 +288,13 @@ impl Builder<'_> {
             return Some(t);
         }
         if count == 0 {
-            return self.outside_record((i / BLOCK.0, j / BLOCK.1));
+            return self.outside_record((i, j));
         }
         if let Some(record) = split_of(self.g, &self.rows, &self.grid.rectangle((i, j), (1, 1)), &s.meets[..count]) {
             if let Some(&r) = self.seen_split.get(&record.pair) {
                 return Some(r);
             }
-            let r = self.cells.push(record)?;
+            let r = self.cells.push(record, (Kind::Split, 0))?;
             self.seen_split.insert(record.pair, r);
             return Some(r);
         }
@@ -276,26 +304,79 @@ impl Builder<'_> {
         let mut meets = s.meets;
         meets[..count].sort_unstable();
         if let Some(&r) = self.seen_mixed.get(&(meets, count as u8, complete)) {
+            if complete {
+                self.add_mixed_edges(r, (i, j))?;
+            }
             return Some(r);
         }
         self.cells.triangles.push(meets[..count].to_vec());
         let kind = if complete { Kind::Mixed } else { Kind::Crowded };
-        let r = self.cells.push(Record::of_kind(kind, u16::try_from(self.cells.triangles.len() - 1).ok()?))?;
+        let r = self.cells.push(Record::never_clear(), (kind, u16::try_from(self.cells.triangles.len() - 1).ok()?))?;
         self.seen_mixed.insert((meets, count as u8, complete), r);
+        if complete {
+            self.add_mixed_edges(r, (i, j))?;
+        }
         Some(r)
     }
 
     /// No triangle meets the enlarged cell: outside them all, with the
-    /// boundary edges of its block.
-    fn outside_record(&mut self, b: (usize, usize)) -> Option<u16> {
-        let k = b.1 * self.blocks + b.0;
-        if let Some(r) = self.block_record[k] {
+    /// boundary edges that can hold the nearest boundary point of a point
+    /// of the cell (most often one edge, or the two at a boundary node).
+    fn outside_record(&mut self, cell: (usize, usize)) -> Option<u16> {
+        let k = self.block_of(cell)?;
+        let block = self.block_edges[k].as_deref()?;
+        // Two edges cost little at run time: only longer lists are cut per
+        // cell, and a block of two or fewer has one record for all its cells.
+        let whole = block.len() <= 2;
+        if whole {
+            if let Some(r) = self.block_record[k] {
+                return Some(r);
+            }
+        }
+        let list = if whole { block.to_vec() } else { outside_candidates(self.g.boundary, block, &self.grid.rectangle(cell, (1, 1))) };
+        let r = self.outside_list_record(list)?;
+        if whole {
+            self.block_record[k] = Some(r);
+        }
+        Some(r)
+    }
+
+    /// The block of a cell, its candidate edges found.
+    fn block_of(&mut self, cell: (usize, usize)) -> Option<usize> {
+        let (bi, bj) = (cell.0 / BLOCK.0, cell.1 / BLOCK.1);
+        let k = bj * self.blocks + bi;
+        if self.block_edges.get(k)?.is_none() {
+            let all: Vec<u8> = (0..self.g.boundary.len()).map(|e| e as u8).collect();
+            self.block_edges[k] = Some(outside_candidates(self.g.boundary, &all, &self.grid.rectangle((bi * BLOCK.0, bj * BLOCK.1), BLOCK)));
+        }
+        Some(k)
+    }
+
+    /// Mixed record r, on cell `cell` too: its edges grow by the cell's
+    /// (a record shared by cells holds the union, in increasing order).
+    fn add_mixed_edges(&mut self, r: u16, cell: (usize, usize)) -> Option<()> {
+        let k = self.block_of(cell)?;
+        let mut list = outside_candidates(self.g.boundary, self.block_edges[k].as_deref()?, &self.grid.rectangle(cell, (1, 1)));
+        let old = *self.cells.edges_of.get(r as usize)?;
+        list.extend(self.cells.lists.get(old as usize).map_or(&[][..], |l| &l[..]));
+        list.sort_unstable();
+        list.dedup();
+        if self.cells.lists.get(old as usize) == Some(&list) {
+            return Some(());
+        }
+        self.cells.lists.push(list);
+        self.cells.edges_of[r as usize] = u16::try_from(self.cells.lists.len() - 1).ok()?;
+        Some(())
+    }
+
+    /// The outside record of a list of edges, made or found.
+    fn outside_list_record(&mut self, list: Vec<u8>) -> Option<u16> {
+        if let Some(&r) = self.seen_outside.get(&list) {
             return Some(r);
         }
-        let list = outside_candidates(self.g.boundary, &self.grid.rectangle((b.0 * BLOCK.0, b.1 * BLOCK.1), BLOCK));
-        self.cells.lists.push(list);
-        let r = self.cells.push(Record::of_kind(Kind::Outside, u16::try_from(self.cells.lists.len() - 1).ok()?))?;
-        self.block_record[k] = Some(r);
+        self.cells.lists.push(list.clone());
+        let r = self.cells.push(Record::never_clear(), (Kind::Outside, u16::try_from(self.cells.lists.len() - 1).ok()?))?;
+        self.seen_outside.insert(list, r);
         Some(r)
     }
 }
@@ -314,10 +395,20 @@ impl Cells {
         let columns = Columns::new(g.lo.0, g.hi.0)?;
         let ncols = columns.count();
         let widest = columns.bounds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-        let singles = (0..g.triangles.len() as u16).map(|t| Record { a: 1.0, b: 0.0, c: 0.0, margin: 0.0, pair: [t, t], kind: Kind::Single, list: 0 });
-        let cells = Cells { columns: columns.clone(), v0: g.lo.1, v_scale: 1.0 / size_v, cell: vec![0; MAX_COLUMNS * ROWS], records: singles.collect(), triangles: Vec::new(), lists: Vec::new() };
+        let singles = (0..g.triangles.len() as u16).map(|t| Record::new((1.0, 0.0, 0.0), 0.0, [t, t]));
+        let cells = Cells {
+            columns: columns.clone(),
+            v0: g.lo.1,
+            v_scale: 1.0 / size_v,
+            v_span: ROWS as f64 * size_v,
+            cell: vec![0; ncols * ROWS],
+            records: singles.collect(),
+            kinds: vec![(Kind::Single, 0); g.triangles.len()],
+            edges_of: vec![u16::MAX; g.triangles.len()],
+            triangles: Vec::new(),
+            lists: Vec::new(),
+        };
         let grid = Raster { columns: &columns, enlarge_u: ENLARGE * widest, lo_v: g.lo.1, size_v };
-        let blocks = ncols.div_ceil(BLOCK.0);
         let mut b = Builder {
             g,
             spans: g.triangles.iter().map(|t| grid.rows(t)).collect(),
@@ -327,24 +418,28 @@ impl Cells {
             cells,
             seen_mixed: HashMap::default(),
             seen_split: HashMap::default(),
-            blocks,
-            block_record: vec![None; blocks * (ROWS / BLOCK.1)],
+            seen_outside: HashMap::default(),
+            blocks: ncols.div_ceil(BLOCK.0),
+            block_edges: vec![None; ncols.div_ceil(BLOCK.0) * ROWS.div_ceil(BLOCK.1)],
+            block_record: vec![None; ncols.div_ceil(BLOCK.0) * ROWS.div_ceil(BLOCK.1)],
         };
         // Row by row: what meets each cell of the row, then what each holds.
         let mut scratch = vec![Scratch { meets: [0; KEEP], count: 0, single: None }; ncols];
         for j in 0..ROWS {
             b.scan(j, &mut scratch);
             for (i, s) in scratch.iter().enumerate() {
-                b.cells.cell[j * MAX_COLUMNS + i] = b.record((i, j), s)?;
+                b.cells.cell[i * ROWS + j] = b.record((i, j), s)?;
             }
         }
         Some(b.cells)
     }
 
     /// Add a record; its index, or None past what a cell can hold.
-    fn push(&mut self, record: Record) -> Option<u16> {
+    fn push(&mut self, record: Record, kind: (Kind, u16)) -> Option<u16> {
         let r = u16::try_from(self.records.len()).ok()?;
         self.records.push(record);
+        self.kinds.push(kind);
+        self.edges_of.push(u16::MAX);
         Some(r)
     }
 
@@ -354,47 +449,58 @@ impl Cells {
         self.columns.of_x(x)
     }
 
-    /// The record of the cell in `column` at v, or None beyond the table
-    /// (or NaN).
+    /// The record of the cell in `column` at v, and its index, or None
+    /// beyond the table (or NaN). v is compared before any arithmetic on
+    /// it (log g = 1e308 times the rows' scale would overflow: a trap for
+    /// codes that run with floating-point exceptions enabled).
     #[inline(always)]
-    pub(crate) fn record(&self, column: usize, v: f64) -> Option<&Record> {
-        let y = (v - self.v0) * self.v_scale;
-        if !((y >= 0.0) & (y < ROWS as f64)) {
+    pub(crate) fn record(&self, column: usize, v: f64) -> Option<(&Record, u16)> {
+        // v - v0 cannot overflow (v0 is a grid's log g); the product is
+        // made only once d is known to lie within the rows.
+        let d = v - self.v0;
+        if !((d >= 0.0) & (d < self.v_span)) {
             return None;
         }
+        let y = d * self.v_scale;
         // floor by rounding y - 1/2 to an integer, adding 1.5 2^52 (whose
         // last place is 1, so the low bits are the integer): ties go to
         // even, so a point on a row border may go to either row, and both
         // hold it with their margin.
-        let row = (((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (ROWS - 1);
-        if column >= self.columns.count() {
+        // (The last row for a y that rounded up to ROWS.)
+        let row = ((((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (2 * ROWS - 1)).min(ROWS - 1);
+        let ncols = self.columns.count();
+        if column >= ncols {
             return None;
         }
         // get, not indexing: the fast path has no panic to unwind from.
-        let r = *self.cell.get(row * MAX_COLUMNS + column)?;
-        self.records.get(r as usize)
+        let r = *self.cell.get(column * ROWS + row)?;
+        Some((self.records.get(r as usize)?, r))
     }
 
     /// The cell of (u, v).
     #[inline(always)]
     pub(crate) fn lookup(&self, column: usize, v: f64) -> Lookup<'_> {
         match self.record(column, v) {
-            Some(r) => self.kind(r),
+            Some((r, me)) => self.kind(r, me),
             None => Lookup::Beyond,
         }
     }
 
-    /// What a record holds.
+    /// What record `me` (`r`) holds.
     #[inline(always)]
-    pub(crate) fn kind<'a>(&'a self, r: &'a Record) -> Lookup<'a> {
+    pub(crate) fn kind<'a>(&'a self, r: &'a Record, me: u16) -> Lookup<'a> {
         // get, not indexing (a list is always there): the fast paths have
         // no panic to unwind from, so their catch_unwind costs nothing.
-        match r.kind {
+        let Some(&(kind, list)) = self.kinds.get(me as usize) else { return Lookup::Beyond };
+        match kind {
             Kind::Single => Lookup::Single(r.pair[0] as u32),
-            Kind::Split => Lookup::Mixed(&r.pair),
-            Kind::Mixed => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l)),
-            Kind::Crowded => self.triangles.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Crowded(l)),
-            Kind::Outside => self.lists.get(r.list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
+            Kind::Split => Lookup::Mixed(&r.pair, &[]),
+            Kind::Mixed => {
+                let edges = self.edges_of.get(me as usize).and_then(|&e| self.lists.get(e as usize)).map_or(&[][..], |e| &e[..]);
+                self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Mixed(l, edges))
+            }
+            Kind::Crowded => self.triangles.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Crowded(l)),
+            Kind::Outside => self.lists.get(list as usize).map_or(Lookup::Beyond, |l| Lookup::Outside(l)),
         }
     }
 
@@ -471,8 +577,7 @@ fn split_of(g: &Geometry, rows: &[[Line; 3]], corners: &[(f64, f64); 4], meets: 
                 continue;
             }
             let area = |t: &[(f64, f64); 3]| (t[1].0 - t[0].0) * (t[2].1 - t[0].1) - (t[1].1 - t[0].1) * (t[2].0 - t[0].0);
-            let l = rp[kp];
-            return Some(Record { a: l.0, b: l.1, c: l.2, margin: SINGLE_MARGIN * (area(tq) / area(tp)).max(1.0), pair: [p, q], kind: Kind::Split, list: 0 });
+            return Some(Record::new(rp[kp], SINGLE_MARGIN * (area(tq) / area(tp)).max(1.0), [p, q]));
         }
     }
     None
@@ -579,101 +684,6 @@ impl Raster<'_> {
     }
 }
 
-/// du/dv of each edge of a triangle, from corner k to k + 1 (unused where
-/// the edge is horizontal).
-fn slopes(t: &[(f64, f64); 3]) -> [f64; 3] {
-    std::array::from_fn(|k| {
-        let (a, b) = (t[k], t[(k + 1) % 3]);
-        // No division by zero (a caller may trap it): 0 for a horizontal edge.
-        if b.1 == a.1 { 0.0 } else { (b.0 - a.0) / (b.1 - a.1) }
-    })
-}
-
-/// The u-interval where the horizontal line v = c cuts the triangle, if it does.
-/// `slopes[k]` is du/dv of the edge from corner k to k + 1 (see [`slopes`]).
-fn section(t: &[(f64, f64); 3], slopes: &[f64; 3], c: f64) -> Option<(f64, f64)> {
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for k in 0..3 {
-        let (a, b) = (t[k], t[(k + 1) % 3]);
-        if (a.1 - c) * (b.1 - c) <= 0.0 {
-            let u = if a.1 == b.1 { a.0.min(b.0) } else { a.0 + (c - a.1) * slopes[k] };
-            let w = if a.1 == b.1 { a.0.max(b.0) } else { u };
-            lo = lo.min(u);
-            hi = hi.max(w);
-        }
-    }
-    (lo <= hi).then_some((lo, hi))
-}
-
-/// The boundary edges that can hold the nearest boundary point of any
-/// point of the rectangle (corners counter-clockwise from the lower left):
-/// those whose least distance to the rectangle is within the least of the
-/// edges' greatest distances (distance to an edge is convex, so its
-/// greatest value over the rectangle is at a corner). Squared distances
-/// throughout. Any polygon will do, convex or not.
-fn outside_candidates(boundary: &[(f64, f64)], corners: &[(f64, f64); 4]) -> Vec<u8> {
-    let n = boundary.len();
-    let edge = |k: usize| (boundary[k], boundary[(k + 1) % n]);
-    let bound = (0..n)
-        .map(|k| corners.iter().map(|&p| point_segment2(p, edge(k))).fold(0.0, f64::max))
-        .fold(f64::INFINITY, f64::min)
-        * (1.0 + 1e-9);
-    (0..n)
-        .filter(|&k| {
-            let (a, b) = edge(k);
-            let near = if segment_meets_rectangle(a, b, corners) {
-                0.0
-            } else {
-                corners
-                    .iter()
-                    .map(|&p| point_segment2(p, (a, b)))
-                    .chain([a, b].iter().map(|&q| point_rectangle2(q, corners)))
-                    .fold(f64::INFINITY, f64::min)
-            };
-            near <= bound
-        })
-        .map(|k| k as u8)
-        .collect()
-}
-
-/// Whether the segment from a to b meets the rectangle (Liang-Barsky clip).
-fn segment_meets_rectangle(a: (f64, f64), b: (f64, f64), corners: &[(f64, f64); 4]) -> bool {
-    let (lo, hi) = (corners[0], corners[2]);
-    let (du, dv) = (b.0 - a.0, b.1 - a.1);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [(-du, a.0 - lo.0), (du, hi.0 - a.0), (-dv, a.1 - lo.1), (dv, hi.1 - a.1)] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return false;
-            }
-        } else {
-            let r = q / p;
-            if p < 0.0 {
-                t0 = t0.max(r);
-            } else {
-                t1 = t1.min(r);
-            }
-        }
-    }
-    t0 <= t1
-}
-
-fn point_segment2(p: (f64, f64), (a, b): ((f64, f64), (f64, f64))) -> f64 {
-    let (eu, ev) = (b.0 - a.0, b.1 - a.1);
-    let s = (((p.0 - a.0) * eu + (p.1 - a.1) * ev) / (eu * eu + ev * ev)).clamp(0.0, 1.0);
-    let (du, dv) = (p.0 - a.0 - s * eu, p.1 - a.1 - s * ev);
-    du * du + dv * dv
-}
-
-/// Squared distance from q to the rectangle (zero inside it).
-fn point_rectangle2(q: (f64, f64), corners: &[(f64, f64); 4]) -> f64 {
-    let (lo, hi) = (corners[0], corners[2]);
-    let du = (lo.0 - q.0).max(q.0 - hi.0).max(0.0);
-    let dv = (lo.1 - q.1).max(q.1 - hi.1).max(0.0);
-    du * du + dv * dv
-}
-
 #[cfg(test)]
 pub(crate) mod tests {
     //! What the tests of point location read of the table.
@@ -702,16 +712,15 @@ pub(crate) mod tests {
     pub(crate) fn memory(cells: &Cells) -> usize {
         let vec = std::mem::size_of::<Vec<u8>>();
         cells.cell.len() * 2
-            + cells.records.len() * std::mem::size_of::<Record>()
+            + cells.records.len() * (std::mem::size_of::<Record>() + std::mem::size_of::<(Kind, u16)>())
             + cells.triangles.iter().map(|l| 2 * l.len() + vec).sum::<usize>()
             + cells.lists.iter().map(|l| l.len() + vec).sum::<usize>()
     }
 
     /// Fractions of single-triangle, split, mixed (crowded included) and outside cells.
     pub(crate) fn census(cells: &Cells) -> [f64; 4] {
-        let used = |k: &usize| k % MAX_COLUMNS < cells.columns.count();
-        let n = (0..cells.cell.len()).filter(used).count() as f64;
-        let count = |kind: Kind| (0..cells.cell.len()).filter(used).filter(|&k| cells.records[cells.cell[k] as usize].kind == kind).count() as f64 / n;
+        let n = cells.cell.len() as f64;
+        let count = |kind: Kind| (0..cells.cell.len()).filter(|&k| cells.kinds[cells.cell[k] as usize].0 == kind).count() as f64 / n;
         let [single, split, mixed, crowded, outside] = [Kind::Single, Kind::Split, Kind::Mixed, Kind::Crowded, Kind::Outside].map(count);
         [single, split, mixed + crowded, outside]
     }

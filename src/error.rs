@@ -441,13 +441,6 @@ pub(crate) fn depth_in_range(name: &'static str, tau: f64) -> Result<f64, Error>
     }
 }
 
-/// (Teff, log g) inside the physical window, NaN refused: the test the
-/// short paths make before any arithmetic on the point.
-#[inline(always)]
-pub(crate) fn in_window(teff: f64, log_g: f64) -> bool {
-    (TEFF_MIN..=TEFF_MAX).contains(&teff) && (LOG_G_MIN..=LOG_G_MAX).contains(&log_g)
-}
-
 /// Check that `value` is finite and strictly positive.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, Error> {
     if value.is_finite() && value > 0.0 {

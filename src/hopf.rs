@@ -15,7 +15,7 @@ use crate::data::HopfColumns;
 use crate::fastlog::log10;
 use crate::hermite::{self, Cubic};
 use crate::locate::{WeightGradient, Weights};
-use crate::roots;
+use crate::roots::{self, Brackets, first_at_least, root_in_s};
 
 /// q and its derivative at one depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -194,7 +194,18 @@ pub(crate) struct HopfTable {
     /// tau + q increases from depth to depth for every node, so it does for
     /// any row: a binary search finds the interval of a root.
     monotone: bool,
+    /// Per depth, the least and the greatest tau + q over the nodes, a
+    /// little widened: every row (a convex combination of nodes) lies
+    /// between them, so they bracket a root's depth before the row is
+    /// known (both increase with depth when `monotone`).
+    envelope: (Vec<f64>, Vec<f64>),
+    /// The envelope's brackets by the bits of r (None: not monotone, or a
+    /// range of r too wide to bin).
+    brackets: Option<Brackets>,
 }
+
+/// The envelope's widening, relative: far above the rounding of a row.
+const ENVELOPE_MARGIN: f64 = 1e-12;
 
 /// Bins over the log10 tau range, each the width of the smallest interval
 /// or less, holding the interval at the bin's start: the interval of any x
@@ -277,6 +288,12 @@ impl HopfTable {
             })
             .collect();
         let padded = columns.q.iter().flat_map(|c| std::iter::once(c[0]).chain(c.iter().copied()).chain(std::iter::once(c[n - 1]))).collect();
+        let tau_at = &tau;
+        let f = |i: usize| columns.q.iter().map(move |c| tau_at[i] + c[i]);
+        let envelope: (Vec<f64>, Vec<f64>) = (
+            (0..n).map(|i| f(i).fold(f64::INFINITY, f64::min) * (1.0 - ENVELOPE_MARGIN)).collect(),
+            (0..n).map(|i| f(i).fold(f64::NEG_INFINITY, f64::max) * (1.0 + ENVELOPE_MARGIN)).collect(),
+        );
         Ok(HopfTable {
             log_tau: x.clone(),
             ln_tau: x.iter().map(|v| v * LN_10).collect(),
@@ -285,7 +302,9 @@ impl HopfTable {
             q: padded,
             intervals,
             index: IntervalIndex::new(x),
+            brackets: if monotone { Brackets::new(&envelope.0, &envelope.1) } else { None },
             monotone,
+            envelope,
         })
     }
 
@@ -506,7 +525,7 @@ impl<'a> HopfAt<'a> {
         let f = |i: usize| t.tau[i] + self.at_row(i);
         // Row i with f(i-1) < r <= f(i), or none.
         let row = if t.monotone {
-            let i = roots::partition(t.n, |i| f(i) < r);
+            let i = self.first_row_at_least(r, &f);
             (i <= last).then_some(i)
         } else {
             (0..t.n).find(|&i| f(i) >= r && (i == 0 || f(i - 1) < r))
@@ -523,14 +542,43 @@ impl<'a> HopfAt<'a> {
         }
     }
 
-    /// Bracketed Newton iteration for tau on interval i, where
-    /// g(tau) = tau + q(tau) - r changes sign from - to +. In tau, g is
-    /// nearly linear (deep, q constant) or concave (near the surface), so
-    /// Newton from the secant converges in a few steps.
+    /// The first depth i with f(i) = tau_i + q_i >= r (n if none), for a
+    /// monotone table: the envelope brackets it (from the bin of r, or a
+    /// search of two short arrays; neither waits for the row), then the row
+    /// itself decides within the bracket, most often a depth or two wide. The bracket is
+    /// checked against the row where a weight is negative (a point located
+    /// exactly near an edge may have one of -1e-17): there the row may
+    /// leave the envelope by that much, which its margin covers, but the
+    /// check costs two rows only where it is needed.
+    #[inline]
+    fn first_row_at_least(&self, r: f64, f: &impl Fn(usize) -> f64) -> usize {
+        let t = self.table;
+        let (lo, hi) = (&t.envelope.0, &t.envelope.1);
+        // f(i) <= hi[i] < r below a; f(i) >= lo[i] >= r from b.
+        let (a, b) = match t.brackets.as_ref().and_then(|b| b.of(r, t.n)) {
+            Some(ab) => ab,
+            None => (first_at_least(hi, r), first_at_least(lo, r)),
+        };
+        let trusted = self.w.iter().all(|&w| w >= 0.0)
+            || ((a == 0 || f(a - 1) < r) && (b >= t.n || f(b) >= r));
+        if trusted && a <= b {
+            a + roots::partition(b - a, |k| f(a + k) < r)
+        } else {
+            roots::partition(t.n, |i| f(i) < r)
+        }
+    }
+
+    /// The root tau of g(tau) = tau + q(tau) - r on interval i, where g
+    /// changes sign from - to +: [`root_in_s`] where the interval is narrow
+    /// enough for its series (every interval of the real table), else a
+    /// bracketed Newton iteration in tau with a logarithm per step.
     fn newton(&self, i: usize, r: f64) -> f64 {
         let cubic = self.interval_cubic(i);
         let t = self.table;
         let (a, b) = (t.tau[i], t.tau[i + 1]);
+        if let Some(tau) = root_in_s(&cubic, a, b, r) {
+            return tau;
+        }
         let (ga, gb) = (a + cubic.y0 - r, b + cubic.y1 - r);
         let start = a + (b - a) * (-ga / (gb - ga));
         roots::safeguarded_newton(a, b, start, |tau| {

@@ -57,16 +57,19 @@ pub(crate) fn ln_temperature(ln_teff: f64, tau: f64, q: f64) -> f64 {
     ln_teff + 0.25 * (0.75 * (tau + q)).ln()
 }
 
-/// tau + q(tau) where the relation gives T: (4/3) (T/Teff)^4.
+/// tau + q(tau) where the relation gives T: (4/3) (T/Teff)^4, or None
+/// where that is not a finite double with room to spare (T/Teff >= 1e76).
+/// Nothing overflows on the way (codes trap overflow: -ffpe-trap): the
+/// callers hold Teff in the physical window (>= 100 K), so T/Teff is
+/// finite, and the power is taken of the clamped ratio, since the compiler
+/// may compute both sides of a branch.
 #[inline(always)]
-fn tau_plus_q(teff: f64, t: f64) -> f64 {
+fn tau_plus_q(teff: f64, t: f64) -> Option<f64> {
     let ratio = t / teff;
-    // Beyond 1e76 the fourth power would overflow, a trap in a debug build:
-    // infinity then, which the callers refuse. The power is taken of the
-    // clamped ratio, since the compiler may compute both sides of a branch.
     let clamped = ratio.min(1e76);
-    let r = 4.0 / 3.0 * (clamped * clamped) * (clamped * clamped);
-    if ratio < 1e76 { r } else { f64::INFINITY }
+    let r2 = clamped * clamped;
+    let r = 4.0 / 3.0 * r2 * r2;
+    (ratio < 1e76).then_some(r)
 }
 
 /// Where q comes from at one point (Teff, log g).
@@ -216,11 +219,11 @@ impl<'a> Ttau<'a> {
         if self.relation != Relation::Grid || !(error::TAU_MIN..=error::TAU_MAX).contains(&tau) {
             return None;
         }
-        if !error::in_window(teff, log_g) {
-            return None;
-        }
         let table = self.grid.hopf_if_any()?;
-        let w = self.grid.locator().clear_weights(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
+        let u = crate::fastlog::log10_fast(teff)?;
+        // The cell's record alone: no call on this path (a cell of several
+        // triangles is the next path's).
+        let w = self.grid.locator().weights_if_clear(teff, u, log_g)?;
         HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10(tau))
     }
 
@@ -232,9 +235,6 @@ impl<'a> Ttau<'a> {
     #[inline(always)]
     pub(crate) fn hopf_q_by_cells(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
         if self.relation != Relation::Grid || !(error::TAU_MIN..=error::TAU_MAX).contains(&tau) {
-            return None;
-        }
-        if !error::in_window(teff, log_g) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
@@ -350,15 +350,9 @@ impl<'a> Ttau<'a> {
         if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
             return None;
         }
-        if !error::in_window(teff, log_g) {
-            return None;
-        }
         let table = self.grid.hopf_if_any()?;
         let w = self.grid.locator().weights_by_cells(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
-        let r = tau_plus_q(teff, t);
-        if !r.is_finite() {
-            return None;
-        }
+        let r = tau_plus_q(teff, t)?;
         Some((HopfAt::new(table, &w).solve(r).ok()?, w.outside))
     }
 
@@ -366,11 +360,10 @@ impl<'a> Ttau<'a> {
     pub(crate) fn tau_of_t_general(&self, teff: f64, log_g: f64, t: f64) -> Result<Interp<f64>, Error> {
         let t = error::positive("t", t)?;
         let l = self.local(teff, log_g, false)?;
-        let r = tau_plus_q(teff, t);
-        if !r.is_finite() {
+        let Some(r) = tau_plus_q(teff, t) else {
             // tau would be about r: beyond the range of a double.
             return Err(Error::InvalidArgument { name: "t", value: t, expected: "T/Teff < 1e76, so that tau is finite" });
-        }
+        };
         match l.solve(r) {
             Ok(tau) => Ok(Interp { value: tau, location: l.location }),
             Err(q0) => Err(Error::NoSolution { t, t_min: teff * (0.75 * q0).sqrt().sqrt() }),

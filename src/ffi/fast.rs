@@ -2,14 +2,15 @@
 //! ALPHA_SIGMA, HOPF_Q, T_OF_TAU and TAU_OF_T. The only hot-path file of
 //! the boundary.
 //!
-//! Each export first tries [`alpha`] or [`depth`]: inline, for a loaded
-//! grid, non-null pointers and a point the cell table places clear inside
-//! a triangle (alpha's path has no call that can unwind, so its panic
-//! boundary costs nothing). When that does not answer, one call out of line
-//! ([`alpha_general`], [`depth_general`]) takes the cell table's other
-//! answers (a cell of several triangles, outside the triangles) and then the
-//! general path, which gives every other answer and error. The export thus
-//! keeps only the short path's registers and a small stack frame.
+//! Each export first tries [`alpha`] or [`depth_if_clear`]: inline, for a
+//! loaded grid, non-null pointers and a point its cell's record places
+//! clear inside a triangle, with no call and no panic in it (so with no
+//! catch_unwind around it). When that does not answer, one call out of line
+//! ([`alpha_rest`], with the record already found; [`depth_general`]) takes
+//! the cell table's other answers (a cell of several triangles, outside the
+//! triangles) and then the general path, which gives every other answer and
+//! error, under catch_unwind. The export thus keeps only the short path's
+//! registers and a small stack frame.
 
 use super::FInt;
 use super::args::{arg, point};
@@ -17,6 +18,7 @@ use super::boundary::{guarded, record_outside, scalar};
 use super::process::{LOADED, grid, grid_relation_fixed, ttau};
 use crate::error::IERR_OK;
 use crate::grid::{Grid, Quantity};
+use crate::locate::Probe;
 use crate::located::{Interp, Outside};
 use crate::relation::Relation;
 use crate::ttau::Ttau;
@@ -64,31 +66,70 @@ unsafe fn short<const M: usize, const N: usize>(
     }
 }
 
-/// ALPHA_INTERP or ALPHA_SIGMA at a point clear inside a triangle, from
-/// its triangle's plane (`value`, each export's own closure: one inlined
-/// copy per export, so that each keeps its short path without a call):
-/// true when it answered.
+/// ALPHA_INTERP or ALPHA_SIGMA: inline, for a loaded grid, non-null
+/// pointers and a point its cell's record places clear inside a triangle,
+/// the value from the triangle's plane; every other call goes on, with what
+/// was found so far, in [`alpha_rest`] (one call, out of line).
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, value: impl FnOnce(&Grid, f64, f64) -> Option<f64>) -> bool {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe { short([teff, logg], [out], ierr, |g, [t, l]| Some(([value(g, t, l)?], None))) }
+pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
+    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+        // SAFETY: the pointers are null or valid (caller contract).
+        return unsafe { alpha_rest(teff, logg, out, ierr, q, None) };
+    };
+    if teff.is_null() || logg.is_null() || out.is_null() || ierr.is_null() {
+        // SAFETY: as above.
+        return unsafe { alpha_rest(teff, logg, out, ierr, q, None) };
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    let (t, l) = unsafe { (*teff, *logg) };
+    // Not under catch_unwind: value_first has no call and no panic in it
+    // (every table is read with `get`), as the disassembly of the export
+    // shows (make bench's figures are of that code).
+    match grid.value_first(t, l, q) {
+        Ok(value) => {
+            // SAFETY: non-null (checked) and valid for writes (caller contract).
+            unsafe {
+                *out = value;
+                *ierr = IERR_OK as FInt;
+            }
+        }
+        // SAFETY: as above.
+        Err(first) => unsafe { alpha_rest(teff, logg, out, ierr, q, first.map(|(u, p)| (grid, u, p))) },
+    }
 }
 
-/// ALPHA_INTERP or ALPHA_SIGMA where the short path did not answer: the
-/// cell table's other answers, then the general path.
+/// ALPHA_INTERP or ALPHA_SIGMA where [`alpha`] did not answer: from its
+/// probe (`first`: the grid, u = log10 Teff and what the cell held), the
+/// cell table's other answers (a cell of several triangles, outside the
+/// triangles), then the general path, which gives every other answer and
+/// error.
 ///
 /// # Safety
-/// As the exports: every pointer null or valid.
+/// As the exports: every pointer null or valid, and non-null when `first`
+/// is given.
 #[inline(never)]
-pub(super) unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe {
-        if short([teff, logg], [out], ierr, |g, [t, l]| g.value_by_cells(t, l, q).map(|(a, n)| ([a], n))) {
+unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, first: Option<(&'static Grid, f64, Probe<'static>)>) {
+    if let Some((grid, u, p)) = first {
+        // SAFETY: non-null when `first` is given, valid (caller contract).
+        let (t, l) = unsafe { (*teff, *logg) };
+        if let Ok(Some((value, nearest))) = guarded(|| grid.value_rest(u, p, l, q)) {
+            let code = match nearest {
+                None => IERR_OK as FInt,
+                Some(n) => record_outside(Outside::new(t, l, n)),
+            };
+            // SAFETY: as above.
+            unsafe {
+                *out = value;
+                *ierr = code;
+            }
             return;
         }
+    }
+    // SAFETY: the pointers are null or valid (caller contract).
+    unsafe {
         scalar(ierr, [out], || {
             let (t, l) = point(teff, logg)?;
             grid()?.value_general(t, l, q)
@@ -124,15 +165,43 @@ pub(super) unsafe fn depth<const N: usize>(
     grid_relation_fixed() && unsafe { short(inputs, outs, ierr, |g, x| f(g.ttau(Relation::Grid), x)) }
 }
 
-/// HOPF_Q or T_OF_TAU clear inside a triangle (`values`, each export's
-/// own closure, as for [`alpha`]): true when it answered.
+/// HOPF_Q or T_OF_TAU (`what`, a constant in each export) clear inside a
+/// triangle: true when it answered. Not under catch_unwind, as
+/// [`alpha`]'s: the `*_if_clear` paths have no
+/// call and no panic in it, as the export's disassembly shows; a guard
+/// around it would not be inlined, and would cost a call and its spills.
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, values: impl FnOnce(Ttau<'static>, f64, f64, f64) -> Option<[f64; 2]>) -> bool {
-    // SAFETY: the pointers are null or valid (caller contract).
-    unsafe { depth(inputs, outs, ierr, |r, [t, l, x]| Some((values(r, t, l, x)?, None))) }
+pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, what: AtDepth) -> bool {
+    if !grid_relation_fixed() {
+        return false;
+    }
+    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+        return false;
+    };
+    if ierr.is_null() || inputs.iter().any(|p| p.is_null()) || outs.iter().any(|p| p.is_null()) {
+        return false;
+    }
+    // SAFETY: non-null (checked) and valid for reads (caller contract).
+    let [t, l, x] = inputs.map(|p| unsafe { *p });
+    let r = grid.ttau(Relation::Grid);
+    let values = match what {
+        AtDepth::Hopf => r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]),
+        AtDepth::Temperature => r.t_of_tau_if_clear(t, l, x).map(|v| [v.t, v.dt_dtau]),
+        AtDepth::Tau => None,
+    };
+    let Some(v) = values else {
+        return false;
+    };
+    // SAFETY: non-null (checked) and valid for writes (caller contract).
+    unsafe {
+        *outs[0] = v[0];
+        *outs[1] = v[1];
+        *ierr = IERR_OK as FInt;
+    }
+    true
 }
 
 /// HOPF_Q, T_OF_TAU or TAU_OF_T where the short path did not answer: the
