@@ -27,7 +27,7 @@ Q = {
 }
 
 # MESA 26.4.1's atm_eval_T_tau_varying on this problem at its default errtol
-# 1e-7, as issue 29 reports it (ranges over the same 12 cases; measured
+# 1e-7, as measured before this work (ranges over the same 12 cases; measured
 # outside this repository, not by this script).
 MESA = "560-1350 calls, 260-630 us (hot path, -O2), ln P off by 8.5e-6 to 3.7e-3, partials by finite differences (3x the calls), dlnP/dlnkap = 0"
 
@@ -98,7 +98,7 @@ def main(paths):
         worst = [max(worst[0], el), max(worst[1], ep)]
         print(f"{rel:10} {star:8} {tb:6.3g} {calls:>6} {float(us):8.1f} {el:11.1e} {ep:14.1e}")
     print(f"\nworst: ln P {worst[0]:.1e}, partials {worst[1]:.1e}")
-    print(f"MESA 26.4.1 atm_eval_T_tau_varying, errtol 1e-7 (issue 29's numbers): {MESA}\n")
+    print(f"MESA 26.4.1 atm_eval_T_tau_varying, errtol 1e-7 (measured before, at -O2): {MESA}\n")
     print("What each tolerance costs (TTAU_SET_ATMOSPHERE(TOL, 1, IERR); tau_b = 2/3):\n")
     print(f"{'relation':10} {'star':8} {'TOL':>8} {'calls':>6} {'us':>8} {'ln P error':>11}")
     for rel, star, teff, logg, taub, tol, calls, us, lnp in tols:

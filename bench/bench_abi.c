@@ -19,7 +19,7 @@
  *   iteration, so calls cannot overlap in the processor
  *   floor: an exported function of another shared library that does nothing,
  *   timed again before every row; every row is printed as a multiple of the
- *   least of those times, with its target where issue 29 set one.
+ *   least of those times, with its target where one is set.
  *   routine's recipe: bench/recipe.c, the routine's walk and interpolation.
  * The grid is loaded once per process, hence one process per depth grid. */
 #define _POSIX_C_SOURCE 200809L

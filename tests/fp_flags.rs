@@ -7,20 +7,18 @@
 //! physical window, and the processor's sticky exception flags (MXCSR, read
 //! and cleared around each call) must show none of the three at every
 //! point of the physical window (Teff in [TEFF_MIN, TEFF_MAX], log g in
-//! [LOG_G_MIN, LOG_G_MAX]), and, once the general path checks the window
-//! before any arithmetic on the point (issue 26: `WINDOW_ENFORCED`), at
-//! every point outside it too.
+//! [LOG_G_MIN, LOG_G_MAX]) and outside it (where every routine answers
+//! IERR -1 before any arithmetic on the point). The Fortran harness
+//! tests/fortran/fpe_f90.f90 runs every routine with the traps on.
 
 #![cfg(target_arch = "x86_64")]
 
 use trampedach::error::{LOG_G_MAX, LOG_G_MIN, TEFF_MAX, TEFF_MIN};
 use trampedach::ffi::{self, FInt};
 
-/// Whether points outside the physical window are checked too: true once
-/// every routine answers them IERR -1 before any arithmetic (issue 26; the
-/// short paths already send them to the general path untouched). Until
-/// then Teff = 1e300 with tau = 1e300 overflows in T_OF_TAU's general path.
-const WINDOW_ENFORCED: bool = false;
+/// Points outside the physical window are checked too: every routine
+/// answers them IERR -1 before any arithmetic on them.
+const WINDOW_ENFORCED: bool = true;
 
 /// MXCSR's sticky flags: invalid, divide by zero, overflow.
 const TRAPPED: u32 = 0b1 | 0b100 | 0b1000;
