@@ -56,23 +56,29 @@ fn imports() -> BTreeMap<String, BTreeSet<String>> {
             continue;
         }
         let code: String = text.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
-        let mut names = Vec::new();
-        for (k, _) in code.match_indices("crate::") {
-            let rest = &code[k + 7..];
-            if let Some(group) = rest.strip_prefix('{') {
-                let group = &group[..group.find('}').unwrap_or(group.len())];
-                names.extend(group.split(',').map(|n| n.trim().split("::").next().unwrap().trim().to_string()));
-            } else {
-                names.push(rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect());
-            }
-        }
-        for n in names {
+        for n in names_after(&code, "crate::") {
             if modules.contains(&n) && n != from {
                 edges.get_mut(&from).unwrap().insert(n);
             }
         }
     }
     edges
+}
+
+/// The names right after each `prefix` in `code` (`prefix::NAME`, or each
+/// NAME of `prefix::{NAME, ...}`).
+fn names_after(code: &str, prefix: &str) -> Vec<String> {
+    let mut names = Vec::new();
+    for (k, _) in code.match_indices(prefix) {
+        let rest = &code[k + prefix.len()..];
+        if let Some(group) = rest.strip_prefix('{') {
+            let group = &group[..group.find('}').unwrap_or(group.len())];
+            names.extend(group.split(',').map(|n| n.trim().split("::").next().unwrap().trim().to_string()));
+        } else {
+            names.push(rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect());
+        }
+    }
+    names
 }
 
 /// A cycle of the graph, if it has one (depth-first search).
@@ -215,19 +221,9 @@ fn the_files_of_a_folder_import_each_other_one_way() {
         for (from, text) in &files {
             let code: String = text.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
             for prefix in &prefixes {
-                for (k, _) in code.match_indices(prefix) {
-                    let rest = &code[k + prefix.len()..];
-                    let mut targets: Vec<String> = Vec::new();
-                    if let Some(group) = rest.strip_prefix('{') {
-                        let group = &group[..group.find('}').unwrap_or(group.len())];
-                        targets.extend(group.split(',').map(|n| n.trim().split("::").next().unwrap().trim().to_string()));
-                    } else {
-                        targets.push(rest.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect());
-                    }
-                    for t in targets {
-                        if names.contains(&t) && &t != from {
-                            edges.get_mut(from).unwrap().insert(t);
-                        }
+                for t in names_after(&code, prefix) {
+                    if names.contains(&t) && &t != from {
+                        edges.get_mut(from).unwrap().insert(t);
                     }
                 }
             }
