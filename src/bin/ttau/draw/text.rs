@@ -28,20 +28,30 @@ impl Layout {
     }
 }
 
-/// The advance of each glyph and the kerning between them, summed.
-pub fn layout(text: &str, size: f64) -> Layout {
-    let f = FONT.as_scaled(PxScale::from(size as f32));
-    let mut x = 0f32;
-    let mut prev = None;
+/// Walks the line as the font sets it: each glyph with its pen position
+/// (kerning included, the top of the line at y = 0) goes to `glyph`; the
+/// advance of the whole line is returned.
+fn set(text: &str, size: f64, mut glyph: impl FnMut(ab_glyph::Glyph)) -> f32 {
+    let scale = PxScale::from(size as f32);
+    let f = FONT.as_scaled(scale);
+    let (mut x, mut prev) = (0f32, None);
     for c in text.chars() {
         let id = f.glyph_id(c);
         if let Some(p) = prev {
             x += f.kern(p, id);
         }
-        x += f.h_advance(id);
         prev = Some(id);
+        glyph(id.with_scale_and_position(scale, point(x, f.ascent())));
+        x += f.h_advance(id);
     }
-    Layout { width: f64::from(x), ascent: f64::from(f.ascent()), descent: -f64::from(f.descent()) }
+    x
+}
+
+/// The advance of each glyph and the kerning between them, summed.
+pub fn layout(text: &str, size: f64) -> Layout {
+    let f = FONT.as_scaled(PxScale::from(size as f32));
+    let width = set(text, size, |_| ());
+    Layout { width: f64::from(width), ascent: f64::from(f.ascent()), descent: -f64::from(f.descent()) }
 }
 
 /// The font size of an SVG `font-size` (one em) whose ascent + descent is `size`.
@@ -53,42 +63,24 @@ pub fn em(size: f64) -> f64 {
 /// Each glyph's outline, set with the top of the line (the ascent) at y = 0
 /// and the pen starting at x = 0: `put(x, y, coverage)` for every pixel.
 pub fn rasterize(text: &str, size: f64, mut put: impl FnMut(i32, i32, f32)) {
-    let scale = PxScale::from(size as f32);
-    let f = FONT.as_scaled(scale);
-    let mut x = 0f32;
-    let mut prev = None;
-    for c in text.chars() {
-        let id = f.glyph_id(c);
-        if let Some(p) = prev {
-            x += f.kern(p, id);
-        }
-        prev = Some(id);
-        if let Some(o) = FONT.outline_glyph(id.with_scale_and_position(scale, point(x, f.ascent()))) {
+    set(text, size, |g| {
+        if let Some(o) = FONT.outline_glyph(g) {
             let b = o.px_bounds();
             o.draw(|gx, gy, cov| put(b.min.x as i32 + gx as i32, b.min.y as i32 + gy as i32, cov));
         }
-        x += f.h_advance(id);
-    }
+    });
 }
 
 /// The box of the ink (x0, y0, x1, y1), set as [`rasterize`] sets it; None for blank text.
 pub fn ink(text: &str, size: f64) -> Option<(f64, f64, f64, f64)> {
-    let scale = PxScale::from(size as f32);
-    let f = FONT.as_scaled(scale);
-    let (mut x, mut prev, mut b) = (0f32, None, None::<(f64, f64, f64, f64)>);
-    for c in text.chars() {
-        let id = f.glyph_id(c);
-        if let Some(p) = prev {
-            x += f.kern(p, id);
-        }
-        prev = Some(id);
-        if let Some(o) = FONT.outline_glyph(id.with_scale_and_position(scale, point(x, f.ascent()))) {
+    let mut b = None::<(f64, f64, f64, f64)>;
+    set(text, size, |g| {
+        if let Some(o) = FONT.outline_glyph(g) {
             let r = o.px_bounds();
             let r = (f64::from(r.min.x), f64::from(r.min.y), f64::from(r.max.x), f64::from(r.max.y));
             b = Some(b.map_or(r, |a| (a.0.min(r.0), a.1.min(r.1), a.2.max(r.2), a.3.max(r.3))));
         }
-        x += f.h_advance(id);
-    }
+    });
     b
 }
 
