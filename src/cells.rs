@@ -19,8 +19,10 @@
 
 use std::collections::HashMap;
 
+mod columns;
 mod geometry;
 
+use columns::Columns;
 use geometry::{outside_candidates, section, slopes};
 
 /// Rows of cells, uniform in v (a power of two).
@@ -76,24 +78,28 @@ pub(crate) enum Lookup<'a> {
 
 /// What a cell holds, read by the fast path without a branch on its kind:
 /// l = a + b u + c v picks `pair[0]` (l >= 0) or `pair[1]`, and the
-/// triangle is clear of every edge when |l| >= margin. A single-triangle
-/// cell has l = 1 and margin 0; a split cell (two triangles and the edge
+/// triangle is clear of every edge when |l| >= 1 (the line is divided by
+/// its margin, so that the test needs no margin of its own). A
+/// single-triangle cell has l = 1; a split cell (two triangles and the edge
 /// between them, clear of their other edges) has l the first triangle's
-/// barycentric coordinate across that edge; a mixed or outside cell has an
-/// infinite margin (never clear: the rest of the path reads its [`Kind`]
-/// from `Cells::kinds`, by the record's index `me`). 32 bytes, aligned: a
-/// record is one load of one cache line, and the records of the real grid
-/// take 10 KB.
+/// barycentric coordinate across that edge over its margin; a mixed or
+/// outside cell has l = 0 (never clear: the rest of the path reads its
+/// [`Kind`] from `Cells::kinds`, by the record's index `me`; an outside
+/// cell's boundary edges are named in the record itself). 32 bytes,
+/// aligned: a record is one load of one cache line, and the records of the
+/// real grid take 10 KB.
 #[derive(Clone, Copy, Debug)]
 #[repr(C, align(32))]
 pub(crate) struct Record {
     a: f64,
     b: f64,
     c: f64,
-    /// Rounded up from the f64 margin (a larger margin only sends more
-    /// points the longer way).
-    margin: f32,
     pair: [u16; 2],
+    /// An outside cell's index into `Cells::lists` (its boundary edges);
+    /// u16::MAX for every other cell.
+    outside: u16,
+    /// The record's own index (for `Cells::kinds`).
+    me: u16,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -110,81 +116,43 @@ impl Record {
     /// The triangle of (u, v) when the record places it clear inside one.
     #[inline(always)]
     pub(crate) fn clear(&self, u: f64, v: f64) -> Option<u32> {
+        let (l, pair, clear) = self.sides(u, v);
+        let t = if l >= 0.0 { pair[0] } else { pair[1] };
+        clear.then_some(t as u32)
+    }
+
+    /// The record's line at (u, v), its two triangles, and whether |l|
+    /// places the point clear inside the one l's sign picks (l >= 0: the
+    /// first): for a caller that reads both triangles' data before it
+    /// knows l, so that the choice waits for no load.
+    #[inline(always)]
+    pub(crate) fn sides(&self, u: f64, v: f64) -> (f64, [u16; 2], bool) {
         let l = self.a + self.b * u + self.c * v;
-        let t = if l >= 0.0 { self.pair[0] } else { self.pair[1] };
-        (l.abs() >= self.margin as f64).then_some(t as u32)
+        (l, self.pair, l.abs() >= 1.0)
+    }
+
+    /// The record's index.
+    #[inline(always)]
+    pub(crate) fn me(&self) -> u16 {
+        self.me
     }
 
     /// A record never clear (mixed, crowded, outside).
     fn never_clear() -> Record {
-        Record { a: 1.0, b: 0.0, c: 0.0, margin: f32::INFINITY, pair: [0; 2] }
+        Record { a: 0.0, b: 0.0, c: 0.0, pair: [0; 2], outside: u16::MAX, me: 0 }
     }
 
+    /// The record of line l with a margin (a single triangle: margin 0 and
+    /// l = 1).
     fn new(l: Line, margin: f64, pair: [u16; 2]) -> Record {
-        // Rounded up: f32 rounding is within 6e-8 relative.
-        let margin = if margin > 0.0 { (margin * (1.0 + 1e-6)) as f32 } else { 0.0 };
-        Record { a: l.0, b: l.1, c: l.2, margin, pair }
-    }
-}
-
-/// The columns of the table: see [`MAX_COLUMNS`].
-#[derive(Clone, Debug)]
-struct Columns {
-    shift: u32,
-    base: u64,
-    /// u at the column boundaries (count + 1 of them, increasing).
-    bounds: Vec<f64>,
-    /// For the build: bins of u of width `bin` (no wider than the
-    /// narrowest column) from bounds[0], each with the number of bounds
-    /// below its start, so that counting the bounds below any u takes a
-    /// step or two instead of a binary search.
-    inv_bin: f64,
-    below: Vec<usize>,
-}
-
-impl Columns {
-    /// Columns over u in [lo, hi], as fine as MAX_COLUMNS allows, or None
-    /// when 10^u is not a positive normal double there.
-    fn new(lo: f64, hi: f64) -> Option<Columns> {
-        // A little beyond the box: the columns need not end on it.
-        let (x_lo, x_hi) = (10f64.powf(lo) * (1.0 - 1e-9), 10f64.powf(hi) * (1.0 + 1e-9));
-        if !(x_lo.is_normal() && x_hi.is_normal() && x_lo > 0.0 && x_hi > x_lo) {
-            return None;
+        if margin > 0.0 {
+            // A margin a little larger (1e-6 relative) than asked covers the
+            // rounding of the division: it only sends more points the longer way.
+            let m = margin * (1.0 + 1e-6);
+            Record { a: l.0 / m, b: l.1 / m, c: l.2 / m, pair, outside: u16::MAX, me: 0 }
+        } else {
+            Record { a: l.0, b: l.1, c: l.2, pair, outside: u16::MAX, me: 0 }
         }
-        let (b_lo, b_hi) = (x_lo.to_bits(), x_hi.to_bits());
-        let shift = (40..63).find(|&s| ((b_hi >> s) - (b_lo >> s) + 1) as usize <= MAX_COLUMNS)?;
-        let base = b_lo >> shift;
-        let count = ((b_hi >> shift) - base + 1) as usize;
-        let bounds: Vec<f64> = (0..=count as u64).map(|c| f64::from_bits((base + c) << shift).log10()).collect();
-        let narrowest = bounds.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
-        let bins = ((bounds[count] - bounds[0]) / narrowest).ceil() as usize + 1;
-        let below = (0..=bins).map(|k| bounds.partition_point(|&b| b < bounds[0] + k as f64 * narrowest)).collect();
-        Some(Columns { shift, base, bounds, inv_bin: 1.0 / narrowest, below })
-    }
-
-    /// How many bounds b have b < y (or b <= y when `or_equal`).
-    fn count_below(&self, y: f64, or_equal: bool) -> usize {
-        let b = &self.bounds;
-        // `as` truncates (and takes NaN and negatives to 0): a floor here
-        // without the libm call that f64::floor is on baseline x86-64. One
-        // bin back: the bin's start is rounded.
-        let k = ((y - b[0]) * self.inv_bin) as usize;
-        let mut c = self.below[k.saturating_sub(1).min(self.below.len() - 1)];
-        while c < b.len() && (b[c] < y || (or_equal && b[c] == y)) {
-            c += 1;
-        }
-        c
-    }
-
-    fn count(&self) -> usize {
-        self.bounds.len() - 1
-    }
-
-    /// The column of a point with 10^u = x (may be past the last: checked
-    /// by the caller). Exact: x's bits say it.
-    #[inline(always)]
-    fn of_x(&self, x: f64) -> usize {
-        ((x.to_bits() >> self.shift).wrapping_sub(self.base)) as usize
     }
 }
 
@@ -194,8 +162,11 @@ pub(crate) struct Cells {
     /// v at the lower edge of row 0, and rows per unit of v.
     v0: f64,
     v_scale: f64,
-    /// The rows' extent in v (ROWS / v_scale): a point is checked
-    /// against it before any arithmetic that could overflow.
+    /// The rows' extent in v (ROWS / v_scale, less a part in 1e12, so that
+    /// y = (v - v0) v_scale is below ROWS after rounding): a point is
+    /// checked against it before any arithmetic that could overflow. (A
+    /// point in the sliver left out is beyond the table: the general path
+    /// answers it.)
     v_span: f64,
     /// Per cell, column by column (cell (c, j) at c ROWS + j: a shift, where
     /// rows of the columns' width would need a multiplication), the index of
@@ -375,7 +346,8 @@ impl Builder<'_> {
             return Some(r);
         }
         self.cells.lists.push(list.clone());
-        let r = self.cells.push(Record::never_clear(), (Kind::Outside, u16::try_from(self.cells.lists.len() - 1).ok()?))?;
+        let index = u16::try_from(self.cells.lists.len() - 1).ok().filter(|&i| i != u16::MAX)?;
+        let r = self.cells.push(Record { outside: index, ..Record::never_clear() }, (Kind::Outside, index))?;
         self.seen_outside.insert(list, r);
         Some(r)
     }
@@ -395,12 +367,12 @@ impl Cells {
         let columns = Columns::new(g.lo.0, g.hi.0)?;
         let ncols = columns.count();
         let widest = columns.bounds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-        let singles = (0..g.triangles.len() as u16).map(|t| Record::new((1.0, 0.0, 0.0), 0.0, [t, t]));
+        let singles = (0..g.triangles.len() as u16).map(|t| Record { me: t, ..Record::new((1.0, 0.0, 0.0), 0.0, [t, t]) });
         let cells = Cells {
             columns: columns.clone(),
             v0: g.lo.1,
             v_scale: 1.0 / size_v,
-            v_span: ROWS as f64 * size_v,
+            v_span: ROWS as f64 * size_v * (1.0 - 1e-12),
             cell: vec![0; ncols * ROWS],
             records: singles.collect(),
             kinds: vec![(Kind::Single, 0); g.triangles.len()],
@@ -434,10 +406,34 @@ impl Cells {
         Some(b.cells)
     }
 
+    /// A table of no cells: every point is beyond it (a grid too large to
+    /// encode).
+    pub(crate) fn empty() -> Cells {
+        let columns = Columns { shift: 63, base: 0, bounds: vec![0.0], inv_bin: 0.0, below: Vec::new() };
+        Cells {
+            columns,
+            v0: 0.0,
+            v_scale: 0.0,
+            v_span: 0.0,
+            cell: Vec::new(),
+            records: Vec::new(),
+            kinds: Vec::new(),
+            edges_of: Vec::new(),
+            triangles: Vec::new(),
+            lists: Vec::new(),
+        }
+    }
+
+    /// Whether the table has no cells.
+    #[cfg(test)]
+    pub(crate) fn is_empty(&self) -> bool {
+        self.cell.is_empty()
+    }
+
     /// Add a record; its index, or None past what a cell can hold.
     fn push(&mut self, record: Record, kind: (Kind, u16)) -> Option<u16> {
         let r = u16::try_from(self.records.len()).ok()?;
-        self.records.push(record);
+        self.records.push(Record { me: r, ..record });
         self.kinds.push(kind);
         self.edges_of.push(u16::MAX);
         Some(r)
@@ -455,26 +451,32 @@ impl Cells {
     /// codes that run with floating-point exceptions enabled).
     #[inline(always)]
     pub(crate) fn record(&self, column: usize, v: f64) -> Option<(&Record, u16)> {
-        // v - v0 cannot overflow (v0 is a grid's log g); the product is
-        // made only once d is known to lie within the rows.
+        // v - v0 cannot overflow (v0 is a grid's log g). One comparison of
+        // bits for 0 <= d < v_span: non-negative doubles order as their
+        // bits, and a negative d or a NaN has bits above every such one.
         let d = v - self.v0;
-        if !((d >= 0.0) & (d < self.v_span)) {
+        if d.to_bits() >= self.v_span.to_bits() {
             return None;
         }
         let y = d * self.v_scale;
         // floor by rounding y - 1/2 to an integer, adding 1.5 2^52 (whose
         // last place is 1, so the low bits are the integer): ties go to
         // even, so a point on a row border may go to either row, and both
-        // hold it with their margin.
-        // (The last row for a y that rounded up to ROWS.)
-        let row = ((((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (2 * ROWS - 1)).min(ROWS - 1);
-        let ncols = self.columns.count();
-        if column >= ncols {
-            return None;
-        }
-        // get, not indexing: the fast path has no panic to unwind from.
-        let r = *self.cell.get(column * ROWS + row)?;
+        // hold it with their margin. 0 <= y < ROWS, so the low bits are
+        // the row (y - 1/2 >= -1/2 rounds to 0; y - 1/2 < ROWS - 1/2 to at
+        // most ROWS - 1).
+        let row = (((y - 0.5) + 6755399441055744.0).to_bits() as usize) & (ROWS - 1);
+        // One check for the column and the cell: row < ROWS, so the index
+        // is within the table exactly when the column is (a column below
+        // the first wraps to an index far beyond it).
+        let r = *self.cell.get(column.wrapping_mul(ROWS).wrapping_add(row))?;
         Some((self.records.get(r as usize)?, r))
+    }
+
+    /// The boundary edges of an outside cell's record (None for any other).
+    #[inline(always)]
+    pub(crate) fn outside_edges(&self, r: &Record) -> Option<&[u8]> {
+        self.lists.get(r.outside as usize).map(|l| &l[..])
     }
 
     /// The cell of (u, v).

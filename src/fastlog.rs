@@ -71,13 +71,25 @@ pub(crate) fn log10_fast(x: f64) -> Option<f64> {
     if !((biased.wrapping_sub(1) < 2046) & (biased >> 1 != 511)) {
         return None;
     }
-    let e = biased as i64 - 1023;
+    Some(log10_in_range(x))
+}
+
+/// log10 x for x in [`log10_fast`]'s range; for any other x (a caller that
+/// checks x afterwards, as the cell table does from x's bits) some value,
+/// computed from x's bits without a floating-point exception: the exponent
+/// is at most 1024 in size and the mantissa in [1, 2), whatever x is.
+#[inline(always)]
+pub(crate) fn log10_in_range(x: f64) -> f64 {
+    let bits = x.to_bits();
+    // The sign bit is dropped: a negative x is taken for |x|.
+    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
     let mantissa = bits & ((1 << 52) - 1);
     let j = ((mantissa + (1 << 43)) >> 44) as usize;
     let m = f64::from_bits(mantissa | (1023 << 52));
     // m_j = 1 + j/256 (2 for j = 256), built from its bits.
     let m_j = f64::from_bits((1023 << 52) + ((j as u64) << 44));
-    let t = &TABLE[j];
+    // j <= 256 always: min keeps the index check out of the code.
+    let t = &TABLE[j.min(256)];
     let r = (m - m_j) * t.inv;
     let r2 = r * r;
     let p = r * ((K[0] + K[1] * r) + r2 * (K[2] + K[3] * r) + (r2 * r2) * (K[4] + K[5] * r));
@@ -85,7 +97,7 @@ pub(crate) fn log10_fast(x: f64) -> Option<f64> {
     let a = e as f64 * L2_HI;
     let s = a + t.hi;
     let err = t.hi - (s - a);
-    Some(s + (err + (e as f64 * L2_LO + t.lo + p)))
+    s + (err + (e as f64 * L2_LO + t.lo + p))
 }
 
 // ---------------------------------------------------------------------------

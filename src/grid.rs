@@ -9,6 +9,7 @@ use std::sync::Arc;
 use crate::data::{self, Node};
 use crate::error::{self, Error};
 use crate::hopf::HopfTable;
+use crate::cells::Record;
 use crate::locate::{Locator, Probe, Weights};
 use crate::located::{Interp, Location};
 use crate::triangulation::{Plane, Topology, Triangulation, TriangulationError};
@@ -258,15 +259,40 @@ impl Grid {
     }
 
     /// A quantity at a point its cell's record places clear inside a
-    /// triangle: the path of most calls, kept short (`Ok`). Otherwise what
-    /// [`Grid::value_rest`] goes on from: u = log10 Teff and the probe, or
-    /// None (NaN, Inf, Teff <= 0: the general path's).
+    /// triangle, from the triangle's plane: the path of most calls, kept
+    /// short. Otherwise what [`Grid::value_after`] goes on from: u =
+    /// log10 Teff (when Teff is valid) and the point's record, if it is in
+    /// the table.
     #[inline(always)]
-    pub(crate) fn value_first(&self, teff: f64, log_g: f64, q: Quantity) -> Result<f64, Option<(f64, Probe<'_>)>> {
-        let Some(u) = crate::fastlog::log10_fast(teff) else { return Err(None) };
-        match self.locator.probe(teff, u, log_g) {
-            Probe::Clear(t) => self.plane_value(t, u, log_g, q).ok_or(None),
-            p => Err(Some((u, p))),
+    pub(crate) fn value_first(&self, teff: f64, log_g: f64, q: Quantity) -> First<'_> {
+        // Computed before teff is checked (no exception on any input), so
+        // that the logarithm runs beside the table lookups: a point in the
+        // table has a teff in log10_fast's range (the cell table is built
+        // only for such a box), and value_after checks every other.
+        let u = crate::fastlog::log10_in_range(teff);
+        let Some((record, _)) = self.locator.record(teff, log_g) else { return First::Rest(u, None) };
+        let (l, [a, b], clear) = record.sides(u, log_g);
+        // Both triangles' planes, loaded before l is known: the choice is a
+        // select, not a load that waits for the logarithm.
+        let (Some(pa), Some(pb)) = (self.planes.get(a as usize), self.planes.get(b as usize)) else { return First::Rest(u, Some(record)) };
+        let (va, vb) = (pa[q as usize].at(u, log_g), pb[q as usize].at(u, log_g));
+        if clear { First::Inside(if l >= 0.0 { va } else { vb }) } else { First::Rest(u, Some(record)) }
+    }
+
+    /// [`Grid::value_by_cells`] after [`Grid::value_first`] did not answer,
+    /// from what it found: in an outside cell, the value at the nearest
+    /// boundary point on the cell's few edges; the cell table's other
+    /// answers (a cell of several triangles, beyond the table within the
+    /// physical window); else None.
+    #[inline(never)]
+    pub(crate) fn value_after(&self, teff: f64, u: f64, record: Option<&Record>, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
+        match record {
+            Some(r) => match self.locator.outside_by_record(r, u, log_g) {
+                Some(w) => Some((self.weighted(&w, q)?, w.outside)),
+                None => self.value_rest(u, Probe::Cell(r, r.me()), log_g, q),
+            },
+            // u was computed unchecked: teff is checked here.
+            None => self.value_rest(crate::fastlog::log10_fast(teff)?, Probe::Beyond, log_g, q),
         }
     }
 
@@ -276,9 +302,9 @@ impl Grid {
         Some(self.planes.get(t as usize)?.get(q as usize)?.at(u, v))
     }
 
-    /// [`Grid::value_by_cells`] after [`Grid::value_first`] did not answer.
-    #[inline(never)]
-    pub(crate) fn value_rest(&self, u: f64, p: Probe<'_>, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
+    /// [`Grid::value_after`] beyond an outside cell.
+    #[inline(always)]
+    fn value_rest(&self, u: f64, p: Probe<'_>, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
         match self.locator.rest(p, u, log_g)? {
             Ok(t) => Some((self.plane_value(t, u, log_g, q)?, None)),
             // Outside (never clear inside a triangle): value_at's sum.
@@ -294,9 +320,8 @@ impl Grid {
     #[inline(always)]
     pub(crate) fn value_by_cells(&self, teff: f64, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
         match self.value_first(teff, log_g, q) {
-            Ok(v) => Some((v, None)),
-            Err(Some((u, p))) => self.value_rest(u, p, log_g, q),
-            Err(None) => None,
+            First::Inside(v) => Some((v, None)),
+            First::Rest(u, record) => self.value_after(teff, u, record, log_g, q),
         }
     }
 
@@ -386,6 +411,15 @@ impl Grid {
         let dv: f64 = (0..3).map(|k| g.dv[k] * self.nodes[g.nodes[k]].alpha).sum();
         Ok(Interp { value: AlphaD { alpha, dalpha_dln_teff: du / LN_10, dalpha_dlog_g: dv }, location })
     }
+}
+
+/// What [`Grid::value_first`] found.
+pub(crate) enum First<'a> {
+    /// Clear inside a triangle: the value.
+    Inside(f64),
+    /// Not: log10 Teff, computed unchecked (see [`Grid::value_after`]), and
+    /// the point's record if it is in the cell table.
+    Rest(f64, Option<&'a Record>),
 }
 
 /// alpha and its partial derivatives.

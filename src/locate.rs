@@ -80,8 +80,9 @@ struct BoundaryEdge {
 /// The triangles of a grid and the table that locates points among them.
 pub(crate) struct Locator {
     tri: Triangulation,
-    /// Where a point is, cell by cell (None for a grid too large to encode).
-    cells: Option<Cells>,
+    /// Where a point is, cell by cell (empty for a grid too large to
+    /// encode: every point then takes the exact test).
+    cells: Cells,
     edges: Vec<BoundaryEdge>,
     /// Bounding box of the points.
     lo: (f64, f64),
@@ -103,7 +104,7 @@ impl Locator {
         let hi = points.iter().fold((f64::NEG_INFINITY, f64::NEG_INFINITY), |a, p| (a.0.max(p.0), a.1.max(p.1)));
         let corners: Vec<[(f64, f64); 3]> = tri.triangles().iter().map(|t| t.nodes().map(|i| points[i])).collect();
         let boundary: Vec<(f64, f64)> = ring.iter().map(|&i| points[i]).collect();
-        let cells = Cells::new(&Geometry { triangles: &corners, boundary: &boundary, lo, hi });
+        let cells = Cells::new(&Geometry { triangles: &corners, boundary: &boundary, lo, hi }).unwrap_or_else(Cells::empty);
         Locator { tri, cells, edges, lo, hi }
     }
 
@@ -130,20 +131,16 @@ impl Locator {
     /// column found from teff's bits) places it, or the exact test does.
     #[inline(always)]
     pub(crate) fn locate(&self, teff: f64, u: f64, v: f64) -> Weights {
-        match &self.cells {
-            Some(cells) => self.in_cell(cells.lookup(cells.column_of_x(teff), v), u, v),
-            None => self.exact(u, v),
-        }
+        let cells = &self.cells;
+        self.in_cell(cells.lookup(cells.column_of_x(teff), v), u, v)
     }
 
     /// [`Locator::locate`] with the column found from u (tests, which have
     /// no Teff).
     #[cfg(test)]
     pub(crate) fn locate_u(&self, u: f64, v: f64) -> Weights {
-        match &self.cells {
-            Some(cells) => self.in_cell(cells.lookup(crate::cells::tests::column_of_u(cells, u), v), u, v),
-            None => self.exact(u, v),
-        }
+        let cells = &self.cells;
+        self.in_cell(cells.lookup(crate::cells::tests::column_of_u(cells, u), v), u, v)
     }
 
     #[inline(always)]
@@ -181,12 +178,30 @@ impl Locator {
     /// it clear inside a triangle, without a branch on what the cell holds.
     #[inline(always)]
     pub(crate) fn probe(&self, teff: f64, u: f64, v: f64) -> Probe<'_> {
-        let Some(cells) = self.cells.as_ref() else { return Probe::Beyond };
+        let cells = &self.cells;
         let Some((record, me)) = cells.record(cells.column_of_x(teff), v) else { return Probe::Beyond };
         match record.clear(u, v) {
             Some(t) => Probe::Clear(t),
             None => Probe::Cell(record, me),
         }
+    }
+
+    /// The record of a point's cell (u = log10 teff) and its index, for the
+    /// fast path that reads both of a record's triangles (see
+    /// [`Record::sides`]); None beyond the table (as [`Probe::Beyond`]).
+    #[inline(always)]
+    pub(crate) fn record(&self, teff: f64, v: f64) -> Option<(&Record, u16)> {
+        self.cells.record(self.cells.column_of_x(teff), v)
+    }
+
+    /// The weights of a point in an outside cell (`record`, from
+    /// [`Locator::record`]): those of its nearest boundary point, from the
+    /// cell's few boundary edges, as [`Locator::locate`] gives them. None
+    /// for any other cell.
+    #[inline(always)]
+    pub(crate) fn outside_by_record(&self, record: &Record, u: f64, v: f64) -> Option<Weights> {
+        let edges = self.cells.outside_edges(record)?;
+        Some(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)))
     }
 
     /// The triangle of a point clear inside one (else None: near an edge or
@@ -222,7 +237,7 @@ impl Locator {
     /// table, outside the bounding box within the physical window.
     #[inline(never)]
     pub(crate) fn rest(&self, p: Probe<'_>, u: f64, v: f64) -> Option<Result<u32, Weights>> {
-        let cells = self.cells.as_ref()?;
+        let cells = &self.cells;
         match p {
             Probe::Clear(t) => Some(Ok(t)),
             Probe::Cell(record, me) => match cells.kind(record, me) {
@@ -412,7 +427,7 @@ impl Locator {
     /// The cell table, for its tests.
     #[cfg(test)]
     pub(crate) fn cells(&self) -> Option<&Cells> {
-        self.cells.as_ref()
+        (!self.cells.is_empty()).then_some(&self.cells)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The panic boundary and everything an export writes back: values, IERR,
 //! and this thread's last message for TTAU_ERRMSG.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::ffi::c_char;
 use std::fmt::{self, Write as _};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -135,16 +135,16 @@ pub(super) fn panic_boundary<R: PanicDefault>(body: impl FnOnce() -> R) -> R {
 // ---------------------------------------------------------------------------
 // This thread's last non-zero IERR.
 
-/// This thread's last non-zero IERR, for TTAU_ERRMSG: an error, or a point
-/// outside the grid (whose message, with the nearest boundary point's Teff,
-/// is made only if asked for).
-enum Last {
-    Error(Error),
-    Outside(Outside),
-}
-
 thread_local! {
-    static LAST_ERROR: RefCell<Option<Last>> = const { RefCell::new(None) };
+    /// This thread's last error (a non-zero IERR other than 1), for
+    /// TTAU_ERRMSG.
+    static LAST_ERROR: RefCell<Option<Error>> = const { RefCell::new(None) };
+    /// This thread's last point outside the grid (IERR 1), when it came
+    /// after LAST_ERROR's error: its message, with the nearest boundary
+    /// point's Teff, is made only if asked for. A plain copy with a constant
+    /// initial value, so that recording it, on every call outside the
+    /// grid, is a store.
+    static LAST_OUTSIDE: Cell<Option<Outside>> = const { Cell::new(None) };
 }
 
 /// Remember a non-zero IERR's error for this thread, print it if asked, return its code.
@@ -153,7 +153,8 @@ pub(super) fn record(e: Error) -> FInt {
     if verbose() {
         eprintln!("trampedach: IERR = {code}: {}", AbiMessage(&e));
     }
-    LAST_ERROR.with(|l| *l.borrow_mut() = Some(Last::Error(e)));
+    LAST_ERROR.with(|l| *l.borrow_mut() = Some(e));
+    LAST_OUTSIDE.set(None);
     code as FInt
 }
 
@@ -163,7 +164,7 @@ pub(super) fn record_outside(o: Outside) -> FInt {
     if verbose() {
         return record(o.into());
     }
-    LAST_ERROR.with(|l| *l.borrow_mut() = Some(Last::Outside(o)));
+    LAST_OUTSIDE.set(Some(o));
     IERR_OUTSIDE as FInt
 }
 
@@ -178,11 +179,10 @@ pub(super) fn status(location: Location) -> FInt {
 
 /// This thread's last error, if any (a cheap clone: strings are shared).
 pub(super) fn last_error() -> Option<Error> {
-    LAST_ERROR.with(|l| match &*l.borrow() {
-        None => None,
-        Some(Last::Error(e)) => Some(e.clone()),
-        Some(Last::Outside(o)) => Some((*o).into()),
-    })
+    match LAST_OUTSIDE.get() {
+        Some(o) => Some(o.into()),
+        None => LAST_ERROR.with(|l| l.borrow().clone()),
+    }
 }
 
 // ---------------------------------------------------------------------------

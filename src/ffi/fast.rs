@@ -15,10 +15,10 @@
 use super::FInt;
 use super::args::{arg, point};
 use super::boundary::{guarded, record_outside, scalar};
-use super::process::{LOADED, grid, grid_relation_fixed, ttau};
+use super::process::{LOADED, grid, grid_relation_fixed, loaded_grid, ttau};
 use crate::error::IERR_OK;
-use crate::grid::{Grid, Quantity};
-use crate::locate::Probe;
+use crate::grid::{First, Grid, Quantity};
+use crate::cells::Record;
 use crate::located::{Interp, Outside};
 use crate::relation::Relation;
 use crate::ttau::Ttau;
@@ -69,19 +69,21 @@ unsafe fn short<const M: usize, const N: usize>(
 /// ALPHA_INTERP or ALPHA_SIGMA: inline, for a loaded grid, non-null
 /// pointers and a point its cell's record places clear inside a triangle,
 /// the value from the triangle's plane; every other call goes on, with what
-/// was found so far, in [`alpha_rest`] (one call, out of line).
+/// was found so far, in [`alpha_rest`] (one call, out of line, its
+/// arguments in registers: a jump).
 ///
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
 pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
-    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+    let Some(grid) = loaded_grid() else {
         // SAFETY: the pointers are null or valid (caller contract).
-        return unsafe { alpha_rest(teff, logg, out, ierr, q, None) };
+        return unsafe { alpha_general(teff, logg, out, ierr, q) };
     };
-    if teff.is_null() || logg.is_null() || out.is_null() || ierr.is_null() {
+    // One test for four: the least address is 0 when one is null.
+    if (teff as usize).min(logg as usize).min(out as usize).min(ierr as usize) == 0 {
         // SAFETY: as above.
-        return unsafe { alpha_rest(teff, logg, out, ierr, q, None) };
+        return unsafe { alpha_general(teff, logg, out, ierr, q) };
     }
     // SAFETY: non-null (checked) and valid for reads (caller contract).
     let (t, l) = unsafe { (*teff, *logg) };
@@ -89,33 +91,32 @@ pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ie
     // (every table is read with `get`), as the disassembly of the export
     // shows (make bench's figures are of that code).
     match grid.value_first(t, l, q) {
-        Ok(value) => {
+        First::Inside(value) => {
             // SAFETY: non-null (checked) and valid for writes (caller contract).
             unsafe {
                 *out = value;
                 *ierr = IERR_OK as FInt;
             }
         }
-        // SAFETY: as above.
-        Err(first) => unsafe { alpha_rest(teff, logg, out, ierr, q, first.map(|(u, p)| (grid, u, p))) },
+        // SAFETY: as above, and non-null.
+        First::Rest(u, record) => unsafe { alpha_rest(teff, logg, out, ierr, q, u, record) },
     }
 }
 
-/// ALPHA_INTERP or ALPHA_SIGMA where [`alpha`] did not answer: from its
-/// probe (`first`: the grid, u = log10 Teff and what the cell held), the
-/// cell table's other answers (a cell of several triangles, outside the
-/// triangles), then the general path, which gives every other answer and
-/// error.
+/// ALPHA_INTERP or ALPHA_SIGMA where [`alpha`] did not answer, from what
+/// it found (u = log10 Teff, unchecked, and the point's cell record, if
+/// any): outside the triangles, the cell table's answer and IERR 1; the
+/// cell table's other answers (a cell of several triangles); then the
+/// general path, which gives every other answer and error.
 ///
 /// # Safety
-/// As the exports: every pointer null or valid, and non-null when `first`
-/// is given.
+/// As the exports, and every pointer non-null.
 #[inline(never)]
-unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, first: Option<(&'static Grid, f64, Probe<'static>)>) {
-    if let Some((grid, u, p)) = first {
-        // SAFETY: non-null when `first` is given, valid (caller contract).
-        let (t, l) = unsafe { (*teff, *logg) };
-        if let Ok(Some((value, nearest))) = guarded(|| grid.value_rest(u, p, l, q)) {
+unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, record: Option<&'static Record>) {
+    // SAFETY: non-null, valid (caller contract).
+    let (t, l) = unsafe { (*teff, *logg) };
+    if let Ok(grid) = grid() {
+        if let Ok(Some((value, nearest))) = guarded(|| grid.value_after(t, u, record, l, q)) {
             let code = match nearest {
                 None => IERR_OK as FInt,
                 Some(n) => record_outside(Outside::new(t, l, n)),
@@ -128,6 +129,17 @@ unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *m
             return;
         }
     }
+    // SAFETY: as above.
+    unsafe { alpha_general(teff, logg, out, ierr, q) }
+}
+
+/// ALPHA_INTERP or ALPHA_SIGMA by the general path, which gives every
+/// answer and error (null pointers and a grid not yet loaded included).
+///
+/// # Safety
+/// As the exports: every pointer null or valid.
+#[inline(never)]
+unsafe fn alpha_general(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
     // SAFETY: the pointers are null or valid (caller contract).
     unsafe {
         scalar(ierr, [out], || {

@@ -10,7 +10,7 @@
 //! life of the process. The T(tau) relation is fixed likewise, by
 //! `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
 
-use std::sync::atomic::{AtomicI32, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicI32, AtomicPtr, AtomicU64, Ordering};
 
 use once_cell::sync::OnceCell;
 
@@ -44,7 +44,31 @@ fn load(path: Option<String>) -> Loaded {
 
 /// The process's grid, loaded on first use.
 pub(super) fn grid() -> Result<&'static Grid, Error> {
-    LOADED.get_or_init(|| load(None)).grid.as_ref().map_err(Clone::clone)
+    publish(LOADED.get_or_init(|| load(None))).grid.as_ref().map_err(Clone::clone)
+}
+
+/// The grid's address once it has loaded without error (else null), for
+/// the fast paths: one load and a test, where LOADED's state and its
+/// outcome are two of each.
+static GRID: AtomicPtr<Grid> = AtomicPtr::new(std::ptr::null_mut());
+
+/// Make the outcome of the load known to [`loaded_grid`].
+fn publish(loaded: &'static Loaded) -> &'static Loaded {
+    if let Ok(g) = &loaded.grid {
+        GRID.store((g as *const Grid).cast_mut(), Ordering::Release);
+    }
+    loaded
+}
+
+/// The grid, if it has loaded without error.
+#[inline(always)]
+pub(super) fn loaded_grid() -> Option<&'static Grid> {
+    let p = GRID.load(Ordering::Acquire);
+    // SAFETY: null, or the address of the grid in LOADED, which is set once
+    // and lives, unmoved and unchanged (a Grid has no interior
+    // mutability), for the rest of the process; only shared references
+    // are made from it.
+    unsafe { p.cast_const().as_ref() }
 }
 
 /// The triangulation of the process: chosen by TTAU_SET_TRIANGULATION,
@@ -153,10 +177,10 @@ pub(super) fn init(path: &[u8]) -> Result<(), Error> {
     }
     let requested = String::from_utf8_lossy(path).into_owned();
     let mut loaded_here = false;
-    let loaded = LOADED.get_or_init(|| {
+    let loaded = publish(LOADED.get_or_init(|| {
         loaded_here = true;
         load(Some(requested.clone()))
-    });
+    }));
     if !loaded_here && loaded.path.as_deref() != Some(requested.as_str()) {
         let source = match (&loaded.grid, &loaded.path) {
             (Ok(g), _) => g.source().to_string(),
