@@ -66,6 +66,9 @@ pub struct Grid {
     /// Per triangle, alpha and sigma_alpha as planes in (u, v): the fast path
     /// of a point clear inside a triangle.
     planes: Vec<[Plane; 2]>,
+    /// Per boundary edge (from boundary vertex k to k + 1), alpha and
+    /// sigma_alpha at its two ends: the values outside.
+    edge_values: Vec<[[f64; 2]; 2]>,
     source: Source,
     /// `source` as text, for messages made without allocating.
     source_text: Arc<str>,
@@ -165,9 +168,16 @@ impl Grid {
             .iter()
             .map(|t| [t.plane(|i| Quantity::Alpha.of(&nodes[i])), t.plane(|i| Quantity::Sigma.of(&nodes[i]))])
             .collect();
+        let ring = locator.triangulation().boundary();
+        let edge_values = (0..ring.len())
+            .map(|k| {
+                let (a, b) = (&nodes[ring[k]], &nodes[ring[(k + 1) % ring.len()]]);
+                [Quantity::Alpha, Quantity::Sigma].map(|q| [q.of(a), q.of(b)])
+            })
+            .collect();
         let source_text = source.to_string().into();
         let sun = nodes.iter().position(|n| n.sim == Some(30));
-        Ok(Grid { nodes, hopf, locator, planes, source, source_text, sun, title })
+        Ok(Grid { nodes, hopf, locator, planes, edge_values, source, source_text, sun, title })
     }
 
     /// The text after the counts on line 1 of the data file, if any (a
@@ -287,6 +297,7 @@ impl Grid {
     #[inline(never)]
     pub(crate) fn value_after(&self, teff: f64, u: f64, record: Option<&Record>, log_g: f64, q: Quantity) -> Option<(f64, Option<(f64, f64)>)> {
         match record {
+            Some(r) if r.outside_pair().is_some() => self.value_in_outside_cell(r, u, log_g, q).map(|(v, n)| (v, Some(n))),
             Some(r) => match self.locator.outside_by_record(r, u, log_g) {
                 Some(w) => Some((self.weighted(&w, q)?, w.outside)),
                 None => self.value_rest(u, Probe::Cell(r, r.me()), log_g, q),
@@ -300,6 +311,16 @@ impl Grid {
     #[inline(always)]
     fn plane_value(&self, t: u32, u: f64, v: f64, q: Quantity) -> Option<f64> {
         Some(self.planes.get(t as usize)?.get(q as usize)?.at(u, v))
+    }
+
+    /// The value and the nearest boundary point of a point in an outside
+    /// cell of one or two boundary edges (`record`, u = log10 Teff), as
+    /// [`Grid::value_after`] gives them; None for any other record. Short
+    /// enough to inline in a loop over points.
+    #[inline(always)]
+    pub(crate) fn value_in_outside_cell(&self, record: &Record, u: f64, log_g: f64, q: Quantity) -> Option<(f64, (f64, f64))> {
+        let (k, s, nearest) = self.locator.outside_edge_by_record(record, u, log_g)?;
+        Some((self.on_edge(k, s, q)?, nearest))
     }
 
     /// [`Grid::value_after`] beyond an outside cell.
@@ -369,11 +390,20 @@ impl Grid {
     /// node not in the grid: never).
     #[inline(always)]
     fn weighted(&self, w: &Weights, q: Quantity) -> Option<f64> {
-        let mut terms = [0.0; 3];
-        for (term, (&weight, &node)) in terms.iter_mut().zip(w.w.iter().zip(&w.nodes)) {
-            *term = weight * q.of(self.nodes.get(node)?);
+        let mut values = [0.0; 3];
+        for (value, &node) in values.iter_mut().zip(&w.nodes) {
+            *value = q.of(self.nodes.get(node)?);
         }
-        Some(terms.into_iter().sum())
+        Some(weighted_sum(w.w, values))
+    }
+
+    /// The quantity at the point s along boundary edge k (its nodes' values
+    /// kept per edge): what [`Grid::weighted`] gives for the weights of that
+    /// boundary point, bit for bit.
+    #[inline(always)]
+    fn on_edge(&self, k: usize, s: f64, q: Quantity) -> Option<f64> {
+        let [a, b] = *self.edge_values.get(k)?.get(q as usize)?;
+        Some(weighted_sum([1.0 - s, s, 0.0], [a, b, b]))
     }
 
     /// Mixing-length parameter alpha at (Teff in K, log g in cgs dex).
@@ -431,6 +461,12 @@ pub struct AlphaD {
     pub dalpha_dln_teff: f64,
     /// d alpha / d log10 g.
     pub dalpha_dlog_g: f64,
+}
+
+/// The sum of weights times values, in one order for every path.
+#[inline(always)]
+fn weighted_sum(w: [f64; 3], values: [f64; 3]) -> f64 {
+    (w[0] * values[0] + w[1] * values[1]) + w[2] * values[2]
 }
 
 /// (log10 Teff, log10 g) of each node: the coordinates values are

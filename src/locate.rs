@@ -77,6 +77,19 @@ struct BoundaryEdge {
     inv_len2: f64,
 }
 
+impl BoundaryEdge {
+    /// The nearest point of the edge to (u, v): its position s along the
+    /// edge (0 at its start, 1 at its end), the point, and the squared
+    /// distance to it.
+    #[inline(always)]
+    fn nearest(&self, u: f64, v: f64) -> (f64, (f64, f64), f64) {
+        let e = self;
+        let s = (((u - e.a.0) * e.d.0 + (v - e.a.1) * e.d.1) * e.inv_len2).clamp(0.0, 1.0);
+        let (pu, pv) = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
+        (s, (pu, pv), (u - pu) * (u - pu) + (v - pv) * (v - pv))
+    }
+}
+
 /// The triangles of a grid and the table that locates points among them.
 pub(crate) struct Locator {
     tri: Triangulation,
@@ -202,6 +215,20 @@ impl Locator {
     pub(crate) fn outside_by_record(&self, record: &Record, u: f64, v: f64) -> Option<Weights> {
         let edges = self.cells.outside_edges(record)?;
         Some(self.nearest_on_boundary(u, v, edges.iter().map(|&k| k as usize)))
+    }
+
+    /// [`Locator::outside_by_record`] for an outside cell of one or two
+    /// boundary edges, named in its record: the edge k of the nearest
+    /// boundary point, the position s along it and the point, exactly as
+    /// [`Locator::nearest_on_boundary`] finds them (the same arithmetic; of
+    /// equals the first edge wins). None for any other cell.
+    #[inline(always)]
+    pub(crate) fn outside_edge_by_record(&self, record: &Record, u: f64, v: f64) -> Option<(usize, f64, (f64, f64))> {
+        let [k0, k1] = record.outside_pair()?;
+        let (e0, e1) = (self.edges.get(k0 as usize)?, self.edges.get(k1 as usize)?);
+        let (s0, p0, d0) = e0.nearest(u, v);
+        let (s1, p1, d1) = e1.nearest(u, v);
+        Some(if d1 < d0 { (k1 as usize, s1, p1) } else { (k0 as usize, s0, p0) })
     }
 
     /// The triangle of a point clear inside one (else None: near an edge or
@@ -387,9 +414,7 @@ impl Locator {
         let mut best = (f64::INFINITY, 0, 0.0);
         for k in edges {
             let Some(e) = self.edges.get(k) else { continue };
-            let s = (((u - e.a.0) * e.d.0 + (v - e.a.1) * e.d.1) * e.inv_len2).clamp(0.0, 1.0);
-            let (pu, pv) = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
-            let d2 = (u - pu) * (u - pu) + (v - pv) * (v - pv);
+            let (s, _, d2) = e.nearest(u, v);
             // A select, not a branch: which edge is nearest is not predictable.
             let nearer = d2 < best.0;
             best = (if nearer { d2 } else { best.0 }, if nearer { k } else { best.1 }, if nearer { s } else { best.2 });

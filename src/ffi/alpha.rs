@@ -6,8 +6,8 @@ use super::fast;
 use super::process::grid;
 use super::FInt;
 use crate::error::{Error, IERR_OK, IERR_OUTSIDE};
-use crate::grid::{AlphaD, Quantity};
-use crate::located::Location;
+use crate::grid::{AlphaD, First, Quantity};
+use crate::located::{Location, Outside};
 
 impl Outputs<3> for AlphaD {
     fn outputs(&self) -> [f64; 3] {
@@ -93,22 +93,39 @@ export! {
             let grid = grid()?;
             let mut first: Option<Error> = None;
             for k in 0..len {
-                // The cell table's answer where it has one, else the general path.
-                let (value, code) = match grid.value(teff[k], logg[k], Quantity::Alpha) {
-                    Ok(a) => match a.location {
-                        Location::Inside => (a.value, IERR_OK as FInt),
-                        Location::Outside(o) => {
-                            first.get_or_insert_with(|| o.into());
-                            (a.value, IERR_OUTSIDE as FInt)
+                let (t, l) = (teff[k], logg[k]);
+                // The cell's record (inline: clear inside a triangle, or in
+                // an outside cell of one or two edges), then the cell
+                // table's other answers, then the general path.
+                let found = match grid.value_first(t, l, Quantity::Alpha) {
+                    First::Inside(v) => Ok((v, None)),
+                    First::Rest(u, Some(r)) if r.outside_pair().is_some() => {
+                        grid.value_in_outside_cell(r, u, l, Quantity::Alpha).map(|(v, n)| (v, Some(n))).ok_or(())
+                    }
+                    First::Rest(u, r) => grid.value_after(t, u, r, l, Quantity::Alpha).ok_or(()),
+                };
+                let (value, code) = match found {
+                    Ok((v, None)) => (v, IERR_OK as FInt),
+                    Ok((v, Some(nearest))) => {
+                        if first.is_none() {
+                            first = Some(Outside::new(t, l, nearest).into());
+                        }
+                        (v, IERR_OUTSIDE as FInt)
+                    }
+                    Err(()) => match grid.value_general(t, l, Quantity::Alpha) {
+                        Ok(a) => match a.location {
+                            Location::Inside => (a.value, IERR_OK as FInt),
+                            Location::Outside(o) => {
+                                first.get_or_insert_with(|| o.into());
+                                (a.value, IERR_OUTSIDE as FInt)
+                            }
+                        },
+                        Err(e) => {
+                            let code = e.code() as FInt;
+                            first.get_or_insert(e);
+                            (f64::NAN, code)
                         }
                     },
-                    Err(e) => {
-                        let code = e.code() as FInt;
-                        if first.is_none() {
-                            first = Some(e);
-                        }
-                        (f64::NAN, code)
-                    }
                 };
                 alpha[k] = value;
                 ierr[k] = code;

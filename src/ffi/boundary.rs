@@ -45,11 +45,12 @@ pub(super) fn install_quiet_panic_hook() {
 /// This crate's source files under `src/` (a test keeps the list
 /// complete), as the panic location names them: relative when this crate is
 /// built itself, absolute when it is someone's dependency.
-pub(super) const SOURCE_FILES: [&str; 27] = [
+pub(super) const SOURCE_FILES: [&str; 28] = [
     "atmosphere.rs",
     "cells.rs",
     "cells/columns.rs",
     "cells/geometry.rs",
+    "cells/record.rs",
     "data.rs",
     "error.rs",
     "fastlog.rs",
