@@ -282,11 +282,14 @@ impl Grid {
         let u = crate::fastlog::log10_in_range(teff);
         let Some((record, _)) = self.locator.record(teff, log_g) else { return First::Rest(u, None) };
         let (l, [a, b], clear) = record.sides(u, log_g);
-        // Both triangles' planes, loaded before l is known: the choice is a
-        // select, not a load that waits for the logarithm.
+        if !clear {
+            return First::Rest(u, Some(record));
+        }
+        // Both triangles' planes, loaded before l's sign is known: the
+        // choice is a select, not a load that waits for the logarithm.
         let (Some(pa), Some(pb)) = (self.planes.get(a as usize), self.planes.get(b as usize)) else { return First::Rest(u, Some(record)) };
         let (va, vb) = (pa[q as usize].at(u, log_g), pb[q as usize].at(u, log_g));
-        if clear { First::Inside(if l >= 0.0 { va } else { vb }) } else { First::Rest(u, Some(record)) }
+        First::Inside(if l >= 0.0 { va } else { vb })
     }
 
     /// [`Grid::value_by_cells`] after [`Grid::value_first`] did not answer,

@@ -115,7 +115,19 @@ pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ie
 unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, record: Option<&'static Record>) {
     // SAFETY: non-null, valid (caller contract).
     let (t, l) = unsafe { (*teff, *logg) };
-    if let Ok(grid) = grid() {
+    // In an outside cell of one or two edges (most calls outside the
+    // grid): no call and no panic, as value_first.
+    if let (Some(grid), Some(r)) = (loaded_grid(), record) {
+        if let Some((value, nearest)) = grid.value_in_outside_cell(r, u, l, q) {
+            // SAFETY: as above.
+            unsafe {
+                *out = value;
+                *ierr = record_outside(Outside::new(t, l, nearest));
+            }
+            return;
+        }
+    }
+    if let Some(grid) = loaded_grid() {
         if let Ok(Some((value, nearest))) = guarded(|| grid.value_after(t, u, record, l, q)) {
             let code = match nearest {
                 None => IERR_OK as FInt,
