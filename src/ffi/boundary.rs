@@ -359,6 +359,25 @@ pub(super) unsafe fn status_only(ierr: *mut FInt, body: impl FnOnce() -> Result<
 mod tests {
     use super::*;
 
+    /// The last event of a thread is the one TTAU_ERRMSG describes, whether
+    /// an error or a point outside the grid came last (the two are kept
+    /// apart, the outside point as a plain copy).
+    #[test]
+    fn the_last_event_is_the_one_described() {
+        let outside = |teff: f64| Outside::new(teff, 4.4, (3.76, 4.4));
+        let bad = || Error::InvalidArgument { name: "tau", value: -1.0, expected: "tau > 0" };
+        assert_eq!(record(bad()), bad().code() as FInt);
+        assert!(matches!(last_error(), Some(Error::InvalidArgument { .. })));
+        assert_eq!(record_outside(outside(9000.0)), IERR_OUTSIDE as FInt);
+        assert!(matches!(last_error(), Some(Error::Outside { teff, .. }) if teff == 9000.0));
+        assert_eq!(record_outside(outside(9100.0)), IERR_OUTSIDE as FInt);
+        assert!(matches!(last_error(), Some(Error::Outside { teff, .. }) if teff == 9100.0));
+        record(bad());
+        assert!(matches!(last_error(), Some(Error::InvalidArgument { .. })));
+        // Another thread has its own.
+        std::thread::spawn(|| assert!(last_error().is_none())).join().unwrap();
+    }
+
     #[test]
     fn fortran_strings_are_padded_and_cut_at_characters() {
         let mut buf = [0u8; 8];
