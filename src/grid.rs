@@ -282,14 +282,14 @@ impl Grid {
         let u = crate::fastlog::log10_in_range(teff);
         let Some((record, _)) = self.locator.record(teff, log_g) else { return First::Rest(u, None) };
         let (l, [a, b], clear) = record.sides(u, log_g);
-        if !clear {
-            return First::Rest(u, Some(record));
-        }
-        // Both triangles' planes, loaded before l's sign is known: the
-        // choice is a select, not a load that waits for the logarithm.
+        // Both triangles' planes, loaded before l is known, and the test of
+        // the record after them: the choice is a select, not a load that
+        // waits for the logarithm (measured: the test first, with the planes
+        // behind it, is 10-15 % slower at random points inside, though it
+        // saves 12 instructions).
         let (Some(pa), Some(pb)) = (self.planes.get(a as usize), self.planes.get(b as usize)) else { return First::Rest(u, Some(record)) };
         let (va, vb) = (pa[q as usize].at(u, log_g), pb[q as usize].at(u, log_g));
-        First::Inside(if l >= 0.0 { va } else { vb })
+        if clear { First::Inside(if l >= 0.0 { va } else { vb }) } else { First::Rest(u, Some(record)) }
     }
 
     /// [`Grid::value_by_cells`] after [`Grid::value_first`] did not answer,

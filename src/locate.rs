@@ -84,7 +84,12 @@ impl BoundaryEdge {
     #[inline(always)]
     fn nearest(&self, u: f64, v: f64) -> (f64, (f64, f64), f64) {
         let e = self;
-        let s = (((u - e.a.0) * e.d.0 + (v - e.a.1) * e.d.1) * e.inv_len2).clamp(0.0, 1.0);
+        let s = ((u - e.a.0) * e.d.0 + (v - e.a.1) * e.d.1) * e.inv_len2;
+        // Clamped to [0, 1] by selects (minsd, maxsd), not by branches: which
+        // side of an end a point is on is not predictable. (u and v are
+        // finite here, so NaN's order does not matter.)
+        let s = if s < 1.0 { s } else { 1.0 };
+        let s = if s > 0.0 { s } else { 0.0 };
         let (pu, pv) = (e.a.0 + s * e.d.0, e.a.1 + s * e.d.1);
         (s, (pu, pv), (u - pu) * (u - pu) + (v - pv) * (v - pv))
     }

@@ -99,7 +99,45 @@ pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ie
             }
         }
         // SAFETY: as above, and non-null.
-        First::Rest(u, record) => unsafe { alpha_rest(teff, logg, out, ierr, q, u, record) },
+        First::Rest(u, record) => unsafe { alpha_next(teff, logg, out, ierr, q, u, record) },
+    }
+}
+
+/// ALPHA_INTERP or ALPHA_SIGMA where [`alpha`] did not answer: an outside
+/// cell of one or two edges in a small frame ([`alpha_outside`]), every
+/// other point in [`alpha_rest`].
+///
+/// # Safety
+/// As the exports, and every pointer non-null.
+#[inline(never)]
+unsafe fn alpha_next(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, record: Option<&'static Record>) {
+    match (loaded_grid(), record) {
+        // SAFETY: non-null and valid (caller contract).
+        (Some(grid), Some(r)) if r.outside_pair().is_some() => unsafe { alpha_outside(grid, *teff, *logg, out, ierr, q, u, r) },
+        // SAFETY: as above.
+        _ => unsafe { alpha_rest(teff, logg, out, ierr, q, u, record) },
+    }
+}
+
+/// ALPHA_INTERP or ALPHA_SIGMA in an outside cell of one or two boundary
+/// edges (most calls outside the grid): the value at the nearest boundary
+/// point and IERR 1, with no call but the one that keeps the point for the
+/// message, and no panic (as value_first), in a frame of its own.
+///
+/// # Safety
+/// `out` and `ierr` non-null and valid for writes.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn alpha_outside(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, r: &Record) {
+    let (value, code) = match grid.value_in_outside_cell(r, u, l, q) {
+        Some((value, nearest)) => (value, record_outside(Outside::new(t, l, nearest))),
+        // Never (the record names its edges): the general path's answer.
+        None => return unsafe { alpha_general(&t, &l, out, ierr, q) },
+    };
+    // SAFETY: non-null and valid for writes (caller contract).
+    unsafe {
+        *out = value;
+        *ierr = code;
     }
 }
 
@@ -115,18 +153,6 @@ pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ie
 unsafe fn alpha_rest(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, record: Option<&'static Record>) {
     // SAFETY: non-null, valid (caller contract).
     let (t, l) = unsafe { (*teff, *logg) };
-    // In an outside cell of one or two edges (most calls outside the
-    // grid): no call and no panic, as value_first.
-    if let (Some(grid), Some(r)) = (loaded_grid(), record) {
-        if let Some((value, nearest)) = grid.value_in_outside_cell(r, u, l, q) {
-            // SAFETY: as above.
-            unsafe {
-                *out = value;
-                *ierr = record_outside(Outside::new(t, l, nearest));
-            }
-            return;
-        }
-    }
     if let Some(grid) = loaded_grid() {
         if let Ok(Some((value, nearest))) = guarded(|| grid.value_after(t, u, record, l, q)) {
             let code = match nearest {
