@@ -64,14 +64,30 @@ pub(crate) fn log10(x: f64) -> f64 {
 /// [0.5, 2); else None. A valid Teff (K) is always in it.
 #[inline(always)]
 pub(crate) fn log10_fast(x: f64) -> Option<f64> {
-    let bits = x.to_bits();
+    let biased = x.to_bits() >> 52;
     // Biased exponent (a negative x has the sign bit too: >= 2048); 1022
     // and 1023 are [0.5, 2).
-    let biased = bits >> 52;
-    if !((biased.wrapping_sub(1) < 2046) & (biased >> 1 != 511)) {
-        return None;
-    }
-    let e = biased as i64 - 1023;
+    ((biased.wrapping_sub(1) < 2046) & (biased >> 1 != 511)).then(|| by_table(x))
+}
+
+/// log10 x for an optical depth, an abscissa of interpolation: the table's
+/// formula for every positive, normal, finite x, [0.5, 2) included (libm's
+/// log10 for any other x). Near x = 1 its result is not within 0.51 ulp of
+/// a result near 0, but its error there is about 2^-55 absolute, half an
+/// ulp of log10 2 (the tests measure it), far below the ulp of the depths it is compared with: what
+/// an abscissa needs. No branch on the range and no call for any depth the
+/// routines take.
+#[inline(always)]
+pub(crate) fn log10_depth(x: f64) -> f64 {
+    let biased = x.to_bits() >> 52;
+    if biased.wrapping_sub(1) < 2046 { by_table(x) } else { log10(x) }
+}
+
+/// The formula of the module's header, for x positive, normal and finite.
+#[inline(always)]
+fn by_table(x: f64) -> f64 {
+    let bits = x.to_bits();
+    let e = (bits >> 52) as i64 - 1023;
     let mantissa = bits & ((1 << 52) - 1);
     let j = ((mantissa + (1 << 43)) >> 44) as usize;
     let m = f64::from_bits(mantissa | (1023 << 52));
@@ -85,7 +101,7 @@ pub(crate) fn log10_fast(x: f64) -> Option<f64> {
     let a = e as f64 * L2_HI;
     let s = a + t.hi;
     let err = t.hi - (s - a);
-    Some(s + (err + (e as f64 * L2_LO + t.lo + p)))
+    s + (err + (e as f64 * L2_LO + t.lo + p))
 }
 
 // ---------------------------------------------------------------------------
@@ -293,6 +309,34 @@ mod tests {
         eprintln!("fast log10: worst {worst:.3} ulp; {exact} of {n} correctly rounded");
         assert!(worst <= 0.51, "worst error {worst} ulp");
         assert!(exact as f64 >= 0.999 * n as f64, "{exact} of {n} correctly rounded");
+    }
+
+    /// |y - log10 x| in units of 2^-100.
+    fn absolute(x: f64, y: f64) -> u128 {
+        let (neg, r) = reference(x);
+        let bits = y.abs().to_bits();
+        let (exp, mant) = ((bits >> 52) as i32 - 1075, ((bits & ((1 << 52) - 1)) | (1 << 52)) as u128);
+        let shift = exp + FRAC as i32;
+        let yf = if y == 0.0 { 0 } else if shift >= 0 { mant << shift } else { mant >> -shift };
+        if y != 0.0 && neg != (y < 0.0) { yf + r } else { yf.abs_diff(r) }
+    }
+
+    #[test]
+    fn log10_of_a_depth_is_within_2_to_the_minus_55_absolute_and_the_fast_one_elsewhere() {
+        let mut rng = Rng(0x13198A2E03707344);
+        let mut worst = 0u128;
+        let mut probes: Vec<f64> = (0..40000).map(|_| 0.5 + 1.5 * rng.next()).collect();
+        probes.extend([0.5, 1.0, 1.0f64.next_up(), 1.0f64.next_down(), 2.0f64.next_down(), 0.999, 1.001, 1.0 + 1.0 / 512.0, 1.0 - 1.0 / 1024.0]);
+        for x in probes {
+            worst = worst.max(absolute(x, super::log10_depth(x)));
+        }
+        eprintln!("log10_depth on [0.5, 2): worst {:.3e} absolute", worst as f64 / (1u128 << FRAC) as f64);
+        assert!(worst <= (1 << (FRAC - 55)) + (1 << (FRAC - 60)), "worst error {} * 2^-100", worst);
+        // Elsewhere the same bits as log10, libm's for what is not a normal.
+        for x in [1e-100, 1e-5, 0.4999, 2.0, 3.7, 1e4, 1e100, 1e-310, 0.0, -1.0, f64::INFINITY] {
+            assert_eq!(super::log10_depth(x).to_bits(), log10(x).to_bits(), "x = {x}");
+        }
+        assert!(super::log10_depth(f64::NAN).is_nan());
     }
 
     #[test]

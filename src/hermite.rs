@@ -46,7 +46,14 @@ pub(crate) fn slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
 pub(crate) fn interior_slope(s_before: f64, s_after: f64, half: (f64, f64)) -> f64 {
     let half_p = half.0 * s_before + half.1 * s_after;
     // The sum of the signs is 2, -2 or 0 (at a local extremum of the data).
-    (1f64.copysign(s_before) + 1f64.copysign(s_after)) * s_before.abs().min(s_after.abs()).min(half_p.abs())
+    (1f64.copysign(s_before) + 1f64.copysign(s_after)) * least(least(s_before.abs(), s_after.abs()), half_p.abs())
+}
+
+/// The lesser of a and b by one comparison (one instruction, minsd: f64::min
+/// also handles a NaN, which the tables never hold).
+#[inline(always)]
+fn least(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
 }
 
 /// Steffen's end slope from the end interval's slope and the next's,
@@ -54,7 +61,7 @@ pub(crate) fn interior_slope(s_before: f64, s_after: f64, half: (f64, f64)) -> f
 #[inline(always)]
 pub(crate) fn end_slope(s_end: f64, s_next: f64, r: f64) -> f64 {
     let p = s_end * (1.0 + r) - s_next * r;
-    let limited = p.abs().min(2.0 * s_end.abs()).copysign(s_end);
+    let limited = least(p.abs(), 2.0 * s_end.abs()).copysign(s_end);
     if p * s_end > 0.0 { limited } else { 0.0 }
 }
 

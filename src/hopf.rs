@@ -12,7 +12,7 @@
 use std::f64::consts::LN_10;
 
 use crate::data::HopfColumns;
-use crate::fastlog::log10;
+use crate::fastlog::log10_depth as log10;
 use crate::hermite::{self, Cubic};
 use crate::locate::{WeightGradient, Weights};
 use crate::roots::{self, Brackets, first_at_least, root_in_s};
@@ -189,7 +189,7 @@ pub(crate) struct HopfTable {
     intervals: Vec<Interval>,
     /// The interval of x, found by arithmetic on a uniform grid or not:
     /// bins no wider than the smallest interval, each with the interval at
-    /// its start (None for a table that would need too many bins).
+    /// its start and that interval's ends (None for a table that would need too many bins).
     index: Option<IntervalIndex>,
     /// tau + q increases from depth to depth for every node, so it does for
     /// any row: a binary search finds the interval of a root.
@@ -208,16 +208,28 @@ pub(crate) struct HopfTable {
 const ENVELOPE_MARGIN: f64 = 1e-12;
 
 /// Bins over the log10 tau range, each the width of the smallest interval
-/// or less, holding the interval at the bin's start: the interval of any x
-/// is that or the next one.
+/// or less, holding the interval i at the bin's start and its ends: the
+/// interval of any x of the bin is i, or i + 1 (a bin holds at most one
+/// tabulated depth), or, for an x rounded into the next bin, i - 1.
 #[derive(Clone, Debug)]
 struct IntervalIndex {
     x0: f64,
     inv_width: f64,
-    first: Vec<u16>,
+    bins: Vec<Bin>,
 }
 
-/// At most this many bins (8 KB): a table whose smallest interval is finer
+/// One bin: its interval i and the ends x_i and x_i+1 (-inf for the first
+/// interval, +inf for the last: no interval before or after them), so that
+/// the interval of x is found from this one record, without a branch.
+#[derive(Clone, Copy, Debug)]
+#[repr(align(32))]
+struct Bin {
+    lo: f64,
+    hi: f64,
+    i: usize,
+}
+
+/// At most this many bins (128 KB): a table whose smallest interval is finer
 /// than its range / MAX_BINS is searched instead.
 const MAX_BINS: usize = 4096;
 
@@ -231,21 +243,32 @@ impl IntervalIndex {
             return None;
         }
         let inv_width = bins as f64 / range;
-        let first = (0..=bins)
+        // One more bin than needed: a y rounded up at the end of the range.
+        let bins = (0..=bins + 1)
             .map(|b| {
                 let start = x[0] + b as f64 / inv_width;
-                (x.partition_point(|&v| v <= start).max(1) - 1).min(n - 2) as u16
+                let i = (x.partition_point(|&v| v <= start).max(1) - 1).min(n - 2);
+                let lo = if i == 0 { f64::NEG_INFINITY } else { x[i] };
+                let hi = if i == n - 2 { f64::INFINITY } else { x[i + 1] };
+                Bin { lo, hi, i }
             })
             .collect();
-        Some(IntervalIndex { x0: x[0], inv_width, first })
+        Some(IntervalIndex { x0: x[0], inv_width, bins })
     }
 
+    /// The interval of x inside the table (x[0] <= x <= x[n-1]); None for a
+    /// bin past the end, which cannot happen (and no panic on the fast path).
     #[inline(always)]
-    fn start(&self, x: f64) -> usize {
-        // (0 for a bin past the end, which cannot happen: the callers' walk
-        // from there is still right, and there is no panic on the fast path.)
-        let b = ((x - self.x0) * self.inv_width) as usize;
-        self.first.get(b).map_or(0, |&i| i as usize)
+    fn interval(&self, x: f64) -> Option<usize> {
+        // The nearest bin start (the bits of y + 2^52 for 0 <= y < 2^32,
+        // a rounding to the nearest integer): for an x in the upper half of
+        // a bin, the next bin, whose interval is x's or the one after it.
+        let y = (x - self.x0) * self.inv_width;
+        let b = ((y + 4503599627370496.0).to_bits() & 0xFFFF_FFFF) as usize;
+        let bin = self.bins.get(b)?;
+        // Both comparisons, no branch: they are not predictable from call
+        // to call. (x >= hi and x < lo cannot both hold: lo < hi.)
+        Some(bin.i + (x >= bin.hi) as usize - (x < bin.lo) as usize)
     }
 }
 
@@ -323,20 +346,10 @@ impl HopfTable {
     #[inline(always)]
     fn interval(&self, x: f64) -> usize {
         let last = self.n - 2;
-        let Some(index) = &self.index else {
-            return (self.log_tau.partition_point(|&v| v <= x).max(1) - 1).min(last);
-        };
-        let mut i = index.start(x);
-        // A bin holds at most one tabulated depth; rounding of the bin may
-        // be off by one the other way. (get, not indexing, and no panic:
-        // i + 1 <= last + 1 is always in the table.)
-        while i < last && self.log_tau.get(i + 1).is_some_and(|&b| x >= b) {
-            i += 1;
+        match self.index.as_ref().and_then(|index| index.interval(x)) {
+            Some(i) => i,
+            None => (self.log_tau.partition_point(|&v| v <= x).max(1) - 1).min(last),
         }
-        while i > 0 && self.log_tau.get(i).is_some_and(|&b| x < b) {
-            i -= 1;
-        }
-        i
     }
 
     /// `weights` of `nodes` summed at the depths i-1..=i+2 (clamped to the
@@ -429,11 +442,33 @@ impl<'a> HopfAt<'a> {
     pub(crate) fn eval_x(&self, tau: f64, x: f64) -> Option<Hopf> {
         let t = self.table;
         let (first, last) = (*t.log_tau.first()?, *t.log_tau.last()?);
-        if !(x >= first) || x > last {
-            let row = if x > last { t.n - 1 } else { 0 };
-            return Some(Hopf { q: t.row(&self.nodes, &self.w, row)?, dq_dtau: 0.0 });
-        }
-        let (q, dq_dx) = t.cubic(&self.nodes, &self.w, t.interval(x))?.eval(x);
+        // Beyond the table q is held at the end depth's row, taken from the
+        // rows of an interval next to the end (1 above the top, whose
+        // depths are 0..=3; n-3 below the bottom, depths n-4..=n-1: the ends
+        // repeated where the table is shorter), whose cubic is evaluated
+        // too and its value thrown away: no branch on where x is (it is not
+        // predictable from call to call), and the end intervals' rules are
+        // taken only for an x inside them.
+        let (top, bottom) = (!(x >= first), x > last);
+        // (Two selects each, not a chain: a chain becomes a branch.)
+        let xc = if x < first { first } else { x };
+        let xc = if xc > last { last } else { xc };
+        // interval(first) = 0 and interval(last) = n - 2, moved by one
+        // inwards where there is an interval there (n > 2); by arithmetic.
+        let inwards = t.n > 2;
+        let i = t.interval(xc) + (top & inwards) as usize - (bottom & inwards) as usize;
+        let r = t.rows(&self.nodes, &self.w, i)?;
+        let (q, dq_dx) = t.intervals.get(i)?.cubic(&r, *t.log_tau.get(i + 1)?).eval(xc);
+        // Blended by factors 0 and 1 read from a table, not selected: the
+        // compiler makes a select of doubles on a bool (or a lookup in a
+        // table it can see through) a branch; the index is opaque to it.
+        // Exact: q, the rows and dq/dx are finite (x was clamped), a + 0 =
+        // a, and + 0.0 makes a -0 of dq/dx times 0 a +0. The division is
+        // done on every path, of finite numbers.
+        const FACTORS: [[f64; 3]; 4] = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
+        let [k_top, k_bottom, k_cubic] = *FACTORS.get(std::hint::black_box(top as usize | (bottom as usize) << 1))?;
+        let q = (r[0] * k_top + r[3] * k_bottom) + q * k_cubic;
+        let dq_dx = dq_dx * k_cubic + 0.0;
         Some(Hopf { q, dq_dtau: dq_dx / (tau * LN_10) })
     }
 

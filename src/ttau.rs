@@ -224,7 +224,7 @@ impl<'a> Ttau<'a> {
         // The cell's record alone: no call on this path (a cell of several
         // triangles is the next path's).
         let w = self.grid.locator().weights_if_clear(teff, u, log_g)?;
-        HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10(tau))
+        HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10_depth(tau))
     }
 
     /// The grid's q where the cell table answers alone (clear inside a
@@ -239,7 +239,7 @@ impl<'a> Ttau<'a> {
         }
         let table = self.grid.hopf_if_any()?;
         let w = self.grid.locator().weights_by_cells(teff, crate::fastlog::log10_fast(teff)?, log_g)?;
-        Some((HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10(tau))?, w.outside))
+        Some((HopfAt::new(table, &w).eval_x(tau, crate::fastlog::log10_depth(tau))?, w.outside))
     }
 
     /// q(tau), dq/dtau and d2q/dtau2 at (Teff in K, log g in cgs dex) and
