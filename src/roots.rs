@@ -130,10 +130,13 @@ pub(crate) fn first_at_least(a: &[f64], r: f64) -> usize {
 const MAX_C: f64 = 0.5;
 
 /// e^z for |z| <= 1/4, by its Taylor series to z^11 (remainder below
-/// z^12/12! < 1.2e-16 relative): no libm call, no table.
+/// z^12/12! < 1.2e-16 relative): no libm call, no table. Evaluated by
+/// Estrin's scheme (pairs, then pairs of pairs in z^2, z^4, z^8): a chain
+/// of 5 dependent products and sums instead of Horner's 22, which is what
+/// each Newton step of [`root_in_s`] waits for.
 #[inline(always)]
 fn exp_series(z: f64) -> f64 {
-    const INV_FACT: [f64; 12] = {
+    const C: [f64; 12] = {
         let mut c = [1.0; 12];
         let mut k = 1;
         while k < 12 {
@@ -142,11 +145,9 @@ fn exp_series(z: f64) -> f64 {
         }
         c
     };
-    let mut e = INV_FACT[11];
-    for k in (0..11).rev() {
-        e = e * z + INV_FACT[k];
-    }
-    e
+    let (z2, pair) = (z * z, |k: usize| C[k] + C[k + 1] * z);
+    let (z4, quad) = (z2 * z2, |k: usize| pair(k) + pair(k + 2) * z2);
+    (quad(0) + quad(4) * z4) + quad(8) * (z4 * z4)
 }
 
 /// The root of tau + q = r on an interval [a, b] of tau, with q the
@@ -164,15 +165,19 @@ pub(crate) fn root_in_s(q: &Cubic, a: f64, b: f64, r: f64) -> Option<f64> {
         return None;
     }
     let tau_m = (a * b).sqrt();
-    // q in s (slopes times h).
-    let qs = Cubic { x0: 0.0, h: 1.0, inv_h: 1.0, y0: q.y0, m0: q.m0 * q.h, y1: q.y1, m1: q.m1 * q.h };
+    // q in s: y0 + s (d1 + s (d2 + s d3)), its derivative d1 + s (2 d2 + 3 s d3).
+    let (d1, hm1, dy) = (q.m0 * q.h, q.m1 * q.h, q.y1 - q.y0);
+    let (d2, d3) = (3.0 * dy - 2.0 * d1 - hm1, d1 + hm1 - 2.0 * dy);
     let (ga, gb) = (a + q.y0 - r, b + q.y1 - r);
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     let mut s = (-ga / (gb - ga)).clamp(0.0, 1.0);
     let mut previous = f64::INFINITY;
     for _ in 0..16 {
         let tau = tau_m * exp_series(c * (s - 0.5));
-        let (qv, dq) = qs.eval(s);
+        // Each by pairs (Estrin): a shorter chain than Horner's, beside the exponential.
+        let s2 = s * s;
+        let qv = (q.y0 + s * d1) + s2 * (d2 + s * d3);
+        let dq = (d1 + s * (2.0 * d2)) + s2 * (3.0 * d3);
         let g = tau + qv - r;
         if g == 0.0 {
             return Some(tau);
@@ -185,14 +190,19 @@ pub(crate) fn root_in_s(q: &Cubic, a: f64, b: f64, r: f64) -> Option<f64> {
         let newton = s - g / (c * tau + dq);
         let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
         let step = (next - s).abs();
-        s = next;
         // Converged, or (two Newton steps in a row converging
         // quadratically) predicted to be after this step: the error after
         // it is about step^3 / previous^2.
         let settled = next == newton && previous.is_finite() && step * step * step <= 1e-17 * previous * previous;
         if step <= 2e-16 || hi - lo <= 2e-16 || settled {
-            return Some((tau_m * exp_series(c * (s - 0.5))).clamp(a, b));
+            // tau at the last s from tau at this one: e^(c d) to its
+            // square, |c d| < 1.1e-6 on every exit (d <= 2.2e-6 when
+            // settled, as step^3 <= 1e-17 with previous <= 1; c <= 1/2), so
+            // the remainder (c d)^3/6 is below 3e-19.
+            let z = c * (next - s);
+            return Some((tau + tau * (z * (1.0 + 0.5 * z))).clamp(a, b));
         }
+        s = next;
         previous = if next == newton { step } else { f64::INFINITY };
     }
     None
