@@ -550,6 +550,55 @@ impl<'a> HopfAt<'a> {
     /// (in the first interval where tau + q reaches r). `Err(q0)` when there
     /// is none; q0 = q(tau -> 0).
     pub(crate) fn solve(&self, r: f64) -> Result<f64, f64> {
+        match self.solve_if_usual(r) {
+            Some(answer) => answer,
+            None => self.solve_any(r),
+        }
+    }
+
+    /// [`HopfAt::solve`] where the table is usual (monotone, the root in
+    /// an interval narrow enough for [`root_in_s`], or beyond the table):
+    /// inline, without a panic, for the short path; None for every other
+    /// case, which [`HopfAt::solve_any`] answers. Where it answers, solve
+    /// gives its bits (it is solve's first step).
+    #[inline(always)]
+    pub(crate) fn solve_if_usual(&self, r: f64) -> Option<Result<f64, f64>> {
+        let t = self.table;
+        if !t.monotone {
+            return None;
+        }
+        let last = t.n - 1;
+        let q0 = t.row(&self.nodes, &self.w, 0)?;
+        let (tau_top, tau_end) = (*t.tau.first()?, *t.tau.last()?);
+        // Above the table's first depth q is constant: tau = r - q0.
+        if r > q0 && r - q0 < tau_top {
+            return Some(Ok(r - q0));
+        }
+        // tau + q at depth i (NaN for a depth or node not in the table:
+        // never, and no panic).
+        let f = |i: usize| match (t.tau.get(i), t.row(&self.nodes, &self.w, i)) {
+            (Some(&tau), Some(q)) => tau + q,
+            _ => f64::NAN,
+        };
+        // Row i with f(i-1) < r <= f(i), or none (i = n).
+        let i = self.first_row_at_least(r, &f);
+        if i > last {
+            let q_end = t.row(&self.nodes, &self.w, last)?;
+            return Some(if r - q_end > tau_end { Ok(r - q_end) } else { Err(q0) });
+        }
+        let fi = f(i);
+        if fi == r {
+            return Some(Ok(*t.tau.get(i)?));
+        }
+        if i == 0 {
+            return Some(Err(q0));
+        }
+        let cubic = t.cubic(&self.nodes, &self.w, i - 1)?;
+        Some(Ok(root_in_s(&cubic, *t.tau.get(i - 1)?, *t.tau.get(i)?, r)?))
+    }
+
+    /// [`HopfAt::solve`] for any table.
+    fn solve_any(&self, r: f64) -> Result<f64, f64> {
         let t = self.table;
         let last = t.n - 1;
         let q0 = self.at_row(0);
@@ -596,7 +645,11 @@ impl<'a> HopfAt<'a> {
         };
         let trusted = self.w.iter().all(|&w| w >= 0.0)
             || ((a == 0 || f(a - 1) < r) && (b >= t.n || f(b) >= r));
-        if trusted && a <= b {
+        if trusted && a <= b && b - a <= 4 {
+            // A narrow bracket: count the depths below r (tau + q increases),
+            // without a branch on each comparison (they are not predictable).
+            a + (0..b - a).map(|k| (f(a + k) < r) as usize).sum::<usize>()
+        } else if trusted && a <= b {
             a + roots::partition(b - a, |k| f(a + k) < r)
         } else {
             roots::partition(t.n, |i| f(i) < r)

@@ -200,7 +200,9 @@ pub(crate) fn root_in_s(q: &Cubic, a: f64, b: f64, r: f64) -> Option<f64> {
             // settled, as step^3 <= 1e-17 with previous <= 1; c <= 1/2), so
             // the remainder (c d)^3/6 is below 3e-19.
             let z = c * (next - s);
-            return Some((tau + tau * (z * (1.0 + 0.5 * z))).clamp(a, b));
+            // (Clamped by comparisons: f64::clamp has a panic, for a > b.)
+            let tau = tau + tau * (z * (1.0 + 0.5 * z));
+            return Some(if tau < a { a } else if tau > b { b } else { tau });
         }
         s = next;
         previous = if next == newton { step } else { f64::INFINITY };

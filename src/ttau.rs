@@ -342,6 +342,21 @@ impl<'a> Ttau<'a> {
         }
     }
 
+    /// [`Ttau::tau_of_t`] on the path of [`Ttau::hopf_q_if_clear`], where
+    /// the table is usual and there is a root ([`HopfAt::solve_if_usual`]):
+    /// the general path's tau bit for bit; None for any other call.
+    #[inline(always)]
+    pub(crate) fn tau_of_t_if_clear(&self, teff: f64, log_g: f64, t: f64) -> Option<f64> {
+        if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
+            return None;
+        }
+        let table = self.grid.hopf_if_any()?;
+        let u = crate::fastlog::log10_fast(teff)?;
+        let w = self.grid.locator().weights_if_clear(teff, u, log_g)?;
+        let r = tau_plus_q(teff, t)?;
+        HopfAt::new(table, &w).solve_if_usual(r)?.ok()
+    }
+
     /// [`Ttau::tau_of_t`] for the grid where the cell table answers alone
     /// (see [`Ttau::hopf_q_by_cells`]) and there is a root: the general
     /// path's tau bit for bit; None for any other call.
@@ -439,5 +454,63 @@ impl Grid {
     /// tau_eff, where T = Teff: tau_eff + q(tau_eff) = 4/3.
     pub fn tau_eff(&self, teff: f64, log_g: f64) -> Result<Interp<f64>, Error> {
         self.tau_of_t(teff, log_g, teff)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The short paths of HOPF_Q, T_OF_TAU and TAU_OF_T (`*_if_clear`, and
+    /// `*_by_cells` inside and outside the hull) give the general path's
+    /// values bit for bit wherever they answer, at random points and depths
+    /// (above, inside and below the table, its tabulated depths and their
+    /// neighbours included), and they do answer most calls.
+    #[test]
+    fn the_short_paths_give_the_general_paths_bits() {
+        let grid = Grid::embedded();
+        let r = grid.ttau(Relation::Grid);
+        let x = grid.hopf_table().unwrap().log_tau().to_vec();
+        let mut depths: Vec<f64> = x
+            .iter()
+            .flat_map(|&v| {
+                let tau = 10f64.powf(v);
+                [tau, tau.next_up(), tau.next_down()]
+            })
+            .collect();
+        let mut rng = crate::TestRng(0x5EED_0FDE_9745_0001);
+        depths.extend((0..400).map(|_| 10f64.powf(-7.0 + 12.0 * rng.next())));
+        let (mut clear, mut cells, mut roots) = (0usize, 0usize, 0usize);
+        let same = |a: [f64; 2], b: [f64; 2]| a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits();
+        for _ in 0..400 {
+            let teff = 10f64.powf(3.55 + 0.32 * rng.next());
+            let log_g = 1.8 + 3.2 * rng.next();
+            for &tau in &depths {
+                let general = r.hopf_q_general(teff, log_g, tau).unwrap().value;
+                let g = [general.q, general.dq_dtau];
+                if let Some(h) = r.hopf_q_if_clear(teff, log_g, tau) {
+                    assert!(same([h.q, h.dq_dtau], g), "HOPF_Q ({teff}, {log_g}, {tau}): {h:?} {general:?}");
+                    clear += 1;
+                }
+                if let Some((h, _)) = r.hopf_q_by_cells(teff, log_g, tau) {
+                    assert!(same([h.q, h.dq_dtau], g), "HOPF_Q by cells ({teff}, {log_g}, {tau})");
+                    cells += 1;
+                }
+                let t = r.t_of_tau_general(teff, log_g, tau).unwrap().value;
+                for fast in [r.t_of_tau_if_clear(teff, log_g, tau), r.t_of_tau_by_cells(teff, log_g, tau).map(|v| v.0)].into_iter().flatten() {
+                    assert!(same([fast.t, fast.dt_dtau], [t.t, t.dt_dtau]), "T_OF_TAU ({teff}, {log_g}, {tau})");
+                }
+                // TAU_OF_T at that T, and at a T a little off it.
+                for temperature in [t.t, t.t * (1.0 + 1e-3 * (rng.next() - 0.5))] {
+                    let Ok(back) = r.tau_of_t_general(teff, log_g, temperature) else { continue };
+                    for fast in [r.tau_of_t_if_clear(teff, log_g, temperature), r.tau_of_t_by_cells(teff, log_g, temperature).map(|v| v.0)].into_iter().flatten() {
+                        assert_eq!(fast.to_bits(), back.value.to_bits(), "TAU_OF_T ({teff}, {log_g}, {temperature})");
+                        roots += 1;
+                    }
+                }
+            }
+        }
+        let calls = 400 * depths.len();
+        assert!(clear > calls / 4 && cells > calls / 2 && roots > calls, "{clear} {cells} {roots} of {calls}");
     }
 }

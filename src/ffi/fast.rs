@@ -165,8 +165,8 @@ pub(super) unsafe fn depth<const N: usize>(
     grid_relation_fixed() && unsafe { short(inputs, outs, ierr, |g, x| f(g.ttau(Relation::Grid), x)) }
 }
 
-/// HOPF_Q or T_OF_TAU (`what`, a constant in each export) clear inside a
-/// triangle: true when it answered. Not under catch_unwind, as
+/// HOPF_Q, T_OF_TAU or TAU_OF_T (`what`, a constant in each export) clear
+/// inside a triangle: true when it answered. Not under catch_unwind, as
 /// [`alpha`]'s: the `*_if_clear` paths have no
 /// call and no panic in it, as the export's disassembly shows; a guard
 /// around it would not be inlined, and would cost a call and its spills.
@@ -174,7 +174,7 @@ pub(super) unsafe fn depth<const N: usize>(
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, what: AtDepth) -> bool {
+pub(super) unsafe fn depth_if_clear<const N: usize>(inputs: [*const f64; 3], outs: [*mut f64; N], ierr: *mut FInt, what: AtDepth) -> bool {
     if !grid_relation_fixed() {
         return false;
     }
@@ -190,17 +190,17 @@ pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2]
     let values = match what {
         AtDepth::Hopf => r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]),
         AtDepth::Temperature => r.t_of_tau_if_clear(t, l, x).map(|v| [v.t, v.dt_dtau]),
-        AtDepth::Tau => None,
+        AtDepth::Tau => r.tau_of_t_if_clear(t, l, x).map(|tau| [tau, f64::NAN]),
     };
     let Some(v) = values else {
         return false;
     };
-    // SAFETY: non-null (checked) and valid for writes (caller contract).
-    unsafe {
-        *outs[0] = v[0];
-        *outs[1] = v[1];
-        *ierr = IERR_OK as FInt;
+    for (p, v) in outs.into_iter().zip(v) {
+        // SAFETY: non-null (checked) and valid for writes (caller contract).
+        unsafe { *p = v };
     }
+    // SAFETY: as above.
+    unsafe { *ierr = IERR_OK as FInt };
     true
 }
 

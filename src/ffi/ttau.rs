@@ -150,7 +150,11 @@ export! {
     aka [tau_of_t__, tau_of_T_, trampedach_tau_of_t]
     fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
         // SAFETY: the pointers are null or valid (caller contract).
-        unsafe { fast::depth_general(teff, logg, t, [tau], ierr, AtDepth::Tau) }
+        unsafe {
+            if !fast::depth_if_clear([teff, logg, t], [tau], ierr, AtDepth::Tau) {
+                fast::depth_general(teff, logg, t, [tau], ierr, AtDepth::Tau)
+            }
+        }
     }
 }
 
