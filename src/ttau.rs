@@ -47,7 +47,8 @@ pub struct TemperatureD {
 pub(crate) fn temperature(teff: f64, tau: f64, h: Hopf) -> Temperature {
     let s = tau + h.q;
     let t = teff * (0.75 * s).sqrt().sqrt();
-    Temperature { t, dt_dtau: 0.25 * t * (1.0 + h.dq_dtau) / s }
+    // (The division beside the square roots, not after them.)
+    Temperature { t, dt_dtau: t * (0.25 * (1.0 + h.dq_dtau) / s) }
 }
 
 /// ln T from the relation, ln Teff given: ln T = ln Teff + ln(3/4 (tau + q))/4.
