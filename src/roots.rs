@@ -170,7 +170,21 @@ pub(crate) fn root_in_s(q: &Cubic, a: f64, b: f64, r: f64) -> Option<f64> {
     let (d2, d3) = (3.0 * dy - 2.0 * d1 - hm1, d1 + hm1 - 2.0 * dy);
     let (ga, gb) = (a + q.y0 - r, b + q.y1 - r);
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut s = (-ga / (gb - ga)).clamp(0.0, 1.0);
+    let secant = (-ga / (gb - ga)).clamp(0.0, 1.0);
+    // One Newton step from the secant on the Hermite cubic of g (its end
+    // values ga, gb and slopes c a + d1, c b + hm1 in s: no exponential),
+    // within 3e-6 tau of g (c^4 e^c / 384, c <= 1/2): the steps on g
+    // itself then start where one of them would have brought the secant.
+    // Kept only inside (0, 1) (the slope made 1 where it is not > 0: no
+    // division by 0, taken on every path).
+    let (sa, sb) = (c * a + d1, c * b + hm1);
+    let big_d = gb - ga;
+    let (e2, e3) = (3.0 * big_d - 2.0 * sa - sb, sa + sb - 2.0 * big_d);
+    let s0 = secant;
+    let value = ga + s0 * (sa + s0 * (e2 + s0 * e3));
+    let slope = sa + s0 * (2.0 * e2 + 3.0 * s0 * e3);
+    let guess = s0 - value / if slope > 0.0 { slope } else { 1.0 };
+    let mut s = if guess > 0.0 && guess < 1.0 { guess } else { secant };
     let mut previous = f64::INFINITY;
     for _ in 0..16 {
         let tau = tau_m * exp_series(c * (s - 0.5));
