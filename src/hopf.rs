@@ -43,13 +43,22 @@ impl Hopf2 {
     #[inline]
     pub(crate) fn from_log10(tau: f64, q: f64, q_x: f64, q_xx: f64) -> Hopf2 {
         let s = tau * LN_10;
-        Hopf2 { q, dq_dtau: q_x / s, d2q_dtau2: (q_xx - LN_10 * q_x) / (s * s) }
+        Hopf2 { q, dq_dtau: q_x * per_tau(tau), d2q_dtau2: (q_xx - LN_10 * q_x) / (s * s) }
     }
 
     /// q and dq/dtau alone.
     pub fn first(self) -> Hopf {
         Hopf { q: self.q, dq_dtau: self.dq_dtau }
     }
+}
+
+/// dx/dtau = 1/(tau ln 10) for x = log10 tau: a derivative in x times it
+/// is one in tau (every q of the library is converted so, on every path).
+/// A product by a reciprocal computed beside the cubic, not a division
+/// after it: the division is off the chain the caller waits for.
+#[inline(always)]
+pub(crate) fn per_tau(tau: f64) -> f64 {
+    1.0 / (tau * LN_10)
 }
 
 /// q and its partial derivatives across the grid at one depth.
@@ -110,19 +119,21 @@ impl Interval {
     }
 
     /// Steffen's slopes at the interval's ends for interval slopes
-    /// s = [before, this, after], as values.
+    /// s = [before, this, after], as values; `(first, last)`: whether the
+    /// interval is the table's first, its last (from its index: a test of
+    /// an integer, cheaper than of inv_h_before or inv_h_after).
     #[inline(always)]
-    fn end_slopes(&self, s: &[f64; 3]) -> (f64, f64) {
-        let m0 = if !self.first() {
+    fn end_slopes(&self, s: &[f64; 3], (first, last): (bool, bool)) -> (f64, f64) {
+        let m0 = if !first {
             hermite::interior_slope(s[0], s[1], self.at0)
-        } else if !self.last() {
+        } else if !last {
             hermite::end_slope(s[1], s[2], self.at0.0)
         } else {
             s[1]
         };
-        let m1 = if !self.last() {
+        let m1 = if !last {
             hermite::interior_slope(s[1], s[2], self.at1)
-        } else if !self.first() {
+        } else if !first {
             hermite::end_slope(s[1], s[0], self.at1.0)
         } else {
             s[1]
@@ -130,10 +141,11 @@ impl Interval {
         (m0, m1)
     }
 
-    /// The cubic of a row; x1 is the interval's end.
+    /// The cubic of a row; x1 is the interval's end, `ends` as for
+    /// [`Interval::end_slopes`].
     #[inline(always)]
-    fn cubic(&self, r: &[f64; 4], x1: f64) -> Cubic {
-        let (m0, m1) = self.end_slopes(&self.slopes(r));
+    fn cubic(&self, r: &[f64; 4], x1: f64, ends: (bool, bool)) -> Cubic {
+        let (m0, m1) = self.end_slopes(&self.slopes(r), ends);
         Cubic { x0: self.x0, h: x1 - self.x0, inv_h: self.inv_h, y0: r[1], m0, y1: r[2], m1 }
     }
 
@@ -378,7 +390,13 @@ impl HopfTable {
     /// The cubic of interval i of a row.
     #[inline(always)]
     fn cubic(&self, nodes: &[usize; 3], weights: &[f64; 3], i: usize) -> Option<Cubic> {
-        Some(self.intervals.get(i)?.cubic(&self.rows(nodes, weights, i)?, *self.log_tau.get(i + 1)?))
+        Some(self.intervals.get(i)?.cubic(&self.rows(nodes, weights, i)?, *self.log_tau.get(i + 1)?, self.ends(i)))
+    }
+
+    /// Whether interval i is the first, the last.
+    #[inline(always)]
+    fn ends(&self, i: usize) -> (bool, bool) {
+        (i == 0, i + 2 >= self.n)
     }
 }
 
@@ -458,18 +476,17 @@ impl<'a> HopfAt<'a> {
         let inwards = t.n > 2;
         let i = t.interval(xc) + (top & inwards) as usize - (bottom & inwards) as usize;
         let r = t.rows(&self.nodes, &self.w, i)?;
-        let (q, dq_dx) = t.intervals.get(i)?.cubic(&r, *t.log_tau.get(i + 1)?).eval(xc);
+        let (q, dq_dx) = t.intervals.get(i)?.cubic(&r, *t.log_tau.get(i + 1)?, t.ends(i)).eval(xc);
         // Blended by factors 0 and 1 read from a table, not selected: the
         // compiler makes a select of doubles on a bool (or a lookup in a
         // table it can see through) a branch; the index is opaque to it.
         // Exact: q, the rows and dq/dx are finite (x was clamped), a + 0 =
-        // a, and + 0.0 makes a -0 of dq/dx times 0 a +0. The division is
-        // done on every path, of finite numbers.
+        // a, and + 0.0 makes a -0 of dq/dx times 0 a +0.
         const FACTORS: [[f64; 3]; 4] = [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]];
         let [k_top, k_bottom, k_cubic] = *FACTORS.get(std::hint::black_box(top as usize | (bottom as usize) << 1))?;
         let q = (r[0] * k_top + r[3] * k_bottom) + q * k_cubic;
         let dq_dx = dq_dx * k_cubic + 0.0;
-        Some(Hopf { q, dq_dtau: dq_dx / (tau * LN_10) })
+        Some(Hopf { q, dq_dtau: dq_dx * per_tau(tau) })
     }
 
     /// q and its first two derivatives in tau. Beyond the table both
@@ -503,7 +520,7 @@ impl<'a> HopfAt<'a> {
         let r = t.rows(&self.nodes, &self.w, i).expect(NOT_IN_TABLE);
         let picks = int.picks(&int.slopes(&r));
         let along = |d: &[f64; 3]| int.cubic_with(&t.rows(&g.nodes, d, i).expect(NOT_IN_TABLE), x1, &picks).value(x);
-        QGrad { q: int.cubic(&r, x1).value(x), dq_du: along(&g.du), dq_dv: along(&g.dv) }
+        QGrad { q: int.cubic(&r, x1, t.ends(i)).value(x), dq_du: along(&g.du), dq_dv: along(&g.dv) }
     }
 
     /// The row at depth i.

@@ -6,7 +6,7 @@ use std::f64::consts::{LN_10, PI};
 use std::sync::Arc;
 
 use crate::error::Error;
-use crate::hopf::{Hopf, Hopf2};
+use crate::hopf::{Hopf, Hopf2, per_tau};
 
 /// A T(tau) relation, written as its Hopf function q(tau).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -138,7 +138,7 @@ impl Analytic {
             Analytic::TwoExp(f) => f.at(tau).first(),
             Analytic::BallSolar => {
                 let x = crate::fastlog::log10(tau);
-                if x < BALL_X_MIN { Hopf { q: ball_q(BALL_X_MIN), dq_dtau: 0.0 } } else { Hopf { q: ball_q(x), dq_dtau: ball_dq_dx(x) / (tau * LN_10) } }
+                if x < BALL_X_MIN { Hopf { q: ball_q(BALL_X_MIN), dq_dtau: 0.0 } } else { Hopf { q: ball_q(x), dq_dtau: ball_dq_dx(x) * per_tau(tau) } }
             }
         }
     }
