@@ -15,7 +15,7 @@
 use super::FInt;
 use super::args::{arg, point};
 use super::boundary::{guarded, record_outside, scalar};
-use super::process::{LOADED, grid, grid_relation_fixed, loaded_grid, ttau};
+use super::process::{grid, grid_relation_fixed, loaded_grid, ttau};
 use crate::error::IERR_OK;
 use crate::grid::{First, Grid, Quantity};
 use crate::cells::Record;
@@ -40,10 +40,10 @@ unsafe fn short<const M: usize, const N: usize>(
     ierr: *mut FInt,
     f: impl FnOnce(&'static Grid, [f64; M]) -> Option<([f64; N], Option<(f64, f64)>)>,
 ) -> bool {
-    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+    let Some(grid) = loaded_grid() else {
         return false;
     };
-    if ierr.is_null() || inputs.iter().any(|p| p.is_null()) || outs.iter().any(|p| p.is_null()) {
+    if any_null(ierr as usize, inputs.map(|p| p as usize), outs.map(|p| p as usize)) {
         return false;
     }
     // SAFETY: non-null (checked) and valid for reads (caller contract).
@@ -66,6 +66,13 @@ unsafe fn short<const M: usize, const N: usize>(
     }
 }
 
+/// Whether any of these addresses is 0: one test of their least, not one
+/// branch each.
+#[inline(always)]
+fn any_null<const M: usize, const N: usize>(first: usize, inputs: [usize; M], outs: [usize; N]) -> bool {
+    inputs.into_iter().chain(outs).fold(first, usize::min) == 0
+}
+
 /// ALPHA_INTERP or ALPHA_SIGMA: inline, for a loaded grid, non-null
 /// pointers and a point its cell's record places clear inside a triangle,
 /// the value from the triangle's plane; every other call goes on, with what
@@ -80,8 +87,7 @@ pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ie
         // SAFETY: the pointers are null or valid (caller contract).
         return unsafe { alpha_general(teff, logg, out, ierr, q) };
     };
-    // One test for four: the least address is 0 when one is null.
-    if (teff as usize).min(logg as usize).min(out as usize).min(ierr as usize) == 0 {
+    if any_null(ierr as usize, [teff as usize, logg as usize], [out as usize]) {
         // SAFETY: as above.
         return unsafe { alpha_general(teff, logg, out, ierr, q) };
     }
@@ -215,8 +221,8 @@ pub(super) unsafe fn depth<const N: usize>(
     grid_relation_fixed() && unsafe { short(inputs, outs, ierr, |g, x| f(g.ttau(Relation::Grid), x)) }
 }
 
-/// HOPF_Q or T_OF_TAU (`what`, a constant in each export) clear inside a
-/// triangle: true when it answered. Not under catch_unwind, as
+/// HOPF_Q, T_OF_TAU or TAU_OF_T (`what`, a constant in each export) clear
+/// inside a triangle: true when it answered. Not under catch_unwind, as
 /// [`alpha`]'s: the `*_if_clear` paths have no
 /// call and no panic in it, as the export's disassembly shows; a guard
 /// around it would not be inlined, and would cost a call and its spills.
@@ -224,14 +230,14 @@ pub(super) unsafe fn depth<const N: usize>(
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2], ierr: *mut FInt, what: AtDepth) -> bool {
+pub(super) unsafe fn depth_if_clear<const N: usize>(inputs: [*const f64; 3], outs: [*mut f64; N], ierr: *mut FInt, what: AtDepth) -> bool {
     if !grid_relation_fixed() {
         return false;
     }
-    let Some(Ok(grid)) = LOADED.get().map(|l| l.grid.as_ref()) else {
+    let Some(grid) = loaded_grid() else {
         return false;
     };
-    if ierr.is_null() || inputs.iter().any(|p| p.is_null()) || outs.iter().any(|p| p.is_null()) {
+    if any_null(ierr as usize, inputs.map(|p| p as usize), outs.map(|p| p as usize)) {
         return false;
     }
     // SAFETY: non-null (checked) and valid for reads (caller contract).
@@ -240,17 +246,17 @@ pub(super) unsafe fn depth_if_clear(inputs: [*const f64; 3], outs: [*mut f64; 2]
     let values = match what {
         AtDepth::Hopf => r.hopf_q_if_clear(t, l, x).map(|h| [h.q, h.dq_dtau]),
         AtDepth::Temperature => r.t_of_tau_if_clear(t, l, x).map(|v| [v.t, v.dt_dtau]),
-        AtDepth::Tau => None,
+        AtDepth::Tau => r.tau_of_t_if_clear(t, l, x).map(|tau| [tau, f64::NAN]),
     };
     let Some(v) = values else {
         return false;
     };
-    // SAFETY: non-null (checked) and valid for writes (caller contract).
-    unsafe {
-        *outs[0] = v[0];
-        *outs[1] = v[1];
-        *ierr = IERR_OK as FInt;
+    for (p, v) in outs.into_iter().zip(v) {
+        // SAFETY: non-null (checked) and valid for writes (caller contract).
+        unsafe { *p = v };
     }
+    // SAFETY: as above.
+    unsafe { *ierr = IERR_OK as FInt };
     true
 }
 
