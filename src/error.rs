@@ -402,11 +402,40 @@ impl fmt::Display for Number {
 
 /// Check that `value` is finite.
 pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
-    if value.is_finite() {
+    if is_finite(value) {
         Ok(value)
     } else {
         Err(Error::InvalidArgument { name, value, expected: "a finite number" })
     }
+}
+
+// ---------------------------------------------------------------------------
+// Comparisons of arguments by their bits. An argument may be a NaN, and the
+// compiler may compare doubles with a signalling predicate (cmpltsd,
+// cmpnlesd), which raises the invalid-operation flag on any NaN: a trap in a
+// code built with -ffpe-trap=invalid. These decide on the bits alone.
+
+/// x in [lo, hi] (lo <= hi, neither a NaN; a NaN x is outside), decided on
+/// the bits: doubles mapped to integers in their order.
+#[inline(always)]
+pub(crate) fn within(x: f64, lo: f64, hi: f64) -> bool {
+    let key = |x: f64| {
+        let b = x.to_bits();
+        b ^ ((((b as i64) >> 63) as u64) | (1 << 63))
+    };
+    key(x).wrapping_sub(key(lo)) <= key(hi).wrapping_sub(key(lo))
+}
+
+/// x finite and > 0, by its bits.
+#[inline(always)]
+pub(crate) fn positive_finite(x: f64) -> bool {
+    x.to_bits().wrapping_sub(1) < f64::INFINITY.to_bits() - 1
+}
+
+/// x finite, by its bits.
+#[inline(always)]
+pub(crate) fn is_finite(x: f64) -> bool {
+    x.to_bits() & !(1 << 63) < f64::INFINITY.to_bits()
 }
 
 /// Check a point of the HR plane: Teff finite and > 0 (K), log g finite,
@@ -414,10 +443,10 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
 #[inline(always)]
 pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
     let (teff, log_g) = (positive("teff", teff)?, finite("log_g", log_g)?);
-    if !(TEFF_MIN..=TEFF_MAX).contains(&teff) {
+    if !within(teff, TEFF_MIN, TEFF_MAX) {
         return Err(Error::Unphysical { name: "teff", value: teff });
     }
-    if !(LOG_G_MIN..=LOG_G_MAX).contains(&log_g) {
+    if !within(log_g, LOG_G_MIN, LOG_G_MAX) {
         return Err(Error::Unphysical { name: "log_g", value: log_g });
     }
     Ok((teff, log_g))
@@ -427,14 +456,14 @@ pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
 /// [`TAU_MAX`]; one above [`TAU_MIN`] is taken as TAU_MIN.
 #[inline(always)]
 pub(crate) fn depth(name: &'static str, tau: f64) -> Result<f64, Error> {
-    if tau > 0.0 && tau < TAU_MIN { Ok(TAU_MIN) } else { depth_in_range(name, tau) }
+    if within(tau, f64::from_bits(1), f64::from_bits(TAU_MIN.to_bits() - 1)) { Ok(TAU_MIN) } else { depth_in_range(name, tau) }
 }
 
 /// Check an optical depth of the atmosphere: in [`TAU_MIN`, `TAU_MAX`].
 pub(crate) fn depth_in_range(name: &'static str, tau: f64) -> Result<f64, Error> {
-    if (TAU_MIN..=TAU_MAX).contains(&tau) {
+    if within(tau, TAU_MIN, TAU_MAX) {
         Ok(tau)
-    } else if tau > 0.0 && tau.is_finite() {
+    } else if positive_finite(tau) {
         Err(Error::InvalidArgument { name, value: tau, expected: "an optical depth in [1e-100, 1e100] (no star's is outside)" })
     } else {
         Err(Error::InvalidArgument { name, value: tau, expected: "a finite number > 0" })
@@ -443,9 +472,37 @@ pub(crate) fn depth_in_range(name: &'static str, tau: f64) -> Result<f64, Error>
 
 /// Check that `value` is finite and strictly positive.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, Error> {
-    if value.is_finite() && value > 0.0 {
+    if positive_finite(value) {
         Ok(value)
     } else {
         Err(Error::InvalidArgument { name, value, expected: "a finite number > 0" })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The comparisons by bits against the comparisons of doubles, over
+    /// values of every kind (NaN of both signs, zeros, subnormals, the
+    /// window's ends and their neighbours, infinities).
+    #[test]
+    fn comparisons_by_bits_agree_with_those_of_doubles() {
+        let next = |x: f64, k: i64| f64::from_bits((x.to_bits() as i64 + k) as u64);
+        let mut values = vec![f64::NAN, -f64::NAN, 0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, 5e-324, -5e-324, f64::MAX, -f64::MAX, f64::MIN_POSITIVE];
+        for x in [TEFF_MIN, TEFF_MAX, LOG_G_MIN, LOG_G_MAX, TAU_MIN, TAU_MAX, 1.0, -1.0, 5772.0] {
+            values.extend([x, next(x, 1), next(x, -1), -x]);
+        }
+        let ranges = [(TEFF_MIN, TEFF_MAX), (LOG_G_MIN, LOG_G_MAX), (TAU_MIN, TAU_MAX), (-0.0, 0.0), (f64::NEG_INFINITY, f64::INFINITY), (5e-324, 1e-100)];
+        let mut checked = 0;
+        for &x in &values {
+            for &(lo, hi) in &ranges {
+                assert_eq!(within(x, lo, hi), x >= lo && x <= hi, "{x} in [{lo}, {hi}]");
+                checked += 1;
+            }
+            assert_eq!(positive_finite(x), x > 0.0 && x.is_finite(), "{x}");
+            assert_eq!(is_finite(x), x.is_finite(), "{x}");
+        }
+        assert!(checked > 200, "{checked}");
     }
 }

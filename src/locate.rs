@@ -327,7 +327,8 @@ impl Locator {
         // decides at the ends).
         const U_MIN: f64 = 2.000001;
         const U_MAX: f64 = 5.999999;
-        let window = (U_MIN..=U_MAX).contains(&u) && (LOG_G_MIN..=LOG_G_MAX).contains(&v);
+        // By the bits (v may be a NaN: see error::within).
+        let window = crate::error::within(u, U_MIN, U_MAX) & crate::error::within(v, LOG_G_MIN, LOG_G_MAX);
         (window && !self.in_box(u, v)).then(|| self.outside(u, v))
     }
 

@@ -217,7 +217,7 @@ impl<'a> Ttau<'a> {
     /// cell: the shortest path (None for any other call).
     #[inline(always)]
     pub(crate) fn hopf_q_if_clear(&self, teff: f64, log_g: f64, tau: f64) -> Option<Hopf> {
-        if self.relation != Relation::Grid || !(error::TAU_MIN..=error::TAU_MAX).contains(&tau) {
+        if self.relation != Relation::Grid || !error::within(tau, error::TAU_MIN, error::TAU_MAX) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
@@ -235,7 +235,7 @@ impl<'a> Ttau<'a> {
     /// included, which take the general path).
     #[inline(always)]
     pub(crate) fn hopf_q_by_cells(&self, teff: f64, log_g: f64, tau: f64) -> Option<(Hopf, Option<(f64, f64)>)> {
-        if self.relation != Relation::Grid || !(error::TAU_MIN..=error::TAU_MAX).contains(&tau) {
+        if self.relation != Relation::Grid || !error::within(tau, error::TAU_MIN, error::TAU_MAX) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
@@ -348,7 +348,7 @@ impl<'a> Ttau<'a> {
     /// the general path's tau bit for bit; None for any other call.
     #[inline(always)]
     pub(crate) fn tau_of_t_if_clear(&self, teff: f64, log_g: f64, t: f64) -> Option<f64> {
-        if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
+        if self.relation != Relation::Grid || !error::positive_finite(t) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
@@ -363,7 +363,7 @@ impl<'a> Ttau<'a> {
     /// path's tau bit for bit; None for any other call.
     #[inline]
     pub(crate) fn tau_of_t_by_cells(&self, teff: f64, log_g: f64, t: f64) -> Option<(f64, Option<(f64, f64)>)> {
-        if self.relation != Relation::Grid || !(t > 0.0 && t < f64::INFINITY) {
+        if self.relation != Relation::Grid || !error::positive_finite(t) {
             return None;
         }
         let table = self.grid.hopf_if_any()?;
