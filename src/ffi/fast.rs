@@ -6,11 +6,12 @@
 //! loaded grid, non-null pointers and a point its cell's record places
 //! clear inside a triangle, with no call and no panic in it (so with no
 //! catch_unwind around it). When that does not answer, one call out of line
-//! ([`alpha_rest`], with the record already found; [`depth_general`]) takes
-//! the cell table's other answers (a cell of several triangles, outside the
-//! triangles) and then the general path, which gives every other answer and
-//! error, under catch_unwind. The export thus keeps only the short path's
-//! registers and a small stack frame.
+//! ([`alpha_next`], with the record already found; [`depth_general`]) takes
+//! the cell table's other answers (an outside cell of one or two edges in a
+//! small frame of its own, [`alpha_outside`]; a cell of several triangles,
+//! outside the triangles) and then the general path, which gives every
+//! other answer and error, under catch_unwind. The export thus keeps only
+//! the short path's registers and a small stack frame.
 
 use super::FInt;
 use super::args::{arg, point};
@@ -76,7 +77,7 @@ fn any_null<const M: usize, const N: usize>(first: usize, inputs: [usize; M], ou
 /// ALPHA_INTERP or ALPHA_SIGMA: inline, for a loaded grid, non-null
 /// pointers and a point its cell's record places clear inside a triangle,
 /// the value from the triangle's plane; every other call goes on, with what
-/// was found so far, in [`alpha_rest`] (one call, out of line, its
+/// was found so far, in [`alpha_next`] (one call, out of line, its
 /// arguments in registers: a jump).
 ///
 /// # Safety
