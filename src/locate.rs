@@ -233,7 +233,13 @@ impl Locator {
         let (e0, e1) = (self.edges.get(k0 as usize)?, self.edges.get(k1 as usize)?);
         let (s0, p0, d0) = e0.nearest(u, v);
         let (s1, p1, d1) = e1.nearest(u, v);
-        Some(if d1 < d0 { (k1 as usize, s1, p1) } else { (k0 as usize, s0, p0) })
+        // The nearer edge by a mask the compiler cannot see through (it
+        // would make a branch of the select, and which edge is nearer is
+        // not predictable from point to point): the same bits, no branch.
+        let m = std::hint::black_box(((d1 < d0) as u64).wrapping_neg());
+        let pick = |a: f64, b: f64| f64::from_bits((a.to_bits() & !m) | (b.to_bits() & m));
+        let k = (k0 as u64 & !m) | (k1 as u64 & m);
+        Some((k as usize, pick(s0, s1), (pick(p0.0, p1.0), pick(p0.1, p1.1))))
     }
 
     /// The triangle of a point clear inside one (else None: near an edge or

@@ -45,7 +45,7 @@ pub(super) fn install_quiet_panic_hook() {
 /// This crate's source files under `src/` (a test keeps the list
 /// complete), as the panic location names them: relative when this crate is
 /// built itself, absolute when it is someone's dependency.
-pub(super) const SOURCE_FILES: [&str; 28] = [
+pub(super) const SOURCE_FILES: [&str; 29] = [
     "atmosphere.rs",
     "cells.rs",
     "cells/columns.rs",
@@ -59,6 +59,7 @@ pub(super) const SOURCE_FILES: [&str; 28] = [
     "ffi/atmosphere.rs",
     "ffi/boundary.rs",
     "ffi/fast.rs",
+    "ffi/isa.rs",
     "ffi/mod.rs",
     "ffi/process.rs",
     "ffi/setup.rs",

@@ -14,6 +14,7 @@
 //!   this thread's last message;
 //! - `args.rs`: reading arguments, and the caller's opacity routine;
 //! - `fast.rs`: the short paths of the routines called millions of times;
+//! - `isa.rs`: those paths compiled for the processor (AVX2 or not);
 //! - `alpha.rs`, `ttau.rs`, `atmosphere.rs`, `setup.rs`: the exports.
 //!
 //! Every export's body runs inside the panic boundary (`boundary.rs`):
@@ -109,6 +110,8 @@ macro_rules! export {
 }
 
 
+#[macro_use]
+mod isa;
 mod alpha;
 mod args;
 mod atmosphere;

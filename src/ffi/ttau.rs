@@ -33,12 +33,14 @@ export! {
     /// Every pointer must be null or point to a valid variable of its type.
     aka [hopf_q__, trampedach_hopf_q]
     fn hopf_q_(teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
-        // SAFETY: the pointers are null or valid (caller contract).
-        unsafe {
-            if !fast::depth_if_clear([teff, logg, tau], [q, dqdtau], ierr, AtDepth::Hopf) {
-                fast::depth_general(teff, logg, tau, [q, dqdtau], ierr, AtDepth::Hopf)
+        by_isa!((teff: *const f64, logg: *const f64, tau: *const f64, q: *mut f64, dqdtau: *mut f64, ierr: *mut FInt) {
+            // SAFETY: the pointers are null or valid (caller contract).
+            unsafe {
+                if !fast::depth_if_clear([teff, logg, tau], [q, dqdtau], ierr, AtDepth::Hopf) {
+                    fast::depth_general(teff, logg, tau, [q, dqdtau], ierr, AtDepth::Hopf)
+                }
             }
-        }
+        })
     }
 }
 
@@ -106,12 +108,14 @@ export! {
     /// Every pointer must be null or point to a valid variable of its type.
     aka [t_of_tau__, trampedach_t_of_tau]
     fn t_of_tau_(teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
-        // SAFETY: the pointers are null or valid (caller contract).
-        unsafe {
-            if !fast::depth_if_clear([teff, logg, tau], [t, dtdtau], ierr, AtDepth::Temperature) {
-                fast::depth_general(teff, logg, tau, [t, dtdtau], ierr, AtDepth::Temperature)
+        by_isa!((teff: *const f64, logg: *const f64, tau: *const f64, t: *mut f64, dtdtau: *mut f64, ierr: *mut FInt) {
+            // SAFETY: the pointers are null or valid (caller contract).
+            unsafe {
+                if !fast::depth_if_clear([teff, logg, tau], [t, dtdtau], ierr, AtDepth::Temperature) {
+                    fast::depth_general(teff, logg, tau, [t, dtdtau], ierr, AtDepth::Temperature)
+                }
             }
-        }
+        })
     }
 }
 
@@ -149,12 +153,14 @@ export! {
     /// Every pointer must be null or point to a valid variable of its type.
     aka [tau_of_t__, tau_of_T_, trampedach_tau_of_t]
     fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
-        // SAFETY: the pointers are null or valid (caller contract).
-        unsafe {
-            if !fast::depth_if_clear([teff, logg, t], [tau], ierr, AtDepth::Tau) {
-                fast::depth_general(teff, logg, t, [tau], ierr, AtDepth::Tau)
+        by_isa!((teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
+            // SAFETY: the pointers are null or valid (caller contract).
+            unsafe {
+                if !fast::depth_if_clear([teff, logg, t], [tau], ierr, AtDepth::Tau) {
+                    fast::depth_general(teff, logg, t, [tau], ierr, AtDepth::Tau)
+                }
             }
-        }
+        })
     }
 }
 
