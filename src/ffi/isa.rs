@@ -77,13 +77,19 @@ macro_rules! by_isa {
             }
         }
         #[cfg(target_arch = "x86_64")]
-        match super::isa::choice() {
-            // SAFETY: as in `first`.
-            super::isa::AVX2 => unsafe { avx2($($a),*) },
-            // SAFETY: as in `first`.
-            super::isa::BASELINE => unsafe { base($($a),*) },
-            // SAFETY: as in `first`.
-            _ => unsafe { first($($a),*) },
+        {
+            // The AVX2 copy tested first: on most machines one comparison.
+            let c = super::isa::choice();
+            if c == super::isa::AVX2 {
+                // SAFETY: as in `first`.
+                unsafe { avx2($($a),*) }
+            } else if c == super::isa::BASELINE {
+                // SAFETY: as in `first`.
+                unsafe { base($($a),*) }
+            } else {
+                // SAFETY: as in `first`.
+                unsafe { first($($a),*) }
+            }
         }
         #[cfg(not(target_arch = "x86_64"))]
         // SAFETY: the arguments keep the export's contract.
