@@ -16,7 +16,7 @@
 use super::FInt;
 use super::args::{arg, point};
 use super::boundary::{guarded, record_outside, scalar};
-use super::process::{grid, grid_relation_fixed, loaded_grid, ttau};
+use super::process::{grid, grid_of_grid_relation, grid_relation_fixed, loaded_grid, publish_grid_relation, ttau};
 use crate::error::IERR_OK;
 use crate::grid::{First, Grid, Quantity};
 use crate::cells::Record;
@@ -232,10 +232,7 @@ pub(super) unsafe fn depth<const N: usize>(
 /// As the exports: every pointer null or valid.
 #[inline(always)]
 pub(super) unsafe fn depth_if_clear<const N: usize>(inputs: [*const f64; 3], outs: [*mut f64; N], ierr: *mut FInt, what: AtDepth) -> bool {
-    if !grid_relation_fixed() {
-        return false;
-    }
-    let Some(grid) = loaded_grid() else {
+    let Some(grid) = grid_of_grid_relation() else {
         return false;
     };
     if any_null(ierr as usize, inputs.map(|p| p as usize), outs.map(|p| p as usize)) {
@@ -280,6 +277,7 @@ pub(super) unsafe fn depth_general<const N: usize>(teff: *const f64, logg: *cons
             Some((std::array::from_fn(|k| v[k]), n))
         });
         if by_cells {
+            publish_grid_relation();
             return;
         }
         scalar(ierr, outs, || {
@@ -300,7 +298,9 @@ pub(super) unsafe fn depth_general<const N: usize>(teff: *const f64, logg: *cons
                 }
             };
             Ok(Interp { value: Values(std::array::from_fn(|k| v[k])), location })
-        })
+        });
+        // The relation and the grid are fixed now, if they ever will be.
+        publish_grid_relation();
     }
 }
 

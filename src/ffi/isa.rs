@@ -193,6 +193,9 @@ mod tests {
             .map(|(b, a)| format!("{}: baseline {:?}, AVX2 {:?}", b.0, (&b.1, b.2, b.3), (&a.1, a.2, a.3)))
             .collect();
         assert!(differ.is_empty(), "{}", differ.join("\n"));
+        // The short paths of q were open (their grid published by the
+        // first general call), so both copies of them were compared.
+        assert!(crate::ffi::process::grid_of_grid_relation().is_some());
         // The calls reached every answer: inside, outside, and errors.
         for code in [0, 1, -1] {
             assert!(avx2.iter().any(|r| r.2 == code), "no call answered IERR {code}");

@@ -140,6 +140,30 @@ pub(super) fn grid_relation_fixed() -> bool {
     matches!(RELATION.get(), Some(Ok(Relation::Grid)))
 }
 
+/// The grid, published once it has loaded and the relation is fixed as
+/// the grid: the short paths of q read both facts in one load.
+static GRID_RELATION: AtomicPtr<Grid> = AtomicPtr::new(std::ptr::null_mut());
+
+/// The grid, if it has loaded and the process's relation is the grid
+/// (else None: the general path, which publishes it when it can).
+#[inline(always)]
+pub(super) fn grid_of_grid_relation() -> Option<&'static Grid> {
+    let p = GRID_RELATION.load(Ordering::Acquire);
+    // SAFETY: null, or the grid's address as in `loaded_grid`.
+    unsafe { p.cast_const().as_ref() }
+}
+
+/// Publish the grid for [`grid_of_grid_relation`] once both facts hold.
+/// The general path of HOPF_Q, T_OF_TAU and TAU_OF_T (every call their
+/// short path does not answer) calls this after its answer, so that the
+/// short path answers from the next call on, whichever thread loaded the
+/// grid or fixed the relation.
+pub(super) fn publish_grid_relation() {
+    if let (true, Some(g)) = (grid_relation_fixed(), loaded_grid()) {
+        GRID_RELATION.store((g as *const Grid).cast_mut(), Ordering::Release);
+    }
+}
+
 /// Fix a choice held in `cell`: the first one wins; the same one again is
 /// fine; another is too late (IERR -4).
 fn fix<T: Copy + PartialEq>(cell: &OnceCell<Result<T, Error>>, wanted: T, what: &'static str, name: fn(T) -> &'static str) -> Result<(), Error> {
