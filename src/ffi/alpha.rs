@@ -29,7 +29,7 @@ export! {
     fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
         by_isa!((teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
             // SAFETY: the pointers are null or valid (caller contract).
-            unsafe { fast::alpha(teff, logg, alpha, ierr, Quantity::Alpha) }
+            unsafe { fast::alpha::<IN_AVX2>(teff, logg, alpha, ierr, Quantity::Alpha) }
         })
     }
 }
@@ -46,7 +46,7 @@ export! {
     fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
         by_isa!((teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
             // SAFETY: the pointers are null or valid (caller contract).
-            unsafe { fast::alpha(teff, logg, sigma, ierr, Quantity::Sigma) }
+            unsafe { fast::alpha::<IN_AVX2>(teff, logg, sigma, ierr, Quantity::Sigma) }
         })
     }
 }

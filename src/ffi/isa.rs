@@ -57,11 +57,20 @@ fn has_avx2() -> bool {
 macro_rules! by_isa {
     (($($a:ident: $t:ty),* $(,)?) $body:block) => {{
         #[inline(never)]
-        unsafe extern "C" fn base($($a: $t),*) $body
+        unsafe extern "C" fn base($($a: $t),*) {
+            // Which copy this is, for a body that calls a helper of its own copy.
+            #[allow(dead_code)]
+            const IN_AVX2: bool = false;
+            $body
+        }
         #[cfg(target_arch = "x86_64")]
         #[target_feature(enable = "avx,avx2,bmi1,bmi2,lzcnt,popcnt")]
         #[inline(never)]
-        unsafe extern "C" fn avx2($($a: $t),*) $body
+        unsafe extern "C" fn avx2($($a: $t),*) {
+            #[allow(dead_code)]
+            const IN_AVX2: bool = true;
+            $body
+        }
         #[cfg(target_arch = "x86_64")]
         #[cold]
         #[inline(never)]
