@@ -1,11 +1,12 @@
 //! The short paths compiled twice: for the baseline x86-64 the library is
-//! built for, and for processors with AVX2 and BMI2 (x86-64-v3, every x86
-//! server since about 2015), chosen when first called. The second copy has
-//! the three-operand VEX encoding, which drops most of the register copies
-//! of the two-operand SSE code, and BMI2's shifts: 6-9 % less time on this
-//! library's lookups (docs/performance.md). Both copies do the same IEEE
-//! operations in the same order (no FMA is enabled, and the compiler never
-//! fuses a multiply and an add on its own), so they give the same bits.
+//! built for, and for processors with AVX2, BMI1/2, LZCNT and POPCNT (Intel
+//! since 2013, AMD since 2015), chosen when first called. The second copy
+//! has the three-operand VEX encoding, which drops most of the register
+//! copies of the two-operand SSE code, and BMI2's shifts: about a tenth
+//! fewer instructions on this library's lookups (docs/performance.md). Both
+//! copies do the same IEEE operations in the same order (no FMA is enabled,
+//! and the compiler never fuses a multiply and an add on its own), so they
+//! give the same bits.
 
 use std::sync::atomic::{AtomicU8, Ordering};
 
