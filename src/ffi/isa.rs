@@ -8,6 +8,9 @@
 //! and the compiler never fuses a multiply and an add on its own), so they
 //! give the same bits.
 
+// Elsewhere only the baseline copy exists, and the choice is not made.
+#![cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+
 use std::sync::atomic::{AtomicU8, Ordering};
 
 /// The copy that runs: not yet known, the baseline copy, the AVX2 copy.
@@ -86,8 +89,11 @@ macro_rules! by_isa {
                 unsafe { base($($a),*) }
             }
         }
+        // The choice, an item per target (an attribute cannot pick one of two
+        // expressions).
         #[cfg(target_arch = "x86_64")]
-        {
+        #[inline(always)]
+        unsafe fn run($($a: $t),*) {
             // The AVX2 copy tested first: on most machines one comparison.
             let c = super::isa::choice();
             if c == super::isa::AVX2 {
@@ -102,8 +108,13 @@ macro_rules! by_isa {
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
+        #[inline(always)]
+        unsafe fn run($($a: $t),*) {
+            // SAFETY: the arguments keep the export's contract.
+            unsafe { base($($a),*) }
+        }
         // SAFETY: the arguments keep the export's contract.
-        unsafe { base($($a),*) }
+        unsafe { run($($a),*) }
     }};
 }
 
