@@ -151,17 +151,17 @@ unsafe fn alpha_outside(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut F
     unsafe { alpha_outside_body(grid, t, l, out, ierr, q, u, r) }
 }
 
-/// [`alpha_outside`] compiled as the AVX2 copies of the exports are.
-///
-/// # Safety
-/// As [`alpha_outside`], on a processor with the features enabled.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx,avx2,bmi1,bmi2,lzcnt,popcnt")]
-#[inline(never)]
-#[allow(clippy::too_many_arguments)]
-unsafe fn alpha_outside_avx2(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, r: &Record) {
-    // SAFETY: as this function's.
-    unsafe { alpha_outside_body(grid, t, l, out, ierr, q, u, r) }
+with_avx2! {
+    /// [`alpha_outside`] compiled as the AVX2 copies of the exports are.
+    ///
+    /// # Safety
+    /// As [`alpha_outside`], on a processor with the features enabled.
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn alpha_outside_avx2(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, r: &Record) {
+        // SAFETY: as this function's.
+        unsafe { alpha_outside_body(grid, t, l, out, ierr, q, u, r) }
+    }
 }
 
 /// The body of [`alpha_outside`].

@@ -36,7 +36,7 @@ pub(super) fn detect() -> u8 {
 
 #[cfg(target_arch = "x86_64")]
 fn has_avx2() -> bool {
-    // The features the copy is compiled with (`by_isa!`), every one.
+    // The features the copy is compiled with (`with_avx2!`), every one.
     std::arch::is_x86_feature_detected!("avx")
         && std::arch::is_x86_feature_detected!("avx2")
         && std::arch::is_x86_feature_detected!("bmi1")
@@ -48,6 +48,16 @@ fn has_avx2() -> bool {
 #[cfg(not(target_arch = "x86_64"))]
 fn has_avx2() -> bool {
     false
+}
+
+/// An item compiled with the features of the AVX2 copy, on x86-64 only:
+/// the one list of them, which [`has_avx2`] checks feature by feature.
+macro_rules! with_avx2 {
+    ($item:item) => {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx,avx2,bmi1,bmi2,lzcnt,popcnt")]
+        $item
+    };
 }
 
 /// An export's body, compiled twice (see the module's docs): `by_isa!((a:
@@ -67,13 +77,13 @@ macro_rules! by_isa {
             const IN_AVX2: bool = false;
             $body
         }
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = "avx,avx2,bmi1,bmi2,lzcnt,popcnt")]
-        #[inline(never)]
-        unsafe extern "C" fn avx2($($a: $t),*) {
-            #[allow(dead_code)]
-            const IN_AVX2: bool = true;
-            $body
+        with_avx2! {
+            #[inline(never)]
+            unsafe extern "C" fn avx2($($a: $t),*) {
+                #[allow(dead_code)]
+                const IN_AVX2: bool = true;
+                $body
+            }
         }
         #[cfg(target_arch = "x86_64")]
         #[cold]
