@@ -159,6 +159,12 @@ pub(super) fn grid_of_grid_relation() -> Option<&'static Grid> {
 /// short path answers from the next call on, whichever thread loaded the
 /// grid or fixed the relation.
 pub(super) fn publish_grid_relation() {
+    // Once published, a load and no store: the general path runs for every
+    // point outside the triangles, and a store would pass the cache line
+    // between the cores of an OpenMP code on every such call.
+    if !GRID_RELATION.load(Ordering::Relaxed).is_null() {
+        return;
+    }
     if let (true, Some(g)) = (grid_relation_fixed(), loaded_grid()) {
         GRID_RELATION.store((g as *const Grid).cast_mut(), Ordering::Release);
     }
