@@ -170,6 +170,13 @@ $(BUILD)/%_f90: $(MODULE) tests/fortran/%_f90.f90 $(CHECK) lib | $(BUILD)
 $(BUILD)/threads_omp: $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) lib | $(BUILD)
 	$(FC) $(FFLAGS) $(FWERROR) -fopenmp -J $(BUILD) -o $@ $(MODULE) tests/fortran/threads_omp.f90 $(CHECK) $(LDLIBS)
 
+$(BUILD)/retry_omp: $(MODULE) tests/fortran/retry_omp.f90 $(CHECK) lib | $(BUILD)
+	mkdir -p $(BUILD)/retry
+	$(FC) $(FFLAGS) $(FWERROR) -fopenmp -J $(BUILD)/retry -o $@ $(MODULE) tests/fortran/retry_omp.f90 $(CHECK) $(LDLIBS)
+
+$(BUILD)/retry_threads: tests/c/retry_threads.c include/trampedach.h lib | $(BUILD)
+	$(CC) $(CFLAGS) -D_POSIX_C_SOURCE=200809L -pthread -Iinclude -o $@ $< $(LDLIBS) -lm
+
 $(BUILD)/%: tests/c/%.c include/trampedach.h lib | $(BUILD)
 	$(CC) $(CFLAGS) -Iinclude -o $@ $< $(LDLIBS) -lm
 
@@ -189,7 +196,7 @@ define run_quiet
 endef
 
 HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static table1_f77 relation_f77 atmosphere_f77 ilp64_f77 ilp64_f90 \
-             synthetic_f90 atmosphere_f90 bad_args_f90 threads_omp test_abi atmosphere_c bad_args routine_ref header_c89.o \
+             synthetic_f90 atmosphere_f90 bad_args_f90 threads_omp retry_omp retry_threads test_abi atmosphere_c bad_args routine_ref header_c89.o \
              synthetic_linear.dat synthetic_curved.dat)
 QUIET   := env -u TRAMPEDACH_DATA -u TRAMPEDACH_VERBOSE -u TRAMPEDACH_TTAU -u TRAMPEDACH_TRIANGULATION
 LINEAR  := $(BUILD)/synthetic_linear.dat
@@ -218,9 +225,11 @@ harness: $(HARNESS)
 	$(call run_quiet,C bad arguments (tests/bad_args.txt),$(QUIET) TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt)
 	$(call run_quiet,Fortran bad arguments (tests/bad_args.txt),$(QUIET) $(BUILD)/bad_args_f90 tests/bad_args.txt $(LINEAR))
 	$(call run_quiet,OpenMP: first call from 8 threads; 1e6 calls parallel vs serial; two opacity routines at once,$(QUIET) TRAMPEDACH_DATA=$(CURVED) $(BUILD)/threads_omp)
+	$(call run_quiet,Fortran (OpenMP): a failed TTAU_INIT loads nothing; 8 threads race the retry and load once,$(QUIET) $(BUILD)/retry_omp data/TtauFeH0.dat)
+	$(call run_quiet,C (pthreads): a failed TTAU_INIT loads nothing; 8 threads race the retry and load once,$(QUIET) $(BUILD)/retry_threads data/TtauFeH0.dat)
 	@echo "== TRAMPEDACH_VERBOSE=1 sends messages to stderr, and only then"
 	@$(QUIET) TRAMPEDACH_VERBOSE=1 TRAMPEDACH_DATA=$(LINEAR) $(BUILD)/bad_args tests/bad_args.txt 2> $(BUILD)/verbose.txt > /dev/null
-	@grep -q "^trampedach: IERR = -1: invalid argument: teff = NaN" $(BUILD)/verbose.txt \
+	@grep -q "^trampedach: IERR = -1: invalid argument: TEFF = NaN" $(BUILD)/verbose.txt \
 	  && echo "1 passed, 0 failed" || { echo "no message on stderr with TRAMPEDACH_VERBOSE=1"; echo "0 passed, 1 failed"; exit 1; }
 	@echo "== the C demo prints the Fortran demo's table"
 	@$(MAKE) --no-print-directory demo-c > $(BUILD)/demo_c.txt && $(MAKE) --no-print-directory demo-fortran > $(BUILD)/demo_f.txt \

@@ -39,15 +39,18 @@ typedef int trampedach_int;
 #define TRAMPEDACH_IERR_OK 0
 
 /*
- Outside the grid's triangles: the value was taken at the nearest point of
- their boundary. It is valid, but extrapolated.
+ Outside the grid's triangles: the value is that of the nearest point of
+ their boundary, as the distributed routine gives it. It is the routine's
+ constant continuation of the grid, not a calibration of this point
+ (Paper II attempts no extrapolation beyond its grid).
  */
 #define TRAMPEDACH_IERR_OUTSIDE 1
 
 /*
- Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a point outside
- the physical window (Teff, log g or tau: [`TEFF_MIN`], [`TAU_MIN`]), a
- null pointer, or an unknown name.
+ Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a subnormal
+ number (nonzero, below 2.2e-308 in magnitude), a point outside the
+ physical window (Teff, log g or tau: the window constants below), a null
+ pointer, or an unknown name.
  */
 #define TRAMPEDACH_IERR_INVALID -1
 
@@ -65,7 +68,8 @@ typedef int trampedach_int;
 /*
  TTAU_INIT called after the grid was already loaded from another source,
  TTAU_SET_RELATION after another relation was already in use, or
- TTAU_SET_TRIANGULATION after the grid was loaded with another.
+ TTAU_SET_TRIANGULATION after the grid was loaded with another (a load
+ that failed loaded nothing, and fixes nothing).
  */
 #define TRAMPEDACH_IERR_ALREADY_LOADED -4
 
@@ -91,26 +95,27 @@ typedef int trampedach_int;
 #define TRAMPEDACH_TEFF_MIN 100.0
 
 /*
- Upper end of the Teff window, K (see [`TEFF_MIN`]).
+ Upper end of the Teff window, K (the window is described above).
  */
 #define TRAMPEDACH_TEFF_MAX 1.0e6
 
 /*
- Lower end of the log g window (see [`TEFF_MIN`]).
+ Lower end of the log g window (the window is described above).
  */
 #define TRAMPEDACH_LOG_G_MIN -3.0
 
 /*
- Upper end of the log g window (see [`TEFF_MIN`]).
+ Upper end of the log g window (the window is described above).
  */
 #define TRAMPEDACH_LOG_G_MAX 10.0
 
 /*
- The optical depths the routines work at, [`TAU_MIN`, `TAU_MAX`]. A tau
+ The optical depths the routines work at, TAU_MIN to TAU_MAX. A tau
  deeper than any star's centre (the Sun's is about 1e12 deep) is a wrong
- argument. A positive tau above TAU_MIN is taken as TAU_MIN by the T(tau)
- routines: q is constant that high (every relation holds it above
- log10 tau = -5), so every value is the same to the last bit, and codes
+ argument. A positive tau above TAU_MIN (smaller) is taken as TAU_MIN by
+ the T(tau) routines, unless it is subnormal (a wrong argument): q is
+ constant that high (every relation holds it above log10 tau = -5), so
+ every value is the same to the last bit, and codes
  that pass a tiny tau for "the top" keep working; the atmosphere's
  depths must be in the range. Inside it every formula of the relations
  and the atmosphere stays within the doubles.
@@ -118,7 +123,7 @@ typedef int trampedach_int;
 #define TRAMPEDACH_TAU_MIN 1.0e-100
 
 /*
- The deepest optical depth any routine takes (see [`TAU_MIN`]).
+ The deepest optical depth any routine takes (the range is described above).
  */
 #define TRAMPEDACH_TAU_MAX 1.0e100
 
@@ -575,6 +580,8 @@ void trampedach_photosphere(const double *teff,
  Fortran: `CALL TTAU_INIT(PATH, IERR)`. IERR: 0 loaded (or already loaded
  from this same path), -1 blank path, -2 the file cannot be read or parsed
  (see TTAU_ERRMSG), -4 the grid was already loaded from another source.
+ A load that failed loaded nothing: a later TTAU_INIT tries again (racing
+ threads load once), and until then every routine returns the failure's -2.
 
  # Safety
  `path` must be valid for `path_len` bytes; `ierr` null or valid.
@@ -615,8 +622,9 @@ void trampedach_init(const char *path, size_t path_len, trampedach_int *ierr);
  trailing blanks ignored. Overrides TRAMPEDACH_TRIANGULATION.
 
  Fortran: `CALL TTAU_SET_TRIANGULATION(NAME, IERR)`. IERR: 0 (also
- when that one is already in use), -1 unknown name, -4 the grid was
- already loaded with the other.
+ when that one is already in use, and after a failed load, which it
+ lets the next call try again), -1 unknown name, -4 the grid was
+ already loaded with the other, or the other was chosen first.
 
  # Safety
  `name` must be valid for `name_len` bytes; `ierr` null or valid.
@@ -658,7 +666,8 @@ void trampedach_set_triangulation(const char *name, size_t name_len, trampedach_
 
  Fortran: `CALL TTAU_SET_RELATION(NAME, IERR)`. IERR: 0 (also when that
  relation is already in use), -1 unknown name (the message lists the valid
- ones), -4 another relation is already in use.
+ ones), -4 another relation is already in use. An invalid TRAMPEDACH_TTAU
+ fixes nothing: this call may still choose.
 
  # Safety
  `name` must be valid for `name_len` bytes; `ierr` null or valid.
@@ -787,9 +796,10 @@ void ttau_ierr_string__(const trampedach_int *code, char *msg, size_t msg_len);
 const char *trampedach_ierr_string(trampedach_int code);
 
 /*
- How many times this process has loaded the grid: 0 before the first
- call, 1 after it, never more (the load is done once, whatever the number
- of threads). A diagnostic for tests; it does not load anything.
+ How many grid loads this process has started: 0 before the first call,
+ 1 after it (the load is done once, whatever the number of threads), one
+ more for each TTAU_INIT that retried after a failed load. A diagnostic
+ for tests; it does not load anything.
 
  Fortran: `CALL TTAU_LOAD_COUNT(N)`.
 

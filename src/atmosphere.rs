@@ -260,6 +260,7 @@ impl<'a> Atmosphere<'a> {
             return Err(Error::InvalidArgument { name: "n", value: tau.len() as f64, expected: "arrays of length n" });
         }
         if let Some(&bad) = tau.iter().find(|t| !(error::TAU_MIN..=error::TAU_MAX).contains(*t)) {
+            error::not_subnormal("tau", bad)?;
             return Err(Error::InvalidArgument { name: "tau", value: bad, expected: "a depth in [1e-100, 1e100] at every depth" });
         }
         if let Some(k) = (1..tau.len()).find(|&k| !(tau[k] > tau[k - 1])) {

@@ -304,6 +304,11 @@ impl Cells {
         if !(size_v > 0.0) {
             return None;
         }
+        // A table reaching log g = 0 would answer a subnormal log g (a wrong
+        // argument) as 0: without it the general path refuses one.
+        if g.lo.1 <= 0.0 && g.hi.1 >= 0.0 {
+            return None;
+        }
         let columns = Columns::new(g.lo.0, g.hi.0)?;
         let ncols = columns.count();
         let widest = columns.bounds.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);

@@ -10,12 +10,15 @@ use std::sync::Arc;
 
 /// Success.
 pub const IERR_OK: i32 = 0;
-/// Outside the grid's triangles: the value was taken at the nearest point of
-/// their boundary. It is valid, but extrapolated.
+/// Outside the grid's triangles: the value is that of the nearest point of
+/// their boundary, as the distributed routine gives it. It is the routine's
+/// constant continuation of the grid, not a calibration of this point
+/// (Paper II attempts no extrapolation beyond its grid).
 pub const IERR_OUTSIDE: i32 = 1;
-/// Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a point outside
-/// the physical window (Teff, log g or tau: [`TEFF_MIN`], [`TAU_MIN`]), a
-/// null pointer, or an unknown name.
+/// Invalid argument: NaN, Inf, Teff <= 0, tau <= 0, T <= 0, a subnormal
+/// number (nonzero, below 2.2e-308 in magnitude), a point outside the
+/// physical window (Teff, log g or tau: the window constants below), a null
+/// pointer, or an unknown name.
 pub const IERR_INVALID: i32 = -1;
 /// Data not available: no Hopf-function table loaded, or the data file could
 /// not be read or parsed.
@@ -24,7 +27,8 @@ pub const IERR_NO_DATA: i32 = -2;
 pub const IERR_NO_SOLUTION: i32 = -3;
 /// TTAU_INIT called after the grid was already loaded from another source,
 /// TTAU_SET_RELATION after another relation was already in use, or
-/// TTAU_SET_TRIANGULATION after the grid was loaded with another.
+/// TTAU_SET_TRIANGULATION after the grid was loaded with another (a load
+/// that failed loaded nothing, and fixes nothing).
 pub const IERR_ALREADY_LOADED: i32 = -4;
 /// Internal error: a bug in trampedach was caught at the library boundary.
 pub const IERR_INTERNAL: i32 = -5;
@@ -39,23 +43,24 @@ pub const IERR_OPACITY: i32 = -6;
 /// Inside it but outside the grid the answer is IERR 1 and the nearest
 /// boundary value. docs/fortran-and-c.md argues for the bounds.
 pub const TEFF_MIN: f64 = 100.0;
-/// Upper end of the Teff window, K (see [`TEFF_MIN`]).
+/// Upper end of the Teff window, K (the window is described above).
 pub const TEFF_MAX: f64 = 1.0e6;
-/// Lower end of the log g window (see [`TEFF_MIN`]).
+/// Lower end of the log g window (the window is described above).
 pub const LOG_G_MIN: f64 = -3.0;
-/// Upper end of the log g window (see [`TEFF_MIN`]).
+/// Upper end of the log g window (the window is described above).
 pub const LOG_G_MAX: f64 = 10.0;
 
-/// The optical depths the routines work at, [`TAU_MIN`, `TAU_MAX`]. A tau
+/// The optical depths the routines work at, TAU_MIN to TAU_MAX. A tau
 /// deeper than any star's centre (the Sun's is about 1e12 deep) is a wrong
-/// argument. A positive tau above TAU_MIN is taken as TAU_MIN by the T(tau)
-/// routines: q is constant that high (every relation holds it above
-/// log10 tau = -5), so every value is the same to the last bit, and codes
+/// argument. A positive tau above TAU_MIN (smaller) is taken as TAU_MIN by
+/// the T(tau) routines, unless it is subnormal (a wrong argument): q is
+/// constant that high (every relation holds it above log10 tau = -5), so
+/// every value is the same to the last bit, and codes
 /// that pass a tiny tau for "the top" keep working; the atmosphere's
 /// depths must be in the range. Inside it every formula of the relations
 /// and the atmosphere stays within the doubles.
 pub const TAU_MIN: f64 = 1.0e-100;
-/// The deepest optical depth any routine takes (see [`TAU_MIN`]).
+/// The deepest optical depth any routine takes (the range is described above).
 pub const TAU_MAX: f64 = 1.0e100;
 
 /// Every IERR code, in the order of the documentation.
@@ -105,6 +110,15 @@ pub enum Error {
     /// argument looks like (single precision passed for double, a unit slip).
     Unphysical {
         /// Argument name as the caller knows it (`"teff"` or `"log_g"`).
+        name: &'static str,
+        /// The value passed.
+        value: f64,
+    },
+    /// A subnormal number (nonzero, below 2.2e-308 in magnitude): no star's
+    /// Teff, log g, depth, temperature or opacity, and what a wrong argument
+    /// looks like (two REAL*4 of a COMMON block read as one double).
+    Subnormal {
+        /// Argument name as the caller knows it.
         name: &'static str,
         /// The value passed.
         value: f64,
@@ -233,7 +247,12 @@ impl Error {
     /// The IERR code of this error (see the `IERR_*` constants).
     pub fn code(&self) -> i32 {
         match self {
-            Error::InvalidArgument { .. } | Error::Unphysical { .. } | Error::NullArgument { .. } | Error::BlankArgument { .. } | Error::UnknownName { .. } => {
+            Error::InvalidArgument { .. }
+            | Error::Unphysical { .. }
+            | Error::Subnormal { .. }
+            | Error::NullArgument { .. }
+            | Error::BlankArgument { .. }
+            | Error::UnknownName { .. } => {
                 IERR_INVALID
             }
             Error::NoSolarSimulation { .. } => IERR_NO_DATA,
@@ -283,6 +302,11 @@ impl fmt::Display for Description<'_> {
                 write!(f, "invalid argument: {name} = {}, expected {expected}", Number(*value))
             }
             Error::Unphysical { name, value } => unphysical(f, name, *value),
+            Error::Subnormal { name, value } => write!(
+                f,
+                "invalid argument: {name} = {} is a subnormal number (nonzero, below 2.2e-308 in magnitude), no star's value: {WRONG_ARGUMENT}",
+                Number(*value)
+            ),
             Error::NullArgument { name, expected } => write!(f, "invalid argument: {name} is a null pointer, expected {expected}"),
             Error::BlankArgument { name, expected } => write!(f, "invalid argument: {name} is blank, expected {expected}"),
             Error::Outside { teff, log_g, nearest_teff, nearest_log_g } => write!(
@@ -349,18 +373,14 @@ impl fmt::Display for Description<'_> {
     }
 }
 
-/// The message of [`Error::Unphysical`].
+/// What a value no star has most likely is.
+const WRONG_ARGUMENT: &str = "this looks like a wrong argument (single precision passed for double precision, the arguments swapped, or a unit slip)";
+
+/// The message of [`Error::Unphysical`] (the name as the caller knows it:
+/// `teff` or `TEFF` has its unit).
 fn unphysical(f: &mut fmt::Formatter<'_>, name: &str, value: f64) -> fmt::Result {
-    let (unit, low, high) = if name == "teff" { (" K", TEFF_MIN, TEFF_MAX) } else { ("", LOG_G_MIN, LOG_G_MAX) };
-    write!(
-        f,
-        "invalid argument: {name} = {}{unit} is outside [{}, {}]{unit}, where every star is: \
-         this looks like a wrong argument (single precision passed for double precision, \
-         the arguments swapped, or a unit slip)",
-        Number(value),
-        Number(low),
-        Number(high)
-    )
+    let (unit, low, high) = if name.eq_ignore_ascii_case("teff") { (" K", TEFF_MIN, TEFF_MAX) } else { ("", LOG_G_MIN, LOG_G_MAX) };
+    write!(f, "invalid argument: {name} = {}{unit} is outside [{}, {}]{unit}, where every star is: {WRONG_ARGUMENT}", Number(value), Number(low), Number(high))
 }
 
 impl fmt::Display for Error {
@@ -438,11 +458,24 @@ pub(crate) fn is_finite(x: f64) -> bool {
     x.to_bits() & !(1 << 63) < f64::INFINITY.to_bits()
 }
 
+/// x subnormal (nonzero, below f64::MIN_POSITIVE in magnitude), by its bits:
+/// without the sign, the bits of a subnormal are those of 1 to 2^52 - 1.
+#[inline(always)]
+pub(crate) fn is_subnormal(x: f64) -> bool {
+    (x.to_bits() << 1).wrapping_sub(2) < (1 << 53) - 2
+}
+
+/// Refuse a subnormal argument: no physical value of any routine is one.
+#[inline(always)]
+pub(crate) fn not_subnormal(name: &'static str, value: f64) -> Result<f64, Error> {
+    if is_subnormal(value) { Err(Error::Subnormal { name, value }) } else { Ok(value) }
+}
+
 /// Check a point of the HR plane: Teff finite and > 0 (K), log g finite,
 /// and both inside the physical window.
 #[inline(always)]
 pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
-    let (teff, log_g) = (positive("teff", teff)?, finite("log_g", log_g)?);
+    let (teff, log_g) = (positive("teff", teff)?, finite("log_g", not_subnormal("log_g", log_g)?)?);
     if !within(teff, TEFF_MIN, TEFF_MAX) {
         return Err(Error::Unphysical { name: "teff", value: teff });
     }
@@ -453,16 +486,18 @@ pub(crate) fn check_point(teff: f64, log_g: f64) -> Result<(f64, f64), Error> {
 }
 
 /// Check an optical depth of the T(tau) routines: > 0 and at most
-/// [`TAU_MAX`]; one above [`TAU_MIN`] is taken as TAU_MIN.
+/// [`TAU_MAX`]; a normal one below [`TAU_MIN`] is taken as TAU_MIN.
 #[inline(always)]
 pub(crate) fn depth(name: &'static str, tau: f64) -> Result<f64, Error> {
-    if within(tau, f64::from_bits(1), f64::from_bits(TAU_MIN.to_bits() - 1)) { Ok(TAU_MIN) } else { depth_in_range(name, tau) }
+    if within(tau, f64::MIN_POSITIVE, f64::from_bits(TAU_MIN.to_bits() - 1)) { Ok(TAU_MIN) } else { depth_in_range(name, tau) }
 }
 
 /// Check an optical depth of the atmosphere: in [`TAU_MIN`, `TAU_MAX`].
 pub(crate) fn depth_in_range(name: &'static str, tau: f64) -> Result<f64, Error> {
     if within(tau, TAU_MIN, TAU_MAX) {
         Ok(tau)
+    } else if is_subnormal(tau) {
+        Err(Error::Subnormal { name, value: tau })
     } else if positive_finite(tau) {
         Err(Error::InvalidArgument { name, value: tau, expected: "an optical depth in [1e-100, 1e100] (no star's is outside)" })
     } else {
@@ -472,7 +507,9 @@ pub(crate) fn depth_in_range(name: &'static str, tau: f64) -> Result<f64, Error>
 
 /// Check that `value` is finite and strictly positive.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, Error> {
-    if positive_finite(value) {
+    if is_subnormal(value) {
+        Err(Error::Subnormal { name, value })
+    } else if positive_finite(value) {
         Ok(value)
     } else {
         Err(Error::InvalidArgument { name, value, expected: "a finite number > 0" })
@@ -489,7 +526,10 @@ mod tests {
     #[test]
     fn comparisons_by_bits_agree_with_those_of_doubles() {
         let next = |x: f64, k: i64| f64::from_bits((x.to_bits() as i64 + k) as u64);
-        let mut values = vec![f64::NAN, -f64::NAN, 0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, 5e-324, -5e-324, f64::MAX, -f64::MAX, f64::MIN_POSITIVE];
+        let mut values = vec![f64::NAN, -f64::NAN, 0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, 5e-324, -5e-324, f64::MAX, -f64::MAX];
+        for x in [f64::MIN_POSITIVE, 2.2e-308, 5.35e-315] {
+            values.extend([x, next(x, 1), next(x, -1), -x]);
+        }
         for x in [TEFF_MIN, TEFF_MAX, LOG_G_MIN, LOG_G_MAX, TAU_MIN, TAU_MAX, 1.0, -1.0, 5772.0] {
             values.extend([x, next(x, 1), next(x, -1), -x]);
         }
@@ -502,6 +542,7 @@ mod tests {
             }
             assert_eq!(positive_finite(x), x > 0.0 && x.is_finite(), "{x}");
             assert_eq!(is_finite(x), x.is_finite(), "{x}");
+            assert_eq!(is_subnormal(x), x != 0.0 && x.abs() < f64::MIN_POSITIVE, "{x}");
         }
         assert!(checked > 200, "{checked}");
     }

@@ -324,7 +324,8 @@ impl Locator {
     }
 
     /// [`Locator::locate_by_cells`] beyond the table: outside the bounding
-    /// box (so outside the triangles), within the physical window (the
+    /// box (so outside the triangles), within the physical window and not
+    /// subnormal (the
     /// general path answers every other point, NaN included: ordered
     /// comparisons fail on it, and nothing is computed before them).
     fn far(&self, u: f64, v: f64) -> Option<Weights> {
@@ -333,8 +334,9 @@ impl Locator {
         // decides at the ends).
         const U_MIN: f64 = 2.000001;
         const U_MAX: f64 = 5.999999;
-        // By the bits (v may be a NaN: see error::within).
-        let window = crate::error::within(u, U_MIN, U_MAX) & crate::error::within(v, LOG_G_MIN, LOG_G_MAX);
+        // By the bits (v may be a NaN: see error::within). A subnormal log g
+        // is a wrong argument, for the general path to refuse.
+        let window = crate::error::within(u, U_MIN, U_MAX) & crate::error::within(v, LOG_G_MIN, LOG_G_MAX) & !crate::error::is_subnormal(v);
         (window && !self.in_box(u, v)).then(|| self.outside(u, v))
     }
 

@@ -6,7 +6,7 @@ use crate::error::Error;
 /// A point outside the grid, and the boundary point its values come from.
 ///
 /// The nearest point is kept as found, in (log10 Teff, log g): its Teff is
-/// computed only when asked for, so that an extrapolated value costs no
+/// computed only when asked for, so that a value outside the grid costs no
 /// more than an interpolated one.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outside {

@@ -15,6 +15,9 @@ use std::process::Command;
 
 use trampedach::ffi::{self, FInt};
 
+/// The real data file, which loads.
+const REAL: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/TtauFeH0.dat");
+
 /// One call's IERR and the thread's message after it.
 fn report(ierr: FInt) {
     let mut buf = vec![b' '; 600];
@@ -57,6 +60,9 @@ fn child() {
     report(hopf());
     report(init(&path));
     report(init("/another/TtauFeH0.dat"));
+    // A load that failed loaded nothing: the real file loads now.
+    report(init(REAL));
+    report(alpha());
     let mut n = 0;
     unsafe { ffi::ttau_load_count_(&mut n) };
     println!("LOADS {n}");
@@ -109,10 +115,13 @@ fn garbage(bytes: usize) -> Vec<u8> {
     v
 }
 
-/// Every later call gets the same -2 and the same message; another path -4.
+/// Every later call gets the same -2 and the same message, TTAU_INIT with the
+/// same path tries again and fails the same way, another missing path fails
+/// on its own, and the real file then loads: a failed load loaded nothing.
 fn assert_refused(path: &Path, by_init: bool, line: Option<usize>, reason: &str) {
     let (results, loads) = run(path, by_init);
-    assert_eq!(loads, 1, "one load");
+    // The failed load, the retry with the same path, the other path, the real file.
+    assert_eq!(loads, 4, "{results:?}");
     let (first_code, first_msg) = &results[0];
     let name = path.display().to_string();
     assert_eq!(*first_code, -2, "{name}: {first_msg}");
@@ -132,11 +141,17 @@ fn assert_refused(path: &Path, by_init: bool, line: Option<usize>, reason: &str)
         }
     }
     assert!(first_msg.contains(reason), "message says '{reason}': {first_msg}");
-    let (last, before) = results.split_last().unwrap();
-    for (code, msg) in before {
+    assert!(first_msg.ends_with("; nothing was loaded: CALL TTAU_INIT may try again (a file, or 'table1')"), "{first_msg}");
+    let n = results.len();
+    let (failed, [another, real, alpha]) = results.split_at(n - 3) else { panic!("{results:?}") };
+    // alpha, alpha, q (and, by TRAMPEDACH_DATA, the first TTAU_INIT of the
+    // same path): the same -2 and message; the retry of the same path too.
+    for (code, msg) in failed {
         assert_eq!((*code, msg), (-2, first_msg), "every later call: same -2, same message");
     }
-    assert_eq!(last.0, -4, "TTAU_INIT with another path after the load: {}", last.1);
+    assert_eq!(another.0, -2, "{}", another.1);
+    assert!(another.1.starts_with("cannot read data file /another/TtauFeH0.dat: "), "{}", another.1);
+    assert_eq!((real.0, alpha.0), (0, 0), "the real file after the failed ones: {results:?}");
     // Beyond the file names they repeat, messages fit in TTAU_ERRMSG_MAX.
     for (_, msg) in &results {
         let names = msg.matches(name.as_str()).count() * name.len() + msg.matches("/another/TtauFeH0.dat").count() * 21;
@@ -145,7 +160,7 @@ fn assert_refused(path: &Path, by_init: bool, line: Option<usize>, reason: &str)
 }
 
 #[test]
-fn refused_files_give_minus_2_with_file_line_and_reason_and_stay_refused() {
+fn refused_files_give_minus_2_with_file_line_and_reason_and_load_nothing() {
     let dir = Dir(std::env::temp_dir().join(format!("trampedach-bad-files-{}", std::process::id())));
     std::fs::create_dir_all(&dir.0).unwrap();
     let t = text();
@@ -215,11 +230,15 @@ fn windows_line_endings_load() {
         let (results, loads) = run(&path, by_init);
         assert_eq!(loads, 1);
         // init (when by TTAU_INIT), alpha, alpha, q, init with the same path: all 0;
-        // another path: -4.
-        let (last, before) = results.split_last().unwrap();
-        assert!(before.iter().all(|(c, _)| *c == 0), "{results:?}");
-        assert_eq!(last.0, -4);
-        assert!(last.1.contains("already loaded from file") && last.1.contains("crlf.dat"), "{}", last.1);
+        // another path, and the real file: -4; alpha: 0.
+        let n = results.len();
+        assert!(results[..n - 3].iter().all(|(c, _)| *c == 0), "{results:?}");
+        for (code, msg) in &results[n - 3..n - 1] {
+            assert_eq!(*code, -4);
+            assert!(msg.contains("already loaded from file") && msg.contains("crlf.dat"), "{msg}");
+            assert!(msg.ends_with("a process loads one grid, at its first use: CALL TTAU_INIT before any other routine"), "{msg}");
+        }
+        assert_eq!(results[n - 1].0, 0);
     }
 }
 
@@ -231,7 +250,7 @@ fn blank_path_is_an_invalid_argument() {
     let mut buf = vec![b' '; 600];
     unsafe { ffi::ttau_errmsg_(buf.as_mut_ptr().cast::<c_char>(), buf.len()) };
     let msg = String::from_utf8_lossy(&buf).trim_end().to_string();
-    assert_eq!(msg, "invalid argument: path is blank, expected a data file's name, or 'table1'");
+    assert_eq!(msg, "invalid argument: PATH is blank, expected a data file's name, or 'table1'");
     let mut n = -1;
     unsafe { ffi::ttau_load_count_(&mut n) };
     assert_eq!(n, 0, "a refused TTAU_INIT loads nothing");
@@ -245,5 +264,5 @@ fn null_arguments_are_named_in_words() {
     let mut buf = vec![b' '; 600];
     unsafe { ffi::ttau_errmsg_(buf.as_mut_ptr().cast::<c_char>(), buf.len()) };
     let msg = String::from_utf8_lossy(&buf).trim_end().to_string();
-    assert_eq!(msg, "invalid argument: teff is a null pointer, expected a variable holding the value");
+    assert_eq!(msg, "invalid argument: TEFF is a null pointer, expected a variable holding the value");
 }

@@ -247,10 +247,16 @@ fn beyond_the_table_q_is_held_and_its_derivative_is_zero() {
     }
     // Above 1e-100, as at 1e-100: the top's q, bit for bit, and the top's T.
     let t_top = grid.t_of_tau(teff, log_g, 1e-100).unwrap().value;
-    for tau in [1e-101, 1e-300, 5e-324] {
+    for tau in [1e-101, 1e-300, f64::MIN_POSITIVE] {
         let h = grid.hopf_q(teff, log_g, tau).unwrap().value;
         assert_eq!((h.q, h.dq_dtau), (top.q, 0.0), "tau {tau}");
         assert_eq!(grid.t_of_tau(teff, log_g, tau).unwrap().value, t_top, "tau {tau}");
+    }
+    // A subnormal tau is no star's: a wrong argument (REAL*4 bytes read as a double).
+    for tau in [5e-324, 2.2e-308] {
+        let e = grid.hopf_q(teff, log_g, tau).unwrap_err();
+        assert_eq!(e.code(), trampedach::error::IERR_INVALID, "tau {tau}");
+        assert!(e.to_string().contains("is a subnormal number") && e.to_string().contains("looks like a wrong argument"), "{e}");
     }
     // Below 1e100: no star's optical depth, a wrong argument.
     for tau in [1.0001e100, 1e300, f64::MAX] {

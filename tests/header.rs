@@ -66,6 +66,14 @@ fn every_routine_has_its_three_names() {
     assert!(names.contains(&"tau_of_T_"), "the literal spelling of TAU_OF_T");
 }
 
+/// The header is for C readers: no Rust doc links (`[`NAME`]`) in its comments.
+#[test]
+fn header_comments_have_no_rust_doc_links() {
+    let h = repo("include/trampedach.h");
+    let links: Vec<&str> = h.lines().filter(|l| l.contains("[`")).collect();
+    assert!(links.is_empty(), "Rust doc links in the header: {links:?}");
+}
+
 #[test]
 fn header_has_the_version_macros_of_the_crate() {
     let h = repo("include/trampedach.h");

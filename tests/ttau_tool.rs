@@ -466,3 +466,35 @@ fn the_overlap_check_sees_an_overlap() {
     assert!(o.iter().any(|o| o.starts_with("30 and the marker")), "{o:?}");
     std::fs::remove_dir_all(dir).unwrap();
 }
+
+/// A picture that cannot be written: one line on stderr, `ttau: cannot write
+/// FILE: why`, status 1 (not the usage status 2), for every drawing command
+/// and format, and nothing on stdout.
+#[test]
+fn an_unwritable_picture_is_one_clean_line_and_status_1() {
+    let dir = workdir("unwritable");
+    let a_directory = dir.join("picture.png");
+    std::fs::create_dir_all(&a_directory).unwrap();
+    let a_directory = a_directory.to_str().unwrap().to_string();
+    let mut checked = 0;
+    for command in [vec!["map"], vec!["map", "--compare"], vec!["profile", "5772", "4.438"]] {
+        for (file, why) in [
+            ("/nonexistent/dir/a.png".to_string(), "No such file or directory"),
+            ("/nonexistent/dir/a.svg".to_string(), "No such file or directory"),
+            (a_directory.clone(), "Is a directory"),
+        ] {
+            let mut args = command.clone();
+            args.extend(["--out", file.as_str()]);
+            let (code, out, err) = ttau(&args);
+            assert_eq!(code, 1, "{args:?}: {err}");
+            assert_eq!(err, format!("ttau: cannot write {file}: {why}\n"), "{args:?}");
+            assert_eq!(out, "", "{args:?}");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 9);
+    // A name without .svg or .png stays a usage error.
+    let (code, _, err) = ttau(&["map", "--out", "/nonexistent/a.jpg"]);
+    assert_eq!(code, 2, "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -195,12 +195,48 @@ pub(super) fn last_error() -> Option<Error> {
 /// is one, how to fix it with this interface.
 pub(super) struct AbiMessage<'a>(pub &'a Error);
 
+/// An argument's name as the routines of the header and the Fortran module
+/// call it (the core names it as Rust does).
+fn abi_name(name: &'static str) -> &'static str {
+    match name {
+        "teff" => "TEFF",
+        "log_g" => "LOGG",
+        "tau" => "TAU",
+        "t" => "T",
+        "tau_base" => "TAUB",
+        "kappa" => "KAPPA",
+        "kap" => "KAP",
+        "tol" => "TOL",
+        "prad_top" => "PRAD_TOP",
+        "path" => "PATH",
+        "n" => "N",
+        "output" => "an output",
+        other => other,
+    }
+}
+
+/// The error with its argument's name in the words of the interface.
+fn with_abi_name(e: &Error) -> Option<Error> {
+    Some(match *e {
+        Error::InvalidArgument { name, value, expected } => Error::InvalidArgument { name: abi_name(name), value, expected },
+        Error::Unphysical { name, value } => Error::Unphysical { name: abi_name(name), value },
+        Error::Subnormal { name, value } => Error::Subnormal { name: abi_name(name), value },
+        Error::NullArgument { name, expected } => Error::NullArgument { name: abi_name(name), expected },
+        Error::BlankArgument { name, expected } => Error::BlankArgument { name: abi_name(name), expected },
+        _ => return None,
+    })
+}
+
 impl fmt::Display for AbiMessage<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.0.description())?;
+        match with_abi_name(self.0) {
+            Some(renamed) => write!(f, "{}", renamed.description())?,
+            None => write!(f, "{}", self.0.description())?,
+        }
         let hint = match self.0 {
             Error::NoHopfTable { .. } => "q(tau) needs a grid file: CALL TTAU_INIT with one, or name no source (no TTAU_INIT, no TRAMPEDACH_DATA) for the embedded TtauFeH0.dat",
-            Error::AlreadyLoaded { .. } => "CALL TTAU_INIT before any other routine",
+            Error::Io { .. } | Error::Parse { .. } => "nothing was loaded: CALL TTAU_INIT may try again (a file, or 'table1')",
+            Error::AlreadyLoaded { .. } => "a process loads one grid, at its first use: CALL TTAU_INIT before any other routine",
             Error::AlreadyFixed { what: "triangulation", .. } => "CALL TTAU_SET_TRIANGULATION before any other routine (TRAMPEDACH_TRIANGULATION also fixes it)",
             Error::AlreadyFixed { .. } => "CALL TTAU_SET_RELATION before the first routine that uses q (TRAMPEDACH_TTAU also fixes it)",
             Error::Internal { .. } => "please report it",

@@ -6,11 +6,14 @@
 //! embedded `TtauFeH0.dat`; the source `table1` is the compiled-in Table 1
 //! (alpha and sigma only). Its triangles are those of the topology chosen by
 //! `TTAU_SET_TRIANGULATION`, else `TRAMPEDACH_TRIANGULATION`, else the
-//! routine's. The outcome of that one load, grid or error, is kept for the
-//! life of the process. The T(tau) relation is fixed likewise, by
-//! `TTAU_SET_RELATION` or `TRAMPEDACH_TTAU`.
+//! routine's. A grid that has loaded is kept for the life of the process. A
+//! load that failed loaded nothing: its error answers every call until a
+//! later `TTAU_INIT` (or `TTAU_SET_TRIANGULATION`) tries again. The T(tau)
+//! relation is fixed by its first use, by `TTAU_SET_RELATION` or
+//! `TRAMPEDACH_TTAU`; an invalid name in the environment fixes nothing.
 
 use std::sync::atomic::{AtomicI32, AtomicPtr, AtomicU64, Ordering};
+use std::sync::{Mutex, MutexGuard};
 
 use once_cell::sync::OnceCell;
 
@@ -21,46 +24,91 @@ use crate::relation::Relation;
 use crate::triangulation::Topology;
 use super::FInt;
 
-/// The one load of the process: what was asked for, and its outcome.
+/// The grid of the process, once a load has succeeded.
 pub(super) struct Loaded {
     /// The source given (TTAU_INIT or TRAMPEDACH_DATA), or None for the embedded file.
     path: Option<String>,
-    pub(super) grid: Result<Grid, Error>,
+    pub(super) grid: Grid,
 }
 
-pub(super) static LOADED: OnceCell<Loaded> = OnceCell::new();
+/// Set once, by the first load that succeeds; read without a lock.
+static LOADED: OnceCell<Loaded> = OnceCell::new();
 
-/// How many times a grid load was started in this process (0 or 1: the
-/// thread tests count it).
+/// What a load needs and leaves behind before a grid is loaded. Every load
+/// runs under this lock, so that threads racing the first call (or a
+/// retry) load once, and a triangulation chosen meanwhile is not lost.
+struct Pending {
+    /// TTAU_SET_TRIANGULATION's choice (the first one wins).
+    topology: Option<Topology>,
+    /// The error of the last load, if it failed: the answer of every call
+    /// until TTAU_INIT or TTAU_SET_TRIANGULATION lets a load try again.
+    failed: Option<Error>,
+}
+
+static PENDING: Mutex<Pending> = Mutex::new(Pending { topology: None, failed: None });
+
+/// The lock of [`PENDING`]. A panic under it (caught at the boundary) leaves
+/// the state as it was, so a poisoned lock is used as it is.
+fn pending() -> MutexGuard<'static, Pending> {
+    PENDING.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// How many grid loads this process has started: 1 after the first use,
+/// more only if a load failed and was tried again (the thread tests count it).
 pub(super) static LOADS: AtomicI32 = AtomicI32::new(0);
 
-fn load(path: Option<String>) -> Loaded {
+/// Load the grid from `path` (None: TRAMPEDACH_DATA, else the embedded
+/// file), under the lock; keep the grid, or the error.
+fn load(pending: &mut Pending, path: Option<String>) -> Result<&'static Grid, Error> {
     LOADS.fetch_add(1, Ordering::SeqCst);
     install_quiet_panic_hook();
     let path = path.or_else(|| std::env::var("TRAMPEDACH_DATA").ok().filter(|p| !p.trim().is_empty()));
-    let grid = topology().and_then(|topology| Grid::load(path.as_deref(), topology));
-    Loaded { path, grid }
+    let topology = match pending.topology {
+        Some(t) => Ok(t),
+        None => env_topology(),
+    };
+    match topology.and_then(|topology| Grid::load(path.as_deref(), topology)) {
+        Ok(grid) => {
+            pending.failed = None;
+            // Under the lock and with LOADED unset, this set is the only one.
+            let loaded = LOADED.get_or_init(|| Loaded { path, grid });
+            GRID.store((&loaded.grid as *const Grid).cast_mut(), Ordering::Release);
+            Ok(&loaded.grid)
+        }
+        Err(e) => {
+            pending.failed = Some(e.clone());
+            Err(e)
+        }
+    }
 }
 
 /// The process's grid, loaded on first use.
+#[inline]
 pub(super) fn grid() -> Result<&'static Grid, Error> {
-    publish(LOADED.get_or_init(|| load(None))).grid.as_ref().map_err(Clone::clone)
+    match LOADED.get() {
+        Some(loaded) => Ok(&loaded.grid),
+        None => first_grid(),
+    }
 }
 
-/// The grid's address once it has loaded without error (else null), for
-/// the fast paths: one load and a test, where LOADED's state and its
-/// outcome are two of each.
+/// [`grid`] before a load has succeeded: load it, or give the failed load's error.
+#[cold]
+fn first_grid() -> Result<&'static Grid, Error> {
+    let mut pending = pending();
+    if let Some(loaded) = LOADED.get() {
+        return Ok(&loaded.grid);
+    }
+    match &pending.failed {
+        Some(e) => Err(e.clone()),
+        None => load(&mut pending, None),
+    }
+}
+
+/// The grid's address once it has loaded (else null), for the fast paths:
+/// one load and a test.
 static GRID: AtomicPtr<Grid> = AtomicPtr::new(std::ptr::null_mut());
 
-/// Make the outcome of the load known to [`loaded_grid`].
-fn publish(loaded: &'static Loaded) -> &'static Loaded {
-    if let Ok(g) = &loaded.grid {
-        GRID.store((g as *const Grid).cast_mut(), Ordering::Release);
-    }
-    loaded
-}
-
-/// The grid, if it has loaded without error.
+/// The grid, if it has loaded.
 #[inline(always)]
 pub(super) fn loaded_grid() -> Option<&'static Grid> {
     let p = GRID.load(Ordering::Acquire);
@@ -71,31 +119,39 @@ pub(super) fn loaded_grid() -> Option<&'static Grid> {
     unsafe { p.cast_const().as_ref() }
 }
 
-/// The triangulation of the process: chosen by TTAU_SET_TRIANGULATION,
-/// else by TRAMPEDACH_TRIANGULATION (read once, by the load), else the
-/// routine's.
-static TOPOLOGY: OnceCell<Result<Topology, Error>> = OnceCell::new();
-
-fn topology() -> Result<Topology, Error> {
-    TOPOLOGY
-        .get_or_init(|| match std::env::var("TRAMPEDACH_TRIANGULATION") {
-            Ok(name) if !name.trim().is_empty() => Topology::from_name(&name),
-            _ => Ok(Topology::Routine),
-        })
-        .clone()
+/// TRAMPEDACH_TRIANGULATION, read once: the routine's when unset.
+fn env_topology() -> Result<Topology, Error> {
+    static ENV: OnceCell<Result<Topology, Error>> = OnceCell::new();
+    ENV.get_or_init(|| match std::env::var("TRAMPEDACH_TRIANGULATION") {
+        Ok(name) if !name.trim().is_empty() => Topology::from_name(&name),
+        _ => Ok(Topology::Routine),
+    })
+    .clone()
 }
 
-/// The T(tau) relation of the process: chosen by TTAU_SET_RELATION, else
-/// by TRAMPEDACH_TTAU (read once, by the first call that uses q), else the grid.
-static RELATION: OnceCell<Result<Relation, Error>> = OnceCell::new();
+/// The T(tau) relation of the process, once fixed: by TTAU_SET_RELATION,
+/// else by TRAMPEDACH_TTAU at the first call that uses q, else the grid.
+static RELATION: OnceCell<Relation> = OnceCell::new();
 
+/// TRAMPEDACH_TTAU, read once: None when unset.
+fn env_relation() -> Result<Option<Relation>, Error> {
+    static ENV: OnceCell<Result<Option<Relation>, Error>> = OnceCell::new();
+    ENV.get_or_init(|| match std::env::var("TRAMPEDACH_TTAU") {
+        Ok(name) if !name.trim().is_empty() => Relation::from_name(&name).map(Some),
+        _ => Ok(None),
+    })
+    .clone()
+}
+
+/// The process's relation, fixed by this call if it is the first to use one.
 fn relation() -> Result<Relation, Error> {
-    RELATION
-        .get_or_init(|| match std::env::var("TRAMPEDACH_TTAU") {
-            Ok(name) if !name.trim().is_empty() => Relation::from_name(&name),
-            _ => Ok(Relation::Grid),
-        })
-        .clone()
+    if let Some(r) = RELATION.get() {
+        return Ok(*r);
+    }
+    // An invalid TRAMPEDACH_TTAU fixes nothing: each call says so, and
+    // TTAU_SET_RELATION may still choose.
+    let wanted = env_relation()?.unwrap_or(Relation::Grid);
+    Ok(*RELATION.get_or_init(|| wanted))
 }
 
 /// The process's relation on the process's grid.
@@ -113,6 +169,7 @@ const NO_PRAD_TOP: u64 = 1 << 63;
 pub(super) const TOL_RANGE: (f64, f64) = (1e-14, 1e-2);
 
 pub(super) fn set_atmosphere(tol: f64, prad_top: FInt) -> Result<(), Error> {
+    crate::error::not_subnormal("tol", tol)?;
     if !(tol == 0.0 || (TOL_RANGE.0..=TOL_RANGE.1).contains(&tol)) {
         return Err(Error::InvalidArgument { name: "tol", value: tol, expected: "0 (the default) or a tolerance in [1e-14, 1e-2]" });
     }
@@ -137,7 +194,7 @@ pub(super) fn atmosphere() -> Result<crate::Atmosphere<'static>, Error> {
 /// paths' test (they answer only for the grid relation).
 #[inline(always)]
 pub(super) fn grid_relation_fixed() -> bool {
-    matches!(RELATION.get(), Some(Ok(Relation::Grid)))
+    matches!(RELATION.get(), Some(Relation::Grid))
 }
 
 /// The grid, published once it has loaded and the relation is fixed as
@@ -172,17 +229,9 @@ pub(super) fn publish_grid_relation() {
 
 /// Fix a choice held in `cell`: the first one wins; the same one again is
 /// fine; another is too late (IERR -4).
-fn fix<T: Copy + PartialEq>(cell: &OnceCell<Result<T, Error>>, wanted: T, what: &'static str, name: fn(T) -> &'static str) -> Result<(), Error> {
-    let mut set_here = false;
-    let active = cell.get_or_init(|| {
-        set_here = true;
-        Ok(wanted)
-    });
-    match active {
-        Ok(r) if set_here || *r == wanted => Ok(()),
-        Ok(r) => Err(Error::AlreadyFixed { what, requested: name(wanted), active: name(*r) }),
-        Err(_) => Err(Error::AlreadyFixed { what, requested: name(wanted), active: "(an invalid name in the environment)" }),
-    }
+fn fix<T: Copy + PartialEq>(cell: &OnceCell<T>, wanted: T, what: &'static str, name: fn(T) -> &'static str) -> Result<(), Error> {
+    let active = *cell.get_or_init(|| wanted);
+    if active == wanted { Ok(()) } else { Err(Error::AlreadyFixed { what, requested: name(wanted), active: name(active) }) }
 }
 
 pub(super) fn set_relation(name: &[u8]) -> Result<(), Error> {
@@ -190,34 +239,48 @@ pub(super) fn set_relation(name: &[u8]) -> Result<(), Error> {
     fix(&RELATION, wanted, "T(tau) relation", Relation::name)
 }
 
+/// Choose the triangulation: before a grid has loaded, the first choice
+/// wins and lets a failed load try again; after, only the grid's own is fine.
 pub(super) fn set_triangulation(name: &[u8]) -> Result<(), Error> {
     let wanted = Topology::from_name(&String::from_utf8_lossy(name))?;
-    // After the load the grid's own topology is the one in use.
-    if let Some(Loaded { grid: Ok(g), .. }) = LOADED.get() {
-        if g.topology() != wanted {
-            return Err(Error::AlreadyFixed { what: "triangulation", requested: wanted.name(), active: g.topology().name() });
+    let too_late = |active: Topology| Error::AlreadyFixed { what: "triangulation", requested: wanted.name(), active: active.name() };
+    if let Some(loaded) = LOADED.get() {
+        return if loaded.grid.topology() == wanted { Ok(()) } else { Err(too_late(loaded.grid.topology())) };
+    }
+    let mut pending = pending();
+    if let Some(loaded) = LOADED.get() {
+        return if loaded.grid.topology() == wanted { Ok(()) } else { Err(too_late(loaded.grid.topology())) };
+    }
+    match pending.topology {
+        Some(active) if active != wanted => Err(too_late(active)),
+        _ => {
+            pending.topology = Some(wanted);
+            pending.failed = None;
+            Ok(())
         }
     }
-    fix(&TOPOLOGY, wanted, "triangulation", Topology::name)
 }
 
+/// TTAU_INIT: load `path` now, unless a grid is loaded already (fine if from
+/// this same source, else too late). After a failed load it tries again.
 pub(super) fn init(path: &[u8]) -> Result<(), Error> {
     if path.is_empty() {
         return Err(Error::BlankArgument { name: "path", expected: "a data file's name, or 'table1'" });
     }
     let requested = String::from_utf8_lossy(path).into_owned();
-    let mut loaded_here = false;
-    let loaded = publish(LOADED.get_or_init(|| {
-        loaded_here = true;
-        load(Some(requested.clone()))
-    }));
-    if !loaded_here && loaded.path.as_deref() != Some(requested.as_str()) {
-        let source = match (&loaded.grid, &loaded.path) {
-            (Ok(g), _) => g.source().to_string(),
-            (Err(_), Some(p)) => format!("file {p} (which failed to load)"),
-            (Err(_), None) => "the embedded TtauFeH0.dat".to_string(),
-        };
-        return Err(Error::AlreadyLoaded { requested: requested.into(), loaded: source.into() });
+    let same_source = |loaded: &Loaded| {
+        if loaded.path.as_deref() == Some(requested.as_str()) {
+            Ok(())
+        } else {
+            Err(Error::AlreadyLoaded { requested: requested.as_str().into(), loaded: loaded.grid.source().to_string().into() })
+        }
+    };
+    if let Some(loaded) = LOADED.get() {
+        return same_source(loaded);
     }
-    loaded.grid.as_ref().map(|_| ()).map_err(Clone::clone)
+    let mut pending = pending();
+    if let Some(loaded) = LOADED.get() {
+        return same_source(loaded);
+    }
+    load(&mut pending, Some(requested.clone())).map(|_| ())
 }

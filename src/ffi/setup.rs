@@ -32,6 +32,8 @@ export! {
     /// Fortran: `CALL TTAU_INIT(PATH, IERR)`. IERR: 0 loaded (or already loaded
     /// from this same path), -1 blank path, -2 the file cannot be read or parsed
     /// (see TTAU_ERRMSG), -4 the grid was already loaded from another source.
+    /// A load that failed loaded nothing: a later TTAU_INIT tries again (racing
+    /// threads load once), and until then every routine returns the failure's -2.
     ///
     /// # Safety
     /// `path` must be valid for `path_len` bytes; `ierr` null or valid.
@@ -64,8 +66,9 @@ export! {
     /// trailing blanks ignored. Overrides TRAMPEDACH_TRIANGULATION.
     ///
     /// Fortran: `CALL TTAU_SET_TRIANGULATION(NAME, IERR)`. IERR: 0 (also
-    /// when that one is already in use), -1 unknown name, -4 the grid was
-    /// already loaded with the other.
+    /// when that one is already in use, and after a failed load, which it
+    /// lets the next call try again), -1 unknown name, -4 the grid was
+    /// already loaded with the other, or the other was chosen first.
     ///
     /// # Safety
     /// `name` must be valid for `name_len` bytes; `ierr` null or valid.
@@ -99,7 +102,8 @@ export! {
     ///
     /// Fortran: `CALL TTAU_SET_RELATION(NAME, IERR)`. IERR: 0 (also when that
     /// relation is already in use), -1 unknown name (the message lists the valid
-    /// ones), -4 another relation is already in use.
+    /// ones), -4 another relation is already in use. An invalid TRAMPEDACH_TTAU
+    /// fixes nothing: this call may still choose.
     ///
     /// # Safety
     /// `name` must be valid for `name_len` bytes; `ierr` null or valid.
@@ -233,9 +237,10 @@ export! {
 }
 
 export! {
-    /// How many times this process has loaded the grid: 0 before the first
-    /// call, 1 after it, never more (the load is done once, whatever the number
-    /// of threads). A diagnostic for tests; it does not load anything.
+    /// How many grid loads this process has started: 0 before the first call,
+    /// 1 after it (the load is done once, whatever the number of threads), one
+    /// more for each TTAU_INIT that retried after a failed load. A diagnostic
+    /// for tests; it does not load anything.
     ///
     /// Fortran: `CALL TTAU_LOAD_COUNT(N)`.
     ///

@@ -88,13 +88,13 @@ int main(void) {
     double tol = -1.0, nan_tol = NAN, big = 0.1, tol0 = 0.0, tol_fine = 1e-12;
     trampedach_int on = 1, off = 0, two = 2;
     ttau_set_atmosphere_(&tol, &off, &ierr);
-    check(ierr == -1 && strstr(message(), "tol") != NULL, "TTAU_SET_ATMOSPHERE: TOL < 0 gives -1 and a message");
+    check(ierr == -1 && strstr(message(), "TOL = ") != NULL, "TTAU_SET_ATMOSPHERE: TOL < 0 gives -1 and a message");
     trampedach_set_atmosphere(&nan_tol, &off, &ierr);
     check(ierr == -1, "TTAU_SET_ATMOSPHERE: TOL = NaN gives -1");
     ttau_set_atmosphere_(&big, &off, &ierr);
     check(ierr == -1, "TTAU_SET_ATMOSPHERE: TOL > 1e-2 gives -1");
     ttau_set_atmosphere_(&tol0, &two, &ierr);
-    check(ierr == -1 && strstr(message(), "prad_top") != NULL, "TTAU_SET_ATMOSPHERE: PRAD_TOP = 2 gives -1 and a message");
+    check(ierr == -1 && strstr(message(), "PRAD_TOP = ") != NULL, "TTAU_SET_ATMOSPHERE: PRAD_TOP = 2 gives -1 and a message");
     ttau_set_atmosphere_(NULL, &off, &ierr);
     check(ierr == -1, "TTAU_SET_ATMOSPHERE: null TOL gives -1");
     ttau_set_atmosphere_(&tol0, NULL, &ierr);
@@ -154,11 +154,11 @@ int main(void) {
     /* Bad arguments: -1. */
     double zero = 0.0, nan_ = NAN;
     ttau_atmosphere_(&teff, &logg, &zero, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
-    check(ierr == -1 && isnan(lnp) && strstr(message(), "tau_base") != NULL, "tau_base = 0: -1");
+    check(ierr == -1 && isnan(lnp) && strstr(message(), "TAUB = ") != NULL, "tau_base = 0: -1");
     ttau_atmosphere_(&teff, &logg, &nan_, power_law, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
     check(ierr == -1, "tau_base = NaN: -1");
     ttau_atmosphere_(&teff, &logg, &tb, NULL, &d, &lnp, &lnt, &dp_dteff, &dp_dg, &dp_dkap, &dt_dteff, &dt_dg, &ierr);
-    check(ierr == -1 && isnan(lnp) && strstr(message(), "kap") != NULL, "null KAP: -1");
+    check(ierr == -1 && isnan(lnp) && strstr(message(), "KAP is a null pointer") != NULL, "null KAP: -1");
 
     /* Outside the grid: 1 and finite values. */
     double hot = 9000.0;

@@ -94,7 +94,7 @@ int main(void) {
     double zero = 0.0, big = 1e300;
     hopf_q_(&teff, &logg, &zero, &q1, &d1, &e1);
     check(e1 == -1 && isnan(q1) && isnan(d1), "tau = 0");
-    check(strstr(message(), "invalid argument: tau") != NULL, "message names tau");
+    check(strstr(message(), "invalid argument: TAU") != NULL, "message names TAU");
     double hotter = 1e30;
     tau_of_t_(&teff, &logg, &hotter, &x1, &e1);
     check(e1 == 0 && x1 > 1e100, "T = 1e30 K is deep: tau = (4/3)(T/Teff)^4 - q");

@@ -30,11 +30,11 @@ C     By default P(0) = a T(0)**4/3: TTAU_PHOTOSPHERE's closed form.
 C     TTAU_SET_ATMOSPHERE: bad arguments give -1 and a message.
       CALL TTAU_SET_ATMOSPHERE(-1D0, 0, IERR)
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(IERR .EQ. -1 .AND. INDEX(MSG, 'tol') .GT. 0,
+      CALL CHECK(IERR .EQ. -1 .AND. INDEX(MSG, 'TOL = ') .GT. 0,
      &     'TTAU_SET_ATMOSPHERE: TOL < 0 gives -1')
       CALL TTAU_SET_ATMOSPHERE(0D0, 3, IERR)
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(IERR .EQ. -1 .AND. INDEX(MSG, 'prad_top') .GT. 0,
+      CALL CHECK(IERR .EQ. -1 .AND. INDEX(MSG, 'PRAD_TOP = ') .GT. 0,
      &     'TTAU_SET_ATMOSPHERE: PRAD_TOP = 3 gives -1')
 C     Without P(0): P = g tau/kappa.
       CALL TTAU_SET_ATMOSPHERE(0D0, 0, IERR)

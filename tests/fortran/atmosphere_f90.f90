@@ -46,10 +46,10 @@ program atmosphere_f90
   ! The closed forms below are those of P(0) = 0.
   call ttau_set_atmosphere(1e-15_dp, 0_ttau_int, ierr)
   call ttau_errmsg(msg)
-  call check(ierr == ttau_invalid .and. index(msg, 'tol = ') > 0, 'ttau_set_atmosphere: tol < 1e-14 gives ttau_invalid')
+  call check(ierr == ttau_invalid .and. index(msg, 'TOL = ') > 0, 'ttau_set_atmosphere: tol < 1e-14 gives ttau_invalid')
   call ttau_set_atmosphere(0.0_dp, -1_ttau_int, ierr)
   call ttau_errmsg(msg)
-  call check(ierr == ttau_invalid .and. index(msg, 'prad_top') > 0, 'ttau_set_atmosphere: prad_top = -1 gives ttau_invalid')
+  call check(ierr == ttau_invalid .and. index(msg, 'PRAD_TOP = ') > 0, 'ttau_set_atmosphere: prad_top = -1 gives ttau_invalid')
   call ttau_set_atmosphere(1e-10_dp, 0_ttau_int, ierr)
   call check(ierr == ttau_ok, 'ttau_set_atmosphere(1e-10, 0): ttau_ok')
   call ttau_atmosphere(5400.0_dp, 4.1_dp, 3.0_dp, kap, c_loc(law), lnp, lnt, d(1), d(2), d(3), d(4), d(5), ierr)

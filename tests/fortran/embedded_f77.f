@@ -92,7 +92,7 @@ C     Invalid arguments: IERR = -1 and NaN outputs.
       CALL ALPHA_SIGMA(5000D0, XINF, SIGMA, IERR)
       CALL CHECK(IERR .EQ. -1 .AND. SIGMA .NE. SIGMA, 'Inf log g')
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(INDEX(MSG, 'invalid argument: log_g') .GT. 0,
+      CALL CHECK(INDEX(MSG, 'invalid argument: LOGG') .GT. 0,
      &     'errmsg names the argument')
       Q = 0D0
       CALL HOPF_Q(5774D0, 4.438D0, 0D0, Q, DQ, IERR)
@@ -102,7 +102,7 @@ C
 C     A success leaves the last error's message in place.
       CALL ALPHA_INTERP(5774D0, 4.438D0, ALPHA, IERR)
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(IERR .EQ. 0 .AND. INDEX(MSG, 'tau = 0') .GT. 0,
+      CALL CHECK(IERR .EQ. 0 .AND. INDEX(MSG, 'TAU = 0') .GT. 0,
      &     'errmsg keeps the last non-zero IERR')
 C
 C     Too late to choose a file or triangles: the embedded grid is loaded.

@@ -22,7 +22,7 @@ C     An error reads negative.
       CALL CHECK(IERR .EQ. -1, 'an error code reads negative (-1)')
       CALL TTAU_ERRMSG_LEN(LEN)
       CALL TTAU_ERRMSG(MSG)
-      CALL CHECK(LEN .GT. 20 .AND. INDEX(MSG, 'teff = -1') .GT. 0,
+      CALL CHECK(LEN .GT. 20 .AND. INDEX(MSG, 'TEFF = -1') .GT. 0,
      &     'TTAU_ERRMSG_LEN and TTAU_ERRMSG')
 C     N read as 8 bytes: 3 - 2**32 is negative (its low 4 bytes are 3).
       TAU(1) = 0.1D0

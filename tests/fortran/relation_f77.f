@@ -60,6 +60,11 @@ C        T_OF_TAU_D for a relation that does not depend on (Teff, log g).
          CALL ALPHA_INTERP(5774.501D0, GLOG, ALPHA, IERR)
          CALL CHECK(IERR .EQ. 0 .AND. ALPHA .EQ. 1.76738799D0,
      &        'alpha does not use the relation')
+C     An invalid name in the environment fixed nothing: one may be chosen.
+         CALL TTAU_SET_RELATION('eddington', IERR)
+         CALL CHECK(IERR .EQ. 0, 'TTAU_SET_RELATION after a bad env: 0')
+         CALL HOPF_Q(TEFF, GLOG, 0.3D0, Q, DQ, IERR)
+         CALL CHECK(IERR .EQ. 0 .AND. Q .EQ. 2D0/3D0, 'then q = 2/3')
       ELSE
          CALL CHECK(.FALSE., 'mode set, env or badenv')
       END IF

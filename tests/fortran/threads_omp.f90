@@ -169,10 +169,10 @@ contains
     character(len=16) :: num
     is_own = .false.
     select case (mod(k, 4))
-    case (0); write (num, '(i0)') -1 - k; is_own = index(msg, 'teff = '//trim(num)) > 0
+    case (0); write (num, '(i0)') -1 - k; is_own = index(msg, 'TEFF = '//trim(num)) > 0
     case (1); write (num, '(i0)') 9000 + k; is_own = index(msg, 'Teff = '//trim(num)//' K') > 0
     case (2); write (num, '(i0)') 100 + k; is_own = index(msg, 'T = '//trim(num)//' K') > 0
-    case (3); write (num, '(i0)') -1 - k; is_own = index(msg, 'tau = '//trim(num)) > 0
+    case (3); write (num, '(i0)') -1 - k; is_own = index(msg, 'TAU = '//trim(num)) > 0
     end select
   end function is_own
 

@@ -29,22 +29,15 @@ pub fn map(c: &Context, out: &mut String) -> Result<bool, Exit> {
     };
     let size = if c.o.compare { (1500, 660) } else { (900, 660) };
     let picture = Map { grids, relation: c.relation, quantity, tracks: &tracks };
-    match render(file, size, &picture) {
-        Ok(drawn) => {
-            say!(out, "wrote {file} ({} of {})", quantity.label(), describe(c.grid));
-            if drawn.overlaps.is_empty() {
-                say!(out, "{} labels placed, none overlapping another label, a marker, the boundary, the fold or a track", drawn.labels);
-            } else {
-                say!(out, "{} labels placed; {} overlapping:", drawn.labels, drawn.overlaps.len());
-                for o in &drawn.overlaps {
-                    say!(out, "  {o}");
-                }
-            }
-            Ok(drawn.missing)
-        }
-        Err(e) => {
-            say!(out, "{e}");
-            Ok(true)
+    let drawn = render(file, size, &picture)?;
+    say!(out, "wrote {file} ({} of {})", quantity.label(), describe(c.grid));
+    if drawn.overlaps.is_empty() {
+        say!(out, "{} labels placed, none overlapping another label, a marker, the boundary, the fold or a track", drawn.labels);
+    } else {
+        say!(out, "{} labels placed; {} overlapping:", drawn.labels, drawn.overlaps.len());
+        for o in &drawn.overlaps {
+            say!(out, "  {o}");
         }
     }
+    Ok(drawn.missing)
 }

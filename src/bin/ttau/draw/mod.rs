@@ -17,6 +17,8 @@ use plotters::prelude::*;
 
 use trampedach::{Grid, Topology};
 
+use crate::cli::Exit;
+
 pub type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
 
 /// What a picture says back: values that could not be computed (left
@@ -40,29 +42,44 @@ pub trait Picture {
     }
 }
 
-/// Draw into an SVG or PNG file, by the file's extension.
-pub fn render(out: &str, size: (u32, u32), plot: &impl Picture) -> Result<Drawn, String> {
-    let fail = |e: Box<dyn std::error::Error>| format!("{out}: {e}");
-    if out.ends_with(".svg") {
+/// Draw into an SVG or PNG file, by the file's extension. A file that
+/// cannot be written is said in one line, `cannot write FILE: why`, before
+/// anything is drawn; a name without either extension is a usage error.
+pub fn render(out: &str, size: (u32, u32), plot: &impl Picture) -> Result<Drawn, Exit> {
+    let svg = out.ends_with(".svg");
+    if !svg && !out.ends_with(".png") {
+        return Err(Exit::Usage(format!("{out}: the file name must end in .svg or .png")));
+    }
+    // The backends report a file they cannot create through several layers
+    // of wrapping: try it first, and say the system's reason plainly.
+    std::fs::File::create(out).map_err(|e| cannot_write(out, &e))?;
+    let fail = |e: Box<dyn std::error::Error>| Exit::Fail(format!("cannot draw {out}: {e}"));
+    let write = |e: &dyn std::fmt::Display| Exit::Fail(format!("cannot write {out}: {e}"));
+    if svg {
         let images = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
         let mut text = String::new();
         let r = {
             let area = svg::Svg::new(&mut text, size, images.clone()).into_drawing_area();
             let r = plot.draw(&area, 1).map_err(fail)?;
-            area.present().map_err(|e| format!("{out}: {e}"))?;
+            area.present().map_err(|e| write(&e))?;
             r
         };
-        std::fs::write(out, svg::finish(&text, &images.borrow())).map_err(|e| format!("{out}: {e}"))?;
+        std::fs::write(out, svg::finish(&text, &images.borrow())).map_err(|e| cannot_write(out, &e))?;
         Ok(r)
-    } else if out.ends_with(".png") {
+    } else {
         let (fine, zoom) = if plot.zooms() { (raster::Fine::native(out, size), raster::ZOOM) } else { (raster::Fine::new(out, size), 1) };
         let area = fine.into_drawing_area();
         let r = plot.draw(&area, zoom).map_err(fail)?;
-        area.present().map_err(|e| format!("{out}: {e}"))?;
+        area.present().map_err(|e| write(&e))?;
         Ok(r)
-    } else {
-        Err(format!("{out}: the file name must end in .svg or .png"))
     }
+}
+
+/// `cannot write FILE: the system's reason` (without its "(os error N)").
+fn cannot_write(out: &str, e: &std::io::Error) -> Exit {
+    let reason = e.to_string();
+    let reason = reason.split(" (os error").next().unwrap_or(&reason);
+    Exit::Fail(format!("cannot write {out}: {reason}"))
 }
 
 /// The grid's source for a caption; a synthetic test grid is called so.
