@@ -195,6 +195,20 @@ define run_quiet
 	  exit $$rc
 endef
 
+# A harness that provokes messages on purpose: they are captured and
+# counted, not shown, so that a passing run prints nothing that looks like a
+# failure. $(1) what, $(2) the command, $(3) a grep -E pattern of the
+# expected lines (no commas or parentheses: make splits on them), $(4) how
+# many lines must match it. The harness's own lines are shown as usual.
+define run_expecting
+	@echo "== $(1)"
+	@$(2) > $(BUILD)/expected.txt 2> $(BUILD)/stderr.txt; rc=$$?; \
+	  if [ -s $(BUILD)/stderr.txt ]; then echo "unexpected stderr:"; cat $(BUILD)/stderr.txt; exit 1; fi; \
+	  grep -vE '$(3)' $(BUILD)/expected.txt; n=$$(grep -cE '$(3)' $(BUILD)/expected.txt); \
+	  if [ "$$n" != "$(4)" ]; then echo "expected $(4) line(s) matching '$(3)', got $$n:"; cat $(BUILD)/expected.txt; exit 1; fi; \
+	  exit $$rc
+endef
+
 HARNESS := $(addprefix $(BUILD)/,embedded_f77 embedded_f77_us2 embedded_f77_static table1_f77 relation_f77 atmosphere_f77 ilp64_f77 ilp64_f90 \
              synthetic_f90 atmosphere_f90 bad_args_f90 threads_omp retry_omp retry_threads test_abi atmosphere_c bad_args routine_ref header_c89.o \
              synthetic_linear.dat synthetic_curved.dat)
@@ -295,7 +309,7 @@ astec-example: astec-ttau | $(BUILD)
 	$(call run_quiet,ASTEC ttau with val_c (ASTEC's own q),$(QUIET) TRAMPEDACH_TTAU=val_c $(BUILD)/astec_check val_c)
 	$(call run_quiet,ASTEC ttau with eddington,$(QUIET) TRAMPEDACH_TTAU=eddington $(BUILD)/astec_check eddington)
 	$(call run_quiet,ASTEC ttau with the grid,$(QUIET) TRAMPEDACH_TTAU=grid $(BUILD)/astec_check grid)
-	$(call run_quiet,ASTEC ttau: alfa per model with TRAMPEDACH_ASTEC_ALPHA,$(QUIET) TRAMPEDACH_ASTEC_ALPHA=1.0355 $(BUILD)/astec_check alpha > $(BUILD)/astec_alpha.txt; rc=$$?; cat $(BUILD)/astec_alpha.txt; grep -c 'is outside the grid' $(BUILD)/astec_alpha.txt | grep -qx 1 && exit $$rc)
+	$(call run_expecting,ASTEC ttau: alfa per model with TRAMPEDACH_ASTEC_ALPHA (the outside-grid note said once),$(QUIET) TRAMPEDACH_ASTEC_ALPHA=1.0355 $(BUILD)/astec_check alpha,^ ttau \(trampedach\): Teff =   3700.0 K. log g =  4.800 is outside the grid of simulations,1)
 	@echo "== ASTEC ttau: a TRAMPEDACH_ASTEC_ALPHA that is not a positive number stops the run"
 	@for bad in abc -1 0; do if $(QUIET) TRAMPEDACH_ASTEC_ALPHA=$$bad $(BUILD)/astec_check alpha > /dev/null 2> $(BUILD)/astec_bad.txt; then \
 	  echo "TRAMPEDACH_ASTEC_ALPHA=$$bad: not stopped"; exit 1; fi; \

@@ -15,6 +15,11 @@
 MESA := examples/mesa
 MESA_STANDIN := $(BUILD)/mesa-dir
 MESA_WORK := $(BUILD)/mesa-work
+MESA_BARE := $(BUILD)/mesa-bare
+MESA_IN_REPO := $(BUILD)/mesa-in-repo
+# No TRAMPEDACH_* and no pkg-config file of trampedach to be found.
+MESA_NOTHING_SET = env -u TRAMPEDACH_PREFIX -u TRAMPEDACH_LIBDIR -u TRAMPEDACH_MODULE -u PKG_CONFIG_PATH \
+  PKG_CONFIG_LIBDIR=/nonexistent MESA_DIR=$(CURDIR)/$(MESA_STANDIN)
 MESA_HOOKS = $(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa -I $(MESA) \
   $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/src/run_star_extras.f90
 
@@ -22,14 +27,14 @@ mesa-example: lib | $(BUILD)
 	@echo "== examples/mesa: the drop-in in the work directory's run_star_extras.f90, stand-in MESA modules"
 	@mkdir -p $(BUILD)/mesa
 	@$(MESA_HOOKS) $(MESA)/standin/check_hooks.f90 $(CHECK) -o $(BUILD)/mesa/standin $(LDLIBS)
-	$(call run_quiet,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers,$(QUIET) $(BUILD)/mesa/standin)
+	$(call run_expecting,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers (an invalid mode said by the setup and the update),$(QUIET) $(BUILD)/mesa/standin,^trampedach: x_integer_ctrl.1. = 5 is no mode: 0 the photosphere,2)
 	@$(MESA_HOOKS) $(MESA)/standin/check_compat.f90 $(CHECK) -o $(BUILD)/mesa/compat $(LDLIBS)
 	$(call run_quiet,MESA mode 2 (hydro_Ttau's boundary) against hydro_Ttau's own code to 1e-12,$(QUIET) $(BUILD)/mesa/compat)
 	@mkdir -p $(BUILD)/mesa-astero
 	@$(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa-astero -I $(MESA) -o $(BUILD)/mesa-astero/check \
 	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/standin/astero_standin.f90 $(MESA)/astero/src/run_star_extras.f90 \
 	  $(MESA)/standin/check_astero.f90 $(CHECK) $(LDLIBS)
-	$(call run_quiet,MESA astero example: set_param and set_constraint_value through the drop-in,$(QUIET) $(BUILD)/mesa-astero/check)
+	$(call run_expecting,MESA astero example: set_param and set_constraint_value through the drop-in (an unknown parameter said),$(QUIET) $(BUILD)/mesa-astero/check,^set_param: no parameter f_ov$$,1)
 	@# The work directory as shipped: its make/makefile, ./mk and ./rn on a stand-in MESA_DIR.
 	@rm -rf $(MESA_WORK) $(MESA_STANDIN) && mkdir -p $(MESA_STANDIN)/lib $(MESA_STANDIN)/include $(MESA_STANDIN)/obj
 	@cp -R $(MESA)/standin/mesa_dir/. $(MESA_STANDIN)/
@@ -40,6 +45,20 @@ mesa-example: lib | $(BUILD)
 	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
 	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
 	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
+	@# Nothing set, outside the repository: the makefile's own error says what to set.
+	@rm -rf $(MESA_BARE) && mkdir -p $(MESA_BARE) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean \
+	  $(MESA)/make $(MESA)/src $(MESA)/trampedach_mesa $(MESA_BARE)/
+	@echo "== the MESA work directory outside the repository, nothing set: make says what to set"
+	@if (cd $(MESA_BARE) && $(MESA_NOTHING_SET) ./mk) > $(MESA_BARE)/mk.log 2>&1; then echo "./mk found a library where none was named"; exit 1; fi; \
+	  grep -q 'trampedach not found: set TRAMPEDACH_PREFIX to the PREFIX you gave its make install' $(MESA_BARE)/mk.log \
+	    && ! grep -q '/usr/local' $(MESA_BARE)/mk.log && echo "1 passed, 0 failed" || { cat $(MESA_BARE)/mk.log; exit 1; }
+	@# Nothing set, as shipped in the repository: the repository's library and module.
+	@rm -rf $(MESA_IN_REPO) && mkdir -p $(MESA_IN_REPO)/examples/mesa $(MESA_IN_REPO)/target \
+	  && ln -s $(CURDIR)/fortran $(MESA_IN_REPO)/fortran && ln -s $(LIBDIR) $(MESA_IN_REPO)/target/release \
+	  && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean $(MESA)/make $(MESA)/src \
+	    $(MESA)/trampedach_mesa $(MESA_IN_REPO)/examples/mesa/
+	@cd $(MESA_IN_REPO)/examples/mesa && $(MESA_NOTHING_SET) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
+	$(call run_quiet,the MESA work directory in the repository and nothing set: the library of the repository (./mk and ./rn),(cd $(MESA_IN_REPO)/examples/mesa && $(QUIET) ./rn))
 
 # The real MESA build in the loop (a development check, not in make test:
 # it needs MESA_DIR = a build of MESA 26.4.1's modules, e.g. by the recipe of

@@ -42,9 +42,10 @@ done
 mk=$dest/make/makefile
 sed -i -e '/^include $(MESA_DIR)\/star\/work_standard_makefile/{
 i\
-TRAMPEDACH_PREFIX ?= $(shell pkg-config --variable=prefix trampedach 2>/dev/null || echo /usr/local)\
+TRAMPEDACH_PREFIX ?= $(shell pkg-config --variable=prefix trampedach 2>/dev/null)\
 TRAMPEDACH_LIBDIR ?= $(TRAMPEDACH_PREFIX)/lib\
 TRAMPEDACH_MODULE ?= $(TRAMPEDACH_PREFIX)/share/trampedach/fortran/trampedach.F90\
+$(if $(wildcard $(TRAMPEDACH_MODULE)),,$(error trampedach not found: set TRAMPEDACH_PREFIX to the PREFIX you gave its make install, or put PREFIX/lib/pkgconfig on PKG_CONFIG_PATH))\
 RUN_STAR_EXTRA_OBJS = trampedach.o\
 LOAD_EXTRAS = -L$(TRAMPEDACH_LIBDIR) -ltrampedach -Wl,-rpath,$(TRAMPEDACH_LIBDIR)\
 
