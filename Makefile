@@ -1,22 +1,36 @@
-# trampedach: build, test, demo, data, install. See README.md.
+# trampedach: build, test, demo, install. See README.md.
 #
 #   make            the libraries: target/release/libtrampedach.{so,a} and the
 #                   ILP64 twin libtrampedach_ilp64.{so,a} (8-byte INTEGERs)
+#   make help       this list
 #   make demo       alpha for a few stars and over the grid (Fortran, or C
 #                   when gfortran is missing)
-#   make test       prerequisites first, then cargo test, clippy, the header
-#                   check, and the Fortran 77/90, C, ILP64, install, MESA and
-#                   ASTEC harnesses
-#   make data       fetch TtauFeH0.dat from the CDS archive into data/
-#   make tool       the ttau command-line tool (target/release/ttau)
-#   make header     regenerate include/trampedach.h with cbindgen
-#   make bench      ns per call through the .so, the atmosphere, cold start, SciPy
-#   make wheel      the Python package's abi3 wheel (mk/python.mk, docs/python.md)
-#   make astec-ttau target/astec/ttau.o, the ASTEC T(tau) routine (examples/astec)
-#   make test-valgrind  the Fortran and C harnesses under valgrind
-#   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
+#   make test       prerequisites first, then every check below but the
+#                   benchmarks, fuzzing, valgrind and the real MESA build
 #   make install PREFIX=/usr/local    (after make; builds nothing)
 #   make uninstall PREFIX=/usr/local
+#   make tool       the ttau command-line tool (target/release/ttau)
+#   make wheel      the Python package's abi3 wheel (mk/python.mk, docs/python.md)
+#   make header     regenerate include/trampedach.h with cbindgen
+#
+# Parts of make test, each runnable alone:
+#   make cargo-test clippy docs   Rust tests, lints, rustdoc
+#   make harness    the C and Fortran harnesses (F77, F2003, ILP64, static,
+#                   OpenMP, bad arguments, a failed load retried)
+#   make fpe-test   every routine under -ffpe-trap=invalid,zero,overflow
+#   make install-test   make install, pkg-config, CMake, make uninstall
+#   make check-header symbols check-readme check-data doc-examples
+#   make mesa-example astec-example yrec-example cesam-example python-test
+#                   the drop-ins against stand-ins of their hosts; Python
+#
+# Not in make test:
+#   make bench      ns per call through the .so, the atmosphere, cold start, SciPy
+#   make bench-instructions   instructions per call (valgrind), BENCH_BASELINE_DIR to compare
+#   make bench-atmosphere bench-atmosphere-mesa   the atmosphere's cost and accuracy
+#   make astec-ttau target/astec/ttau.o, the ASTEC T(tau) routine (examples/astec)
+#   make mesa-real MESA_DIR=...   the MESA work directories against a real 26.4.1 build
+#   make test-valgrind  the Fortran and C harnesses under valgrind
+#   make fuzz       cargo fuzz on the parser and on the routines, FUZZ_SECONDS each
 
 CARGO  ?= cargo
 CC     ?= cc
@@ -45,10 +59,14 @@ LDLIBS64 := -L$(LIBDIR) -ltrampedach_ilp64 -Wl,-rpath,$(LIBDIR)
 NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
-.PHONY: all lib tool header check-header test test-summary fpe-test check-readme doc-examples prereqs cargo-test clippy docs harness symbols demo check-data \
+.PHONY: help all lib tool header check-header test test-summary fpe-test check-readme doc-examples prereqs cargo-test clippy docs harness symbols demo check-data \
         install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau yrec-example python-test wheel
 
 all: lib
+
+# The list at the top of this file.
+help:
+	@sed -n '3,/^[^#]/{/^#/s/^# \{0,1\}//p}' Makefile
 
 # The library, then its ILP64 twin (same symbols, 8-byte integers) built in
 # a target directory of its own and copied beside it. The .so.MAJOR links
@@ -287,7 +305,9 @@ install-test: lib
 	@if command -v cmake >/dev/null 2>&1; then \
 	  cmake -S tests/cmake -B $(INSTALL_TEST)/cmake -DCMAKE_PREFIX_PATH=$(INSTALL_TEST)/prefix > $(INSTALL_TEST)/cmake.log 2>&1 \
 	  && cmake --build $(INSTALL_TEST)/cmake >> $(INSTALL_TEST)/cmake.log 2>&1 \
-	  && $(QUIET) $(INSTALL_TEST)/cmake/installed cmake || { cat $(INSTALL_TEST)/cmake.log; exit 1; }; \
+	  && $(QUIET) $(INSTALL_TEST)/cmake/installed cmake \
+	  && ! ldd $(INSTALL_TEST)/cmake/installed_static | grep -q libtrampedach \
+	  && $(QUIET) $(INSTALL_TEST)/cmake/installed_static "cmake trampedach::trampedach_static" || { cat $(INSTALL_TEST)/cmake.log; exit 1; }; \
 	  $(QUIET) sh tests/cmake/versions.sh $(INSTALL_TEST) $(VERSION); \
 	else $(call skip,the CMake checks (find_package and its version rule),cmake not installed); fi
 	@$(MAKE) --no-print-directory uninstall PREFIX=$(INSTALL_TEST)/prefix > /dev/null

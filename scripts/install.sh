@@ -14,6 +14,7 @@ DESTDIR=${DESTDIR:-}
 LIBDIR=${LIBDIR:-$PREFIX/lib}
 STATIC_LIBS=${STATIC_LIBS:-}
 major=${VERSION%%.*}
+minor_version=${VERSION%.*}
 root=$DESTDIR$PREFIX
 manifest=$DESTDIR$PREFIX/share/trampedach/install-manifest.txt
 built=target/release
@@ -83,7 +84,6 @@ includedir=\${prefix}/include
 
 Name: $lib
 Description: Mixing-length alpha, T(tau) relations and the outer boundary condition from 3D convection simulations (Trampedach et al. 2014)
-URL: https://github.com/trampedach/trampedach
 Version: $VERSION
 Cflags: -I\${includedir}$define
 Libs: -L\${libdir} -l$lib
@@ -95,13 +95,16 @@ done
 
 put include/trampedach.h "$PREFIX/include"
 
-# CMake: find_package(trampedach) gives trampedach::trampedach.
+# CMake: find_package(trampedach) gives trampedach::trampedach and
+# trampedach::trampedach_static (and the ILP64 twins, when installed).
 cmakedir=$LIBDIR/cmake/trampedach
 mkdirs "$cmakedir"
 cat > "$DESTDIR$cmakedir/trampedachConfig.cmake" <<CMAKE
-# trampedach $VERSION: find_package(trampedach) defines the imported target
-# trampedach::trampedach (and trampedach::trampedach_ilp64, for Fortran codes
-# compiled with -fdefault-integer-8, when installed).
+# trampedach $VERSION: find_package(trampedach) defines the imported targets
+# trampedach::trampedach (shared) and trampedach::trampedach_static (static,
+# with the system libraries the Rust runtime needs), and their ILP64 twins
+# trampedach::trampedach_ilp64 and trampedach::trampedach_ilp64_static, for
+# Fortran codes compiled with -fdefault-integer-8, when installed.
 get_filename_component(_trampedach_libdir "\${CMAKE_CURRENT_LIST_DIR}/../.." ABSOLUTE)
 get_filename_component(_trampedach_prefix "$PREFIX" ABSOLUTE)
 foreach(_lib trampedach trampedach_ilp64)
@@ -112,16 +115,27 @@ foreach(_lib trampedach trampedach_ilp64)
       IMPORTED_SONAME "lib\${_lib}.so.$major"
       INTERFACE_INCLUDE_DIRECTORIES "\${_trampedach_prefix}/include")
   endif()
+  if(EXISTS "\${_trampedach_libdir}/lib\${_lib}.a" AND NOT TARGET trampedach::\${_lib}_static)
+    add_library(trampedach::\${_lib}_static STATIC IMPORTED)
+    set_target_properties(trampedach::\${_lib}_static PROPERTIES
+      IMPORTED_LOCATION "\${_trampedach_libdir}/lib\${_lib}.a"
+      IMPORTED_LINK_INTERFACE_LANGUAGES C
+      INTERFACE_LINK_LIBRARIES "$STATIC_LIBS"
+      INTERFACE_INCLUDE_DIRECTORIES "\${_trampedach_prefix}/include")
+  endif()
 endforeach()
-if(TARGET trampedach::trampedach_ilp64)
-  set_property(TARGET trampedach::trampedach_ilp64 PROPERTY INTERFACE_COMPILE_DEFINITIONS TRAMPEDACH_ILP64)
-endif()
+foreach(_target trampedach_ilp64 trampedach_ilp64_static)
+  if(TARGET trampedach::\${_target})
+    set_property(TARGET trampedach::\${_target} PROPERTY INTERFACE_COMPILE_DEFINITIONS TRAMPEDACH_ILP64)
+  endif()
+endforeach()
 set(trampedach_VERSION $VERSION)
 CMAKE
 cat > "$DESTDIR$cmakedir/trampedachConfigVersion.cmake" <<CMAKE
 # What the SONAME says: libtrampedach.so.$major serves every $major.x up to
-# $VERSION, so a request for the same major that is not newer is met (0.1,
-# 0.2 and 0 all take 0.2.0, say); another major, or a newer version, is not.
+# $VERSION, so a request for the same major that is not newer is met
+# ($major, $major.0 and $minor_version all take $VERSION); another major, or a
+# newer version, is not.
 # A range (min...max) is met when $VERSION lies in it and min has this major.
 set(PACKAGE_VERSION "$VERSION")
 set(PACKAGE_VERSION_COMPATIBLE FALSE)

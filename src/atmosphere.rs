@@ -4,9 +4,11 @@
 //! caller's opacity, with the partial derivatives a Newton (Henyey) solver
 //! needs from the sensitivity equations integrated alongside.
 //!
-//! P starts from P(0) at tau -> 0: by default the radiation pressure of the
-//! relation's own T(0), a T(0)^4/3 = (a/4) Teff^4 q(0)
-//! ([`Atmosphere::radiation_at_top`]). The state is y = ln Q, Q = P - P(0)
+//! P starts from P(0) at tau -> 0: by default a T(0)^4/3 = (a/4) Teff^4
+//! q(0), the radiation pressure an equation of state with P_rad = a T^4/3
+//! gives the relation's own T(0), so that the gas pressure goes to zero at
+//! the top (a convention: [`Atmosphere::radiation_at_top`]; MESA's `T_tau`
+//! and hydro_Ttau put other values there, docs/atmosphere.md). The state is y = ln Q, Q = P - P(0)
 //! the weight of the column above; in s = ln tau the equation is dy/ds = F
 //! = tau g / (kappa Q), kappa at P = P(0) + Q. For a parameter theta of the
 //! problem (ln Teff, ln g, or ln f with kappa multiplied everywhere by a
@@ -331,12 +333,14 @@ impl<'a> Ttau<'a> {
     }
 
     /// The simple photosphere at optical depth `tau` with a constant opacity
-    /// `kappa` (cm^2 g^-1), as MESA's `T_tau` with fixed opacity and
-    /// MESA-contrib's hydro_Ttau compute it: hydrostatic equilibrium with
-    /// constant kappa from the radiation pressure at the top,
-    /// P = tau g / kappa + a T(0)^4 / 3, T(0) the relation's own T at
-    /// tau -> 0 (a T(0)^4/3 = q(0) L / (4 pi c R^2)); T from the relation at
-    /// tau. The partials are at fixed tau and kappa, with q's dependence on
+    /// `kappa` (cm^2 g^-1): hydrostatic equilibrium with constant kappa
+    /// from the library's P(0) at the top, P = tau g / kappa + a T(0)^4 / 3,
+    /// T(0) the relation's own T at tau -> 0 (a T(0)^4/3 = q(0) L / (4 pi c
+    /// R^2)); T from the relation at tau. This P(0) is a convention (the gas
+    /// pressure of an equation of state with P_rad = a T^4/3 goes to zero at
+    /// the top): MESA's `T_tau` puts (2/3) L / (4 pi c R^2) there for every
+    /// relation, MESA-contrib's hydro_Ttau q(tau) L / (4 pi c R^2)
+    /// (docs/atmosphere.md compares the three). The partials are at fixed tau and kappa, with q's dependence on
     /// Teff and g (`stats` is zero: nothing is integrated).
     pub fn photosphere(&self, teff: f64, log_g: f64, tau: f64, kappa: f64) -> Result<Interp<AtmosphereBase>, Error> {
         Atmosphere::check_point(teff, log_g)?;

@@ -286,7 +286,7 @@ impl Error {
     /// boundary adds its own for the choices made through it).
     fn hint(&self) -> Option<&'static str> {
         match self {
-            Error::Internal { .. } => Some("please report it"),
+            Error::Internal { .. } => Some("please report it, with this message, the call and the version (README: Reporting problems)"),
             _ => None,
         }
     }

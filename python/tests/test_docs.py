@@ -68,3 +68,14 @@ def test_module_functions_document_the_default_grid():
     assert "default grid" in tr.alpha.__doc__ and "grid.alpha" not in tr.alpha.__doc__
     assert "trampedach.alpha(5772, 4.438)" in tr.alpha.__doc__
     assert "grid.alpha(5772, 4.438)" in tr.Grid.alpha.__doc__
+
+
+def test_help_shows_types_not_forward_references():
+    """help(trampedach) shows each record's fields with their types, not
+    ForwardRef('Floats') (postponed annotations left unevaluated)."""
+    import pydoc
+
+    text = pydoc.render_doc(tr, renderer=pydoc.plaintext)
+    assert "ForwardRef" not in text
+    for record in [tr.Boundary, tr.Hopf]:
+        assert "ForwardRef" not in str(inspect.signature(record)), record

@@ -1,7 +1,5 @@
 """The named tuples that functions with several outputs return."""
 
-from __future__ import annotations
-
 from typing import NamedTuple
 
 from ._base import Floats, _public

@@ -239,7 +239,7 @@ impl fmt::Display for AbiMessage<'_> {
             Error::AlreadyLoaded { .. } => "a process loads one grid, at its first use: CALL TTAU_INIT before any other routine",
             Error::AlreadyFixed { what: "triangulation", .. } => "CALL TTAU_SET_TRIANGULATION before any other routine (TRAMPEDACH_TRIANGULATION also fixes it)",
             Error::AlreadyFixed { .. } => "CALL TTAU_SET_RELATION before the first routine that uses q (TRAMPEDACH_TTAU also fixes it)",
-            Error::Internal { .. } => "please report it",
+            Error::Internal { .. } => "please report it, with this message, the call and the version (README: Reporting problems)",
             _ => return Ok(()),
         };
         write!(f, "; {hint}")

@@ -11,3 +11,6 @@ find_package(trampedach ${REQUEST} REQUIRED)
 add_executable(installed ../c/installed.c)
 target_link_libraries(installed PRIVATE trampedach::trampedach)
 set_target_properties(installed PROPERTIES BUILD_RPATH_USE_LINK_PATH TRUE)
+# The static library, with the system libraries its target carries.
+add_executable(installed_static ../c/installed.c)
+target_link_libraries(installed_static PRIVATE trampedach::trampedach_static)
