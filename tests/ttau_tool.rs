@@ -410,36 +410,89 @@ fn svg_overlaps(path: &std::path::Path) -> Vec<String> {
     out
 }
 
-/// The pictures of the README, drawn as it says, have no label over
-/// another, over a marker or over the boundary: as the tool reports it,
-/// and as their SVG twins show it, read independently of the tool.
+/// Every picture shipped in docs/ and examples/ (each PNG there is in this
+/// list) is what its command, as the guides name it, draws now, byte for
+/// byte, and places every label clear of the others, the markers, the
+/// boundary, the fold and the tracks (in the PNG's report and, independently,
+/// in its SVG twin). A picture whose tracks or tool changed fails here until
+/// it is drawn again.
+const SHIPPED_PICTURES: &[(&str, &str, &[&str], usize)] = &[
+    // (picture, folder its command runs in, the command's arguments, labels)
+    ("docs/alpha_map.png", ".", &["map", "--quantity", "alpha"], 42),
+    ("docs/triangles.png", ".", &["map", "--compare"], 80),
+    ("docs/q_tau.png", ".", &["profile", "5772", "4.438", "4500", "4.6", "4700", "2.5"], 0),
+    (
+        "examples/astec/tracks.png",
+        "examples/astec",
+        &["map", "--quantity", "alpha", "--track", "track_0.7Msun.txt", "--track", "track_0.8Msun.txt", "--track", "track_0.9Msun.txt", "--track", "track_1.0Msun.txt", "--track", "track_1.1Msun.txt"],
+        42,
+    ),
+    ("examples/yrec/tracks.png", "examples/yrec", &["map", "--quantity", "alpha", "--track", "track_0.8Msun.txt", "--track", "track_1.0Msun.txt", "--track", "track_1.2Msun.txt"], 42),
+];
+
+fn ttau_in(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_ttau"))
+        .args(args)
+        .current_dir(dir)
+        .env_remove("TRAMPEDACH_DATA")
+        .env_remove("TRAMPEDACH_TTAU")
+        .env_remove("TRAMPEDACH_TRIANGULATION")
+        .output()
+        .unwrap();
+    (out.status.code().unwrap_or(-99), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+/// Every PNG under `dir`, as a path from the repository's root.
+fn pngs_under(root: &std::path::Path, dir: &str, found: &mut Vec<String>) {
+    for entry in std::fs::read_dir(root.join(dir)).unwrap() {
+        let path = entry.unwrap().path();
+        let rel = path.strip_prefix(root).unwrap().to_str().unwrap().to_string();
+        if path.is_dir() {
+            pngs_under(root, &rel, found);
+        } else if rel.ends_with(".png") {
+            found.push(rel);
+        }
+    }
+}
+
 #[test]
-fn pictures_have_no_overlapping_labels() {
-    let dir = workdir("overlaps");
-    let astec = format!("{}/examples/astec", env!("CARGO_MANIFEST_DIR"));
-    let tracks: Vec<String> = ["0.7", "0.8", "0.9", "1.0", "1.1"].iter().flat_map(|m| ["--track".to_string(), format!("{astec}/track_{m}Msun.txt")]).collect();
-    let pictures: [(&str, Vec<String>, usize); 4] = [
-        ("alpha_map", vec!["--quantity".into(), "alpha".into()], 42),
-        ("tau_eff_map", vec!["--quantity".into(), "tau_eff".into()], 42),
-        ("triangles", vec!["--compare".into()], 80),
-        ("tracks", [vec!["--quantity".to_string(), "alpha".into()], tracks].concat(), 42),
-    ];
-    for (name, args, labels) in pictures {
+fn shipped_pictures_are_their_commands_output_with_no_overlapping_labels() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut shipped = Vec::new();
+    pngs_under(root, "docs", &mut shipped);
+    pngs_under(root, "examples", &mut shipped);
+    shipped.sort();
+    let mut listed: Vec<String> = SHIPPED_PICTURES.iter().map(|p| p.0.to_string()).collect();
+    listed.sort();
+    assert_eq!(shipped, listed, "every shipped picture has its command here");
+    let dir = workdir("shipped");
+    for &(picture, folder, args, labels) in SHIPPED_PICTURES {
+        let name = picture.replace('/', "_").replace(".png", "");
         for ext in ["png", "svg"] {
             let file = dir.join(format!("{name}.{ext}"));
-            let mut a: Vec<&str> = vec!["map"];
-            a.extend(args.iter().map(String::as_str));
+            let mut a = args.to_vec();
             a.extend(["--out", file.to_str().unwrap()]);
-            let (code, out, err) = ttau(&a);
-            assert_eq!(code, 0, "{name}: {out}{err}");
-            assert_labels_clear(&out, labels);
-            if ext == "svg" {
-                assert_svg(&file, if name == "triangles" { 2 } else { 1 });
+            let (code, out, err) = ttau_in(&root.join(folder), &a);
+            assert_eq!(code, 0, "{picture}: {out}{err}");
+            if args[0] == "map" {
+                assert_labels_clear(&out, labels);
+            }
+            if ext == "png" {
+                let drawn = std::fs::read(&file).unwrap();
+                assert!(drawn == std::fs::read(root.join(picture)).unwrap(), "{picture} is not what `ttau {}` draws now (in {folder}): draw it again", args.join(" "));
+            } else if args[0] == "map" {
+                assert_svg(&file, if args.contains(&"--compare") { 2 } else { 1 });
                 let o = svg_overlaps(&file);
-                assert!(o.is_empty(), "{name}.svg: {o:?}");
+                assert!(o.is_empty(), "{picture} (SVG twin): {o:?}");
             }
         }
     }
+    // A map not shipped: tau_eff's.
+    let file = dir.join("tau_eff_map.svg");
+    let (code, out, err) = ttau(&["map", "--quantity", "tau_eff", "--out", file.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert_labels_clear(&out, 42);
+    assert!(svg_overlaps(&file).is_empty());
     std::fs::remove_dir_all(dir).unwrap();
 }
 
