@@ -352,12 +352,13 @@ test-valgrind: $(HARNESS)
 # venv of its own (benchmark-only, skipped with a message when pip cannot
 # reach PyPI).
 BENCH_VENV := target/bench-venv
-bench: lib wheel $(BUILD)/synthetic_nonuniform.dat
+BENCH_BASELINE ?= $(BENCH_PREVIOUS_DIR)/target/release/libtrampedach.so
+bench: lib wheel $(BUILD)/synthetic_nonuniform.dat bench-previous
 	$(CC) -O2 -shared -fPIC -o $(BUILD)/libnoop.so bench/noop.c
 	$(CC) -O2 -std=c99 -Iinclude -o $(BUILD)/cold_start bench/cold_start.c $(LDLIBS)
 	$(CC) -O2 -std=c99 -Iinclude -Ibench -o $(BUILD)/bench_abi bench/bench_abi.c bench/recipe.c $(LDLIBS) \
 	  -L$(BUILD) -lnoop -Wl,-rpath,$(CURDIR)/$(BUILD) -lm -lpthread -ldl
-	@$(QUIET) $(BUILD)/bench_abi all data/TtauFeH0.dat tests/data/routine_mesh.txt $(BUILD)/cold_start
+	@$(QUIET) BENCH_BASELINE=$(BENCH_BASELINE) $(BUILD)/bench_abi all data/TtauFeH0.dat tests/data/routine_mesh.txt $(BUILD)/cold_start
 	@echo
 	@echo "The same q(tau) rows on a NON-UNIFORM depth grid (one load per process, so a second process):"
 	@echo

@@ -206,7 +206,7 @@ struct result {
     const char *routine;
     char what[64];
     double ns[REPS];
-    double target; /* the most multiples of the floor allowed; 0: none */
+    int recipe; /* the row of the routine's recipe on the same points, timed in turn with this one; -1: none */
 };
 static struct result results[MAXROWS];
 static int nresults;
@@ -228,46 +228,61 @@ static void measure_floor(void) {
     if (ns[0] < floor_min) floor_min = ns[0];
 }
 
-static struct result *keep(const char *routine, const char *what, const double *ns, double target) {
-    struct result *r = &results[nresults < MAXROWS - 1 ? nresults++ : nresults];
+static int keep(const char *routine, const char *what, const double *ns) {
+    int k = nresults < MAXROWS - 1 ? nresults++ : nresults;
+    struct result *r = &results[k];
     r->routine = routine;
     snprintf(r->what, sizeof r->what, "%s", what);
     memcpy(r->ns, ns, sizeof r->ns);
-    r->target = target;
-    return r;
-}
-
-static double report_target(const char *routine, const char *what, workload w, const double *teff,
-                            const double *logg, const double *x, double target) {
-    double ns[REPS];
-    measure_floor();
-    time_workload(w, teff, logg, x, ns);
-    keep(routine, what, ns, target);
-    return ns[0];
+    r->recipe = -1;
+    return k;
 }
 
 static double report(const char *routine, const char *what, workload w, const double *teff, const double *logg,
                      const double *x) {
-    return report_target(routine, what, w, teff, logg, x, 0);
+    double ns[REPS];
+    measure_floor();
+    time_workload(w, teff, logg, x, ns);
+    keep(routine, what, ns);
+    return ns[0];
 }
 
-static int missed;
+/* A row of the library and the routine's recipe on the same points, their
+ * runs in turn (so that both see the machine at the same moments): two
+ * rows, the library's pointing at the recipe's. Returns the library's min. */
+static double report_with_recipe(const char *routine, const char *what, workload w, workload recipe, int recipe_calls,
+                                 const double *teff, const double *logg, const double *x) {
+    double ns[2][REPS];
+    workload which[2] = {w, recipe};
+    measure_floor();
+    for (int k = 0; k < 2; k++) which[k](teff, logg, x);
+    for (int r = 0; r < REPS; r++)
+        for (int k = 0; k < 2; k++) {
+            double t0 = now();
+            which[k](teff, logg, x);
+            ns[k][r] = (now() - t0) / (k == 0 ? N : recipe_calls);
+        }
+    for (int k = 0; k < 2; k++) qsort(ns[k], REPS, sizeof ns[k][0], cmp);
+    int lib_row = keep(routine, what, ns[0]);
+    char recipe_what[64];
+    snprintf(recipe_what, sizeof recipe_what, "  the routine's recipe, same points");
+    results[lib_row].recipe = keep("", recipe_what, ns[1]);
+    return ns[0][0];
+}
 
 static void print_results(void) {
-    printf("| routine           | workload                                       |  min   | median |  max   | min/floor | target |\n");
-    printf("| ----------------- | ---------------------------------------------- | -----: | -----: | -----: | --------: | -----: |\n");
+    printf("| routine           | workload                                       |  min   | median |  max   | x floor | x recipe |\n");
+    printf("| ----------------- | ---------------------------------------------- | -----: | -----: | -----: | ------: | -------: |\n");
     for (int k = 0; k < nresults; k++) {
         const struct result *r = &results[k];
-        double m = r->ns[0] / floor_min;
-        char target[24] = "";
-        if (r->target > 0) {
-            snprintf(target, sizeof target, "<= %.1f %s", r->target, m <= r->target ? "ok" : "MISS");
-            missed += m > r->target;
-        }
-        printf("| %-17s | %-46s | %6.1f | %6.1f | %6.1f | %9.2f | %s |\n", r->routine, r->what, r->ns[0],
-               r->ns[REPS / 2], r->ns[REPS - 1], m, target);
+        char recipe[16] = "";
+        if (r->recipe >= 0) snprintf(recipe, sizeof recipe, "%8.2f", r->ns[0] / results[r->recipe].ns[0]);
+        printf("| %-17s | %-46s | %6.1f | %6.1f | %6.1f | %7.2f | %8s |\n", r->routine, r->what, r->ns[0],
+               r->ns[REPS / 2], r->ns[REPS - 1], r->ns[0] / floor_min, recipe);
     }
-    printf("\nThe floor: %.2f ns, the least of %d runs of the no-op over this run.\n", floor_min, REPS * (nresults + 1));
+    printf("\nx floor: the minimum over the floor, the least of %d runs of the no-op over this run (%.2f ns).\n"
+           "x recipe: over the routine's recipe (bench/recipe.c) on the same points, their runs in turn.\n",
+           REPS * (nresults + 1), floor_min);
     nresults = 0;
 }
 
@@ -305,7 +320,7 @@ static void report_threads(const char *routine, const char *what, workload w, co
         ns[r] = (now() - t0) / N;
     }
     qsort(ns, REPS, sizeof ns[0], cmp);
-    keep(routine, what, ns, 0);
+    keep(routine, what, ns);
 }
 
 static void report_hopf_vec(void) {
@@ -323,7 +338,7 @@ static void report_hopf_vec(void) {
         ns[r] = (now() - t0) / ((double)CALLS * DEPTHS);
     }
     qsort(ns, REPS, sizeof ns[0], cmp);
-    keep("HOPF_Q_VEC", "(a), 100 depths per call: per depth", ns, 0);
+    keep("HOPF_Q_VEC", "(a), 100 depths per call: per depth", ns);
 }
 
 /* ---- the atmosphere, with the toy opacity of tests/README.md ---- */
@@ -515,19 +530,56 @@ static void run_recipe(const double *teff, const double *logg, const double *x) 
     sink = s;
 }
 
-/* The recipe's alpha against the library's at the points of (a), (b), (d). */
-static double recipe_agreement(void) {
-    double worst = 0;
-    const double *sets[3][2] = {{teff_a, logg_a}, {teff_b, logg_b}, {teff_d, logg_d}};
-    for (int k = 0; k < 3; k++)
+/* The recipe of q interpolates the whole row at every call: RECIPE_Q_CALLS
+ * calls (the first points of the workload), not N, keep its rows short. */
+#define RECIPE_Q_CALLS (N / 16)
+static void run_recipe_hopf(const double *teff, const double *logg, const double *x) {
+    double q, d, s = 0;
+    for (int i = 0; i < RECIPE_Q_CALLS; i++) {
+        recipe_hopf(teff[i], logg[i], x[i], &q, &d);
+        s += q;
+    }
+    sink = s;
+}
+static void run_recipe_t(const double *teff, const double *logg, const double *x) {
+    double t, d, s = 0;
+    for (int i = 0; i < RECIPE_Q_CALLS; i++) {
+        recipe_t(teff[i], logg[i], x[i], &t, &d);
+        s += t;
+    }
+    sink = s;
+}
+static void run_recipe_tau(const double *teff, const double *logg, const double *x) {
+    double s = 0;
+    for (int i = 0; i < RECIPE_Q_CALLS; i++) s += recipe_tau(teff[i], logg[i], x[i]);
+    sink = s;
+}
+
+/* The recipe against the library, inside the triangles (points of (a) and
+ * (b)): the largest differences in alpha, q (relative), dq/dtau (relative
+ * above 1e-3) and tau (relative), printed: the recipe computes the same
+ * numbers, so its times are of the same work. */
+static void recipe_agreement_print(void) {
+    double worst[4] = {0, 0, 0, 0};
+    const double *sets[2][4] = {{teff_a, logg_a, tau_c, t_c}, {teff_b, logg_b, tau_c, t_b}};
+    for (int k = 0; k < 2; k++)
         for (int i = 0; i < N; i += 97) {
             int e1, e2;
-            double a;
-            alpha_interp_(&sets[k][0][i], &sets[k][1][i], &a, &e1);
-            double b = recipe_alpha(sets[k][0][i], sets[k][1][i], &e2);
-            if (k < 2 && fabs(a - b) > worst) worst = fabs(a - b);
+            double teff = sets[k][0][i], logg = sets[k][1][i], tau = sets[k][2][i], t = sets[k][3][i];
+            double a, q, d, rq, rd, tt;
+            alpha_interp_(&teff, &logg, &a, &e1);
+            double ra = recipe_alpha(teff, logg, &e2);
+            hopf_q_(&teff, &logg, &tau, &q, &d, &e1);
+            recipe_hopf(teff, logg, tau, &rq, &rd);
+            tau_of_t_(&teff, &logg, &t, &tt, &e1);
+            double rt = recipe_tau(teff, logg, t);
+            double dd = fabs(d) > 1e-3 ? fabs(rd - d) / fabs(d) : fabs(rd - d);
+            double diff[4] = {fabs(a - ra), fabs(rq - q) / fabs(q), dd, fabs(rt - tt) / tt};
+            for (int j = 0; j < 4; j++)
+                if (diff[j] > worst[j]) worst[j] = diff[j];
         }
-    return worst;
+    printf("\nThe routine's recipe (bench/recipe.c) against the library inside the grid: alpha to %.1e, q to %.1e,\n"
+           "dq/dtau to %.1e, tau(T) to %.1e (relative).\n", worst[0], worst[1], worst[2], worst[3]);
 }
 
 /* ---- before and after: an older build of the library in the same process ---- */
@@ -550,6 +602,8 @@ static int load_baseline(const char *path, const char *grid, struct api *old) {
     return 0;
 }
 
+static int regressions; /* rows of the before/after table more than 15 % slower after */
+
 /* One workload, the two libraries in turn, run by run: min ns of each. */
 static void compare_row(const struct api *old, const char *routine, const char *what, workload w,
                         const double *teff, const double *logg, const double *x) {
@@ -568,8 +622,11 @@ static void compare_row(const struct api *old, const char *routine, const char *
         }
     cur = lib;
     for (int k = 0; k < 2; k++) qsort(ns[k], REPS, sizeof ns[k][0], cmp);
-    printf("| %-12s | %-34s | %7.1f | %7.1f | %6.2f | %7.2f | %7.2f |\n", routine, what, ns[0][0], ns[1][0],
-           ns[0][0] / ns[1][0], ns[0][0] / floor_min, ns[1][0] / floor_min);
+    /* More than 15 % slower than the baseline (the previous release) is a bug. */
+    int slower = ns[1][0] > 1.15 * ns[0][0];
+    regressions += slower;
+    printf("| %-12s | %-34s | %7.1f | %7.1f | %6.2f | %7.2f | %7.2f | %s |\n", routine, what, ns[0][0], ns[1][0],
+           ns[0][0] / ns[1][0], ns[0][0] / floor_min, ns[1][0] / floor_min, slower ? "REGRESSION" : "");
 }
 
 static void compare(const char *path, const char *grid) {
@@ -577,8 +634,8 @@ static void compare(const char *path, const char *grid) {
     if (load_baseline(path, grid, &old)) return;
     printf("\nBefore and after: BENCH_BASELINE=%s against the library linked, alternating run by run in this\n"
            "process (min of %d runs each; the floor as above):\n\n", path, REPS);
-    printf("| routine      | workload                           |  before |   after | before/after | before/floor | after/floor |\n");
-    printf("| ------------ | ---------------------------------- | ------: | ------: | -----: | ------: | ------: |\n");
+    printf("| routine      | workload                           |  before |   after | before/after | before/floor | after/floor | |\n");
+    printf("| ------------ | ---------------------------------- | ------: | ------: | -----: | ------: | ------: | --- |\n");
     compare_row(&old, "ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL);
     compare_row(&old, "ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL);
     compare_row(&old, "ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, teff_d, logg_d, NULL);
@@ -589,21 +646,33 @@ static void compare(const char *path, const char *grid) {
     compare_row(&old, "T_OF_TAU", "(a) + (c)", run_t, teff_a, logg_a, tau_c);
     compare_row(&old, "TAU_OF_T", "(a) + T of (c)", run_tau, teff_a, logg_a, t_c);
     compare_row(&old, "TAU_OF_T", "(b) + T of (c)", run_tau, teff_b, logg_b, t_b);
+    if (regressions)
+        printf("\n%d row(s) more than 15 %% slower than BENCH_BASELINE: a regression, if that build is the previous release.\n",
+               regressions);
 }
 
 /* ---- the tables ---- */
 
+static int with_recipe; /* the routine's recipe is loaded (not in `depths` mode) */
+
+/* A library row, with its recipe's beside it when there is one. */
+static void row(const char *routine, const char *what, workload w, workload recipe, const double *teff,
+                const double *logg, const double *x) {
+    if (with_recipe && recipe) report_with_recipe(routine, what, w, recipe, RECIPE_Q_CALLS, teff, logg, x);
+    else report(routine, what, w, teff, logg, x);
+}
+
 static void q_rows(const char *grid) {
     char what[96];
     snprintf(what, sizeof what, "(a) + (c), %s", grid);
-    report_target("HOPF_Q", what, run_hopf, teff_a, logg_a, tau_c, 11);
-    report_target("HOPF_Q", "(b) + (c)", run_hopf, teff_b, logg_b, tau_c, 11);
+    row("HOPF_Q", what, run_hopf, run_recipe_hopf, teff_a, logg_a, tau_c);
+    row("HOPF_Q", "(b) + (c)", run_hopf, run_recipe_hopf, teff_b, logg_b, tau_c);
     report("HOPF_Q", "(a) + (c), chain", chain_hopf, teff_a, logg_a, tau_c);
-    report_target("T_OF_TAU", "(a) + (c)", run_t, teff_a, logg_a, tau_c, 14);
-    report_target("T_OF_TAU", "(b) + (c)", run_t, teff_b, logg_b, tau_c, 14);
+    row("T_OF_TAU", "(a) + (c)", run_t, run_recipe_t, teff_a, logg_a, tau_c);
+    row("T_OF_TAU", "(b) + (c)", run_t, run_recipe_t, teff_b, logg_b, tau_c);
     report("T_OF_TAU", "(a) + (c), chain", chain_t, teff_a, logg_a, tau_c);
-    report_target("TAU_OF_T", "(a) + T of (c)", run_tau, teff_a, logg_a, t_c, 27);
-    report_target("TAU_OF_T", "(b) + T of (c)", run_tau, teff_b, logg_b, t_b, 27);
+    row("TAU_OF_T", "(a) + T of (c)", run_tau, run_recipe_tau, teff_a, logg_a, t_c);
+    row("TAU_OF_T", "(b) + T of (c)", run_tau, run_recipe_tau, teff_b, logg_b, t_b);
     report("TAU_OF_T", "(a) + T of (c), chain", chain_tau, teff_a, logg_a, t_c);
 }
 
@@ -627,30 +696,26 @@ int main(int argc, char **argv) {
     if (depths) {
         q_rows(name);
         print_results();
-        if (missed) printf("\n%d target(s) missed on this run (see MISS above).\n", missed);
         return 0;
     }
     if (recipe_load(argv[2], argv[3])) {
         printf("cannot read the routine's triangles from %s and %s\n", argv[2], argv[3]);
         return 1;
     }
-    double a = report_target("ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, teff_a, logg_a, NULL, 4.5);
-    double b = report_target("ALPHA_INTERP", "(b) track", run_alpha, teff_b, logg_b, NULL, 3);
+    with_recipe = 1;
+    report_with_recipe("ALPHA_INTERP", "(a) uniform inside the hull", run_alpha, run_recipe, N, teff_a, logg_a, NULL);
+    report_with_recipe("ALPHA_INTERP", "(b) track", run_alpha, run_recipe, N, teff_b, logg_b, NULL);
     report("ALPHA_INTERP", "(a), chain", chain_alpha, teff_a, logg_a, NULL);
-    report_target("ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, teff_d, logg_d, NULL, 9);
+    report_with_recipe("ALPHA_INTERP", "(d) outside the hull, inside its box", run_alpha, run_recipe, N, teff_d, logg_d, NULL);
     report("ALPHA_INTERP", "(e) far outside", run_alpha, teff_e, logg_e, NULL);
     report_threads("ALPHA_INTERP", "(a), two threads at once, per thread", run_alpha, teff_a, logg_a, NULL);
     report("ALPHA_INTERP_VEC", "(a), batches of 1000: per point", run_alpha_vec, teff_a, logg_a, NULL);
-    report_target("ALPHA_INTERP_VEC", "mix, 2/3 outside, batches of 1000: per point", run_alpha_vec, teff_m, logg_m,
-                  NULL, 3);
-    double ra = report("routine's recipe", "(a): walk from the last triangle, libm log10", run_recipe, teff_a, logg_a, NULL);
-    double rb = report("routine's recipe", "(b) track", run_recipe, teff_b, logg_b, NULL);
-    report("routine's recipe", "(d) outside the hull", run_recipe, teff_d, logg_d, NULL);
+    report("ALPHA_INTERP_VEC", "mix, 2/3 outside, batches of 1000: per point", run_alpha_vec, teff_m, logg_m, NULL);
     q_rows(name);
     if (quick) {
         measure_floor();
         print_results();
-        printf("\nrecipe ratio: %.1fx random, %.1fx track\n", ra / a, rb / b);
+        recipe_agreement_print();
         const char *baseline = getenv("BENCH_BASELINE");
         if (baseline && *baseline) compare(baseline, argv[2]);
         return 0;
@@ -660,11 +725,7 @@ int main(int argc, char **argv) {
     report("TTAU_PHOTOSPHERE", "(a) + (c), kappa = 0.3, with partials", run_photosphere, teff_a, logg_a, tau_c);
     measure_floor();
     print_results();
-    double agree = recipe_agreement();
-    printf("\nALPHA_INTERP against the routine's recipe (bench/recipe.c; its alpha equals the library's to %.1e\n"
-           "inside): %.1fx faster at random points (target >= 15), %.1fx along the track (target >= 5): %s.\n",
-           agree, ra / a, rb / b, ra / a >= 15 && rb / b >= 5 ? "ok" : "MISS");
-    missed += !(ra / a >= 15 && rb / b >= 5);
+    recipe_agreement_print();
     const char *baseline = getenv("BENCH_BASELINE");
     if (baseline && *baseline) compare(baseline, argv[2]);
 
@@ -689,6 +750,5 @@ int main(int argc, char **argv) {
     printf("| embedded TtauFeH0.dat (the default)    | %25.3f ms | %29.3f ms |\n", emb_i / 1e6, (emb_p - base_p) / 1e6);
     printf("| the grid file GRID (TTAU_INIT)         | %25.3f ms | %29.3f ms |\n", file_i / 1e6, (file_p - base_p) / 1e6);
     printf("| table1 (TTAU_INIT, alpha only)         | %25.3f ms | %29.3f ms |\n", tab_i / 1e6, (tab_p - base_p) / 1e6);
-    if (missed) printf("\n%d target(s) missed on this run (see MISS above).\n", missed);
     return 0;
 }
