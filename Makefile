@@ -46,7 +46,7 @@ NATIVE_LIBS = $(shell cat target/native-static-libs.txt)
 
 
 .PHONY: all lib tool header check-header test test-summary fpe-test check-readme doc-examples prereqs cargo-test clippy docs harness symbols demo check-data \
-        install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau yrec-example python-test wheel
+        install uninstall install-test clean test-valgrind fuzz bench mesa-example mesa-real astec-example astec-ttau yrec-example cesam-example python-test wheel
 
 all: lib
 
@@ -96,7 +96,7 @@ prereqs:
 	@sh scripts/prereqs.sh $(CBINDGEN_VERSION)
 
 test: prereqs check-data cargo-test clippy docs lib check-header symbols harness fpe-test install-test \
-      check-readme mesa-example astec-example yrec-example python-test doc-examples test-summary
+      check-readme mesa-example astec-example yrec-example cesam-example python-test doc-examples test-summary
 
 test-summary:
 	@n=$$(cat $(SKIPS) 2>/dev/null | wc -l); \
@@ -378,4 +378,5 @@ clean:
 include mk/python.mk
 include mk/atmosphere.mk
 include mk/yrec.mk
+include mk/cesam.mk
 include mk/speed.mk
