@@ -16,7 +16,7 @@ cesam-example: lib | $(BUILD)
 	  grep -v '^trampedach: ' $(BUILD)/cesam/grid.txt; grep -c 'called with tau = 0.000E+00: answered at tau_min (said once)' $(BUILD)/cesam/grid.txt | grep -qx 1 && exit $$rc)
 	$(call run_quiet,CESAM law trampedach: alpha per atmosphere with TRAMPEDACH_CESAM_ALPHA; the log; outside the grid said once,$(CESAM_QUIET) TRAMPEDACH_CESAM_ALPHA=1.0355 TRAMPEDACH_CESAM_LOG=$(BUILD)/cesam/log.txt $(CESAM_X) alpha > $(BUILD)/cesam/alpha.txt; rc=$$?; \
 	  grep -v '^trampedach: ' $(BUILD)/cesam/alpha.txt; grep -c 'is outside the grid of simulations' $(BUILD)/cesam/alpha.txt | grep -qx 1 \
-	  && grep -q 'Teff =   3250.0 K. log g =  1.204 is outside' $(BUILD)/cesam/alpha.txt && grep -c '1.03550 x ALPHA_INTERP' $(BUILD)/cesam/alpha.txt | grep -qx 1 && exit $$rc)
+	  && grep -q 'Teff =   3250.0 K. log g =  1.204 is outside' $(BUILD)/cesam/alpha.txt && grep -c '1.03550000 x ALPHA_INTERP' $(BUILD)/cesam/alpha.txt | grep -qx 1 && exit $$rc)
 	@echo "== CESAM law trampedach: [M/H] more than 0.3 dex from the grid's is said once; 0.068 dex is not"
 	@$(CESAM_QUIET) $(CESAM_X) metal > $(BUILD)/cesam/metal.txt 2>&1 && grep -c 'more than 0.3 dex from' $(BUILD)/cesam/metal.txt | grep -qx 1 \
 	  && grep -q '\[M/H] = 0.558 (Z0 = 6.000E-02, X0 = 6.800E-01)' $(BUILD)/cesam/metal.txt || { cat $(BUILD)/cesam/metal.txt; exit 1; }

@@ -38,7 +38,11 @@ c  Calls that are not part of an atmosphere's solution set no alpha and
 c  no log: CESAM's dummy call tdetau(1, 6000, 5e4) at a restart, and the
 c  calls cesam.f makes after listing a model, at every atmosphere point
 c  with that point's own gravity (recognised by tau = tau(k) and grav =
-c  G M m_atm(k)/r_atm(k)**2 of mod_atm's arrays).
+c  G M m_atm(k)/r_atm(k)**2 of mod_atm's arrays; the dummy argument is
+c  tau1 so that the array tau stays visible). A tau that is not a
+c  positive number is answered at tau_min, said once: eq_atm.f calls
+c  the law at its outer limit (lim_ro) with its local tau undefined and
+c  uses only ro_ext there.
 c
 c  IERR = 1 (outside the grid of simulations: q and alpha of the nearest
 c  boundary point) is said once per run on the screen and CESAM's .lis
@@ -165,7 +169,7 @@ c Once per run: the switches, rad and tau_min, the notes, the log.
      1   //'positive number, not '//env(1:n),.TRUE.)
         STOP 2
        ENDIF
-       WRITE(amsg,'(a,f8.5,a)')'alpha =',falpha,
+       WRITE(amsg,'(a,f11.8,a)')'alpha =',falpha,
      1  ' x ALPHA_INTERP(Teff, log g) per atmosphere'
       ELSE
        falpha=0.d0
