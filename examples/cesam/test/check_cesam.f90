@@ -67,7 +67,7 @@ contains
   end subroutine law
 
   subroutine eddington
-    real(dp) :: taus(5), te(3), lg(3), tt, ok
+    real(dp) :: taus(5), te(3), lg(3), tt
     integer :: i, j
     logical :: good
     taus = [1d-4, 3d-3, 0.4d0, 2d0/3d0, 15d0]
@@ -88,7 +88,6 @@ contains
         call check(ro == 3.55d-9 .and. drg == 0 .and. drt == 0, 'eddington: ro_ext = 3.55e-9, no partials')
       end do
     end do
-    ok = 0
     call check(rad, 'rad = .TRUE. (purely radiative: the gradient times df_tau in the atmosphere)')
     call check(tau_min == 1d-4, 'tau_min = 1e-4')
     call check(tau_max == 0.8d0, 'TAU_MAX = 0.5 raised to 0.8, as edding does')
@@ -168,7 +167,7 @@ contains
 
   subroutine alpha_mode
     real(dp) :: a, g, te(5), lg(5), rs, al(5), ta(5)
-    real(dp) :: agel(5), tel(5), lgl(5), all(5), tal(5)
+    real(dp) :: agel(5), tel(5), lgl(5), alp(5), tal(5)
     integer :: i, ierr, ier, ios, u, n, nc, k, ie(5), mdl(5), iel(5)
     character(len=256) :: logf, line
     te = [5777d0, 4820d0, 6310d0, 3300d0, 5600d0]
@@ -218,7 +217,7 @@ contains
         nc = nc + 1
       else if (n < 5) then
         n = n + 1
-        read(line, *) mdl(n), agel(n), tel(n), lgl(n), all(n), tal(n), iel(n)
+        read(line, *) mdl(n), agel(n), tel(n), lgl(n), alp(n), tal(n), iel(n)
       else
         n = n + 1
       end if
@@ -228,7 +227,7 @@ contains
     do i = 1, min(n, 5)
       call check(mdl(i) == i - 1 .and. agel(i) == 10*(i - 1), 'the log: the model''s number and age')
       call check(abs(tel(i) - te(i)) < 1d-6 .and. abs(lgl(i) - lg(i)) < 1d-8, 'the log: the last call''s Teff, log g')
-      call check(abs(all(i) - al(i)) < 1d-9, 'the log: alpha')
+      call check(abs(alp(i) - al(i)) < 1d-9, 'the log: alpha')
       call check(abs(tal(i) - ta(i)) < 1d-9, 'the log: tau_eff = TAU_OF_T(Teff, log g, Teff)')
       call check(iel(i) == ie(i), 'the log: IERR (1 outside the grid)')
     end do
