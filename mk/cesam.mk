@@ -28,7 +28,7 @@ cesam-example: lib | $(BUILD)
 	@if $(CESAM_QUIET) TRAMPEDACH_TTAU=milne $(CESAM_X) run > /dev/null 2> $(BUILD)/cesam/bad.txt; then echo "TRAMPEDACH_TTAU=milne: not stopped"; exit 1; fi; \
 	  grep -q 'trampedach (CESAM law): HOPF_Q2 IERR = -1: .*milne' $(BUILD)/cesam/bad.txt || { cat $(BUILD)/cesam/bad.txt; exit 1; }
 	@if $(CESAM_QUIET) $(CESAM_X) badteff > /dev/null 2> $(BUILD)/cesam/bad.txt; then echo "Teff < 0: not stopped"; exit 1; fi; \
-	  grep -q 'trampedach (CESAM law): HOPF_Q2 IERR = -1: .*teff' $(BUILD)/cesam/bad.txt || { cat $(BUILD)/cesam/bad.txt; exit 1; }
+	  grep -q 'trampedach (CESAM law): HOPF_Q2 IERR = -1: .*TEFF = -5777' $(BUILD)/cesam/bad.txt || { cat $(BUILD)/cesam/bad.txt; exit 1; }
 	@if $(CESAM_QUIET) $(CESAM_X) badg > /dev/null 2> $(BUILD)/cesam/bad.txt; then echo "g = 0: not stopped"; exit 1; fi; \
 	  grep -q 'trampedach (CESAM law): grav = 0.000E+00 is not a positive gravity' $(BUILD)/cesam/bad.txt || { cat $(BUILD)/cesam/bad.txt; exit 1; }
 	@echo "6 passed, 0 failed"
