@@ -287,6 +287,12 @@ astec-example: astec-ttau | $(BUILD)
 	$(call run_quiet,ASTEC ttau with eddington,$(QUIET) TRAMPEDACH_TTAU=eddington $(BUILD)/astec_check eddington)
 	$(call run_quiet,ASTEC ttau with the grid,$(QUIET) TRAMPEDACH_TTAU=grid $(BUILD)/astec_check grid)
 	$(call run_quiet,ASTEC ttau: alfa per model with TRAMPEDACH_ASTEC_ALPHA,$(QUIET) TRAMPEDACH_ASTEC_ALPHA=1.0355 $(BUILD)/astec_check alpha > $(BUILD)/astec_alpha.txt; rc=$$?; cat $(BUILD)/astec_alpha.txt; grep -c 'is outside the grid' $(BUILD)/astec_alpha.txt | grep -qx 1 && exit $$rc)
+	$(call run_quiet,ASTEC ttau: the note when the surface [M/H] is more than 0.3 dex from the grid's,$(QUIET) $(BUILD)/astec_check metal > $(BUILD)/astec_metal.txt; rc=$$?; cat $(BUILD)/astec_metal.txt; \
+	  test "$$(grep -c 'surface \[M/H\] = -0.63 .X = 0.7000' $(BUILD)/astec_metal.txt)" = 1 \
+	  && test "$$(grep -c 'M/H' $(BUILD)/astec_metal.txt)" = 1 \
+	  && awk '/a metal-poor star/ {m = 1} m' $(BUILD)/astec_metal.txt | grep -q 'M/H' && exit $$rc)
+	$(call run_quiet,ASTEC ttau: no [M/H] note with TRAMPEDACH_DATA (another grid),$(QUIET) TRAMPEDACH_DATA=data/TtauFeH0.dat $(BUILD)/astec_check metal > $(BUILD)/astec_metal2.txt; rc=$$?; cat $(BUILD)/astec_metal2.txt; \
+	  ! grep -q 'M/H' $(BUILD)/astec_metal2.txt && exit $$rc)
 	@echo "== ASTEC ttau: a TRAMPEDACH_ASTEC_ALPHA that is not a positive number stops the run"
 	@for bad in abc -1 0; do if $(QUIET) TRAMPEDACH_ASTEC_ALPHA=$$bad $(BUILD)/astec_check alpha > /dev/null 2> $(BUILD)/astec_bad.txt; then \
 	  echo "TRAMPEDACH_ASTEC_ALPHA=$$bad: not stopped"; exit 1; fi; \

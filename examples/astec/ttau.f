@@ -5,8 +5,11 @@ c  ASTEC's T(tau) routine, from trampedach: a drop-in replacement for
 c  prg/ttau.nnz.d.f with the same interface and common-block contract.
 c
 c  in:  tau (Rosseland optical depth), ams (mass, g), ars (radius, cm),
-c       als (luminosity, erg/s), x, z (not used: the relation is the
-c       process's, TRAMPEDACH_TTAU or TTAU_SET_RELATION, default the grid)
+c       als (luminosity, erg/s), x, z (the relation does not use them:
+c       it is the process's, TRAMPEDACH_TTAU or TTAU_SET_RELATION,
+c       default the grid; with ars > 0, x and z are the surface X and Z
+c       that ASTEC passes, its xh and zatmos of common/heavy/, used only
+c       for the metallicity note below)
 c  out: t (K), qhopf = q(tau), dqhopf = dq/dtau, dtrs = dlog T/dlog R,
 c       dtls = dlog T/dlog L, dttau = dlog T/dlog tau at fixed M, R, L;
 c       d2q/dtau2 in the first word of common/cqhopf/.
@@ -40,6 +43,13 @@ c  alfa stands. Inside a Newton iteration alfa follows the iterate's Teff
 c  and log g, as q does. The first model outside the grid (IERR = 1: the
 c  values of its nearest boundary point) is reported once on unit 6.
 c
+c  Metallicity: the grid of simulations is [Fe/H] = 0 only (X = 0.7370,
+c  Z = 0.0180, Trampedach et al. 2014). The first call with ars > 0 at
+c  which the surface [M/H] = log10((z/x)/(0.0180/0.7370)) differs from 0
+c  by more than 0.3 dex (or z <= 0) writes one line on unit 6 (reported
+c  once; q(tau) and alpha are still the grid's). With TRAMPEDACH_DATA set
+c  (another grid file, perhaps of another metallicity) there is no note.
+c
 c  An error of the library (IERR < 0: no q(tau) table for the grid
 c  relation, say), or a TRAMPEDACH_ASTEC_ALPHA that is not a positive
 c  number, stops the run with a message on unit 0.
@@ -53,10 +63,11 @@ c
       common/mxlcn/ c1,c2,etac,phc,alfa,tprfct,iconcs,imxlng,iturpr
       character*300 msg
       character*64 env
-      logical init, outsd
-      save teffs,gloggs,init,outsd,falfa
+      logical init, outsd, mhdone
+      save teffs,gloggs,init,outsd,falfa,mhdone,xlast,zlast
       data teffs,gloggs /5774.501d0,4.438d0/
       data init,outsd,falfa /.false.,.false.,0.d0/
+      data mhdone,xlast,zlast /.false.,-1.d0,-1.d0/
 c
       if(.not.init) then
         init=.true.
@@ -71,6 +82,9 @@ c
             stop 2
           end if
         end if
+        call get_environment_variable('TRAMPEDACH_DATA',env,
+     *    length=lenv)
+        if(lenv.gt.0) mhdone=.true.
       end if
 c
       if(tau.le.0) then
@@ -86,6 +100,24 @@ c
         cteff=0.75/(pi*clight*car)
         teffs=(cteff*als/(0.75d0*ars*ars))**0.25d0
         gloggs=log10(cgrav*ams/(ars*ars))
+        if(.not.mhdone.and.(x.ne.xlast.or.z.ne.zlast)) then
+          xlast=x
+          zlast=z
+          if(x.gt.0.and.z.gt.0) then
+            amh=log10((z/x)/(0.0180d0/0.7370d0))
+          else
+            amh=-99.d0
+          end if
+          if(abs(amh).gt.0.3d0) then
+            mhdone=.true.
+            write(6,'(a,f6.2,a,f7.4,a,f7.4,a/a)')
+     *        ' ttau (trampedach): surface [M/H] =',amh,' (X =',x,
+     *        ', Z =',z,') differs by more than 0.3 dex from the'//
+     *        ' grid''s [Fe/H] = 0 (X = 0.7370, Z = 0.0180):',
+     *        ' ttau (trampedach): q(tau) and alpha are those of'//
+     *        ' solar metallicity (reported once)'
+          end if
+        end if
       end if
 c
       call hopf_q2(teffs,gloggs,tauq,qhopf,dqhopf,d2qhpf,ierr)

@@ -8,6 +8,9 @@ C         (the embedded TtauFeH0.dat), and the ars <= 0 path;
 C       alpha (with TRAMPEDACH_ASTEC_ALPHA = 1.0355): alfa in common/mxlcn/
 C         is that factor times ALPHA_INTERP at each star's Teff and log g,
 C         untouched by ars <= 0; in the other modes alfa is never touched.
+C       metal: the surface [M/H] note (unit 6, checked by the Makefile:
+C         one line pair, after the marker line, none for Z = 0.02 or
+C         [M/H] = +0.22); T and q do not depend on x and z.
       PROGRAM CHKTTA
       IMPLICIT DOUBLE PRECISION (A-H,O-Z)
       COMMON/CQHOPF/ D2QHPF
@@ -27,6 +30,7 @@ C         untouched by ars <= 0; in the other modes alfa is never touched.
       ALFA = 1.8D0
       CALL GET_COMMAND_ARGUMENT(1, REL)
       IF (REL .EQ. 'alpha') GO TO 50
+      IF (REL .EQ. 'metal') GO TO 70
 C
 C     Before any call with ars > 0, ars = 0 gives q at the Sun's point.
       CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, 0.02D0, T, Q0, DQ0,
@@ -145,4 +149,33 @@ C       The interior's calls (ars = 0) leave it.
         CALL CHECK(ALFA .EQ. A1, 'ars = 0 leaves alfa')
    60 CONTINUE
       CALL SUMMARY(7)
+      STOP
+C
+C     The metallicity note: the Sun's star at X = 0.70 with Z = 0.02
+C     ([M/H] = +0.07), 0.0285 (+0.22) and, after the marker, 0.004
+C     (-0.63, the note), 0.001 and 0.1 (reported once: no more notes).
+   70 AMS = AMSUN
+      ARS = SQRT(CGRAV*AMS/10D0**4.438D0)
+      CTEFF = 0.75/(PI*CLIGHT*CAR)
+      ALS = 0.75D0*5772D0**4*ARS**2/CTEFF
+      CALL TTAU(0.5D0, AMS, ARS, ALS, 0.7D0, 0.02D0, T0, Q0, DQ0,
+     *  DTRS, DTLS, DTTAU)
+      CALL TTAU(0.5D0, AMS, ARS, ALS, 0.7D0, 0.0285D0, T, Q, DQ,
+     *  DTRS, DTLS, DTTAU)
+      CALL CHECK(T .EQ. T0 .AND. Q .EQ. Q0 .AND. DQ .EQ. DQ0,
+     *  'Z = 0.0285: T and q as at Z = 0.02')
+      WRITE (*, '(A)') ' -- a metal-poor star'
+      NBAD = 0
+      DO 80 K = 1, 3
+        Z = MERGE(0.004D0, MERGE(0.001D0, 0.1D0, K .EQ. 2), K .EQ. 1)
+        CALL TTAU(0.5D0, AMS, ARS, ALS, 0.7D0, Z, T, Q, DQ,
+     *    DTRS, DTLS, DTTAU)
+        IF (T .NE. T0 .OR. Q .NE. Q0 .OR. DQ .NE. DQ0) NBAD = NBAD + 1
+C       The interior's calls (ars = 0) pass the local Z: no note.
+        CALL TTAU(0.3D0, 0D0, 0D0, 0D0, 0.7D0, Z, T, Q, DQ,
+     *    DTRS, DTLS, DTTAU)
+   80 CONTINUE
+      CALL CHECK(NBAD .EQ. 0,
+     *  'Z = 0.004, 0.001, 0.1: T and q as at Z = 0.02')
+      CALL SUMMARY(2)
       END
