@@ -1,4 +1,4 @@
-"""Where the atmosphere must end (docs/atmosphere.md; issue 37, item 7).
+"""Where the atmosphere must end (docs/atmosphere.md).
 
 Along the atmosphere the library integrates (TTAU_ATMOSPHERE_PROFILE through
 the C ABI, at 301 depths from tau = 1e-4 to 100: P(tau) from hydrostatic

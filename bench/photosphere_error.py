@@ -1,5 +1,4 @@
-"""The simple photosphere against the integrated atmosphere (docs/atmosphere.md;
-issue 37, item 8).
+"""The simple photosphere against the integrated atmosphere (docs/atmosphere.md).
 
 TTAU_PHOTOSPHERE, P = TAUB g/kappa + a T(0)^4/3 with one kappa, taken at its
 own base as MESA's mode 0 takes cell 1's (the converged model: kappa =
