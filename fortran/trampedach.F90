@@ -56,7 +56,8 @@ module trampedach
     ! The opacity routine TTAU_ATMOSPHERE calls: kappa (cm^2/g) at
     ! (lnp, lnt), with d ln kappa / d ln P at constant T and d ln kappa /
     ! d ln T at constant P. kdata is the address of the caller's KDATA
-    ! (c_f_pointer gives it back); ierr /= 0 stops the integration.
+    ! (c_f_pointer gives it back); ierr /= 0 refuses the state (the start
+    ! moves up, a step is tried shorter; IERR -6 where neither gets past).
     subroutine ttau_kap_fn(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
       import :: c_double, c_ptr, ttau_int
       real(c_double), intent(in) :: lnp, lnt

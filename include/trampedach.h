@@ -158,7 +158,9 @@ typedef int trampedach_int;
 /*
  The caller's opacity routine for `TTAU_ATMOSPHERE`: kappa (cm^2/g) at
  (ln P, ln T), with d ln kappa / d ln P at constant T and d ln kappa / d ln T
- at constant P; a non-zero ierr stops the integration (IERR = -6).
+ at constant P; a non-zero ierr refuses the state: the start moves its
+ iterate up, a step is tried shorter, and where neither gets past it the
+ integration stops (IERR = -6).
  `kdata` is the caller's KDATA, passed back untouched.
  */
 typedef void (*ttau_kap_fn)(const double *lnp,

@@ -220,7 +220,7 @@ impl<'a> Atmosphere<'a> {
             call_kappa(&mut kappa, lnp, lnt)
         };
         let s0 = self.start_depth(tau_base, &local);
-        let y0 = p.start(s0, &mut kap)?;
+        let y0 = p.start(s0, tau_base, &mut kap)?;
         let s1 = tau_base.ln();
         let control = self.control(s0, s1, RELAX);
         let (y, mut stats) = ode::integrate(|s, y: &State| p.rhs(s, y, &mut kap), s0, y0, s1, control, |s| p.next_kink(s, control.tol_at(s)), |_| Ok(()))
@@ -279,7 +279,7 @@ impl<'a> Atmosphere<'a> {
             call_kappa(&mut kappa, lnp, lnt)
         };
         let s0 = self.start_depth(first, &local);
-        let y0 = p.start(s0, &mut kap)?;
+        let y0 = p.start(s0, last, &mut kap)?;
         let s1 = last.ln();
         let mut next = 0;
         let ((), mut stats) = {
@@ -319,6 +319,14 @@ impl<'a> Atmosphere<'a> {
     fn control(&self, s0: f64, s1: f64, relax: f64) -> Control {
         Control { tol: self.tol, relax, x_relax: s1.min(RELAX_TAU.ln()), h0: (s1 - s0).min(1.0), h_max: f64::INFINITY, max_steps: self.max_steps }
     }
+}
+
+/// A Newton step, halved when it turns back by more than half the last one
+/// (`last` keeps the step taken): no cycle about a kink of the function.
+fn damped(step: f64, last: &mut f64) -> f64 {
+    let step = if step * *last < 0.0 && step.abs() > 0.5 * last.abs() { 0.5 * step.signum() * last.abs() } else { step };
+    *last = step;
+    step
 }
 
 /// The radiation density constant a = 4 sigma / c, erg cm^-3 K^-4 (sigma
@@ -474,27 +482,93 @@ impl<'l, 'a> Problem<'l, 'a> {
         self.local.next_kink(s, |tau, q| tol * (tau + q) / KINK_WEIGHT)
     }
 
-    /// y(tau0) and its sensitivities (module documentation), s0 = ln tau0.
-    /// First Newton's method on the local power law kappa ~ Q^a, then on
-    /// the quadrature of the layer above, whose exact derivatives give the
-    /// sensitivities.
-    fn start(&self, s0: f64, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<State, Error> {
+    /// y(tau0) and its sensitivities (module documentation), s0 = ln tau0,
+    /// for an integration to `tau_target` (named by its error): a first
+    /// estimate on the local power law kappa ~ Q^a ([`Problem::start_estimate`]),
+    /// then Newton's method on the quadrature of the layer above, whose
+    /// exact derivatives give the sensitivities.
+    ///
+    /// An iterate the opacity routine refuses, in either iteration (the
+    /// quadrature's nodes lie at lower columns and higher temperatures than
+    /// the iterate: where an equation of state with radiation may see no
+    /// gas), is moved up by e^3, START_RETRIES times in all, before the
+    /// routine's error stands.
+    fn start(&self, s0: f64, tau_target: f64, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<State, Error> {
         let tau0 = s0.exp();
-        let lnt0 = self.lnt(tau0);
         let ln_gt = self.ln_g + s0;
-        let fail = |reason| Err(Error::Integration { tau_reached: tau0, tau_target: tau0, reason });
-        // r(y) = y - ln((1 + a) g tau0 / kappa(y)), r' = 1 + a, a = d ln kappa / d ln Q.
-        // First guess: the column of a kappa of 1 cm^2/g, or P(0) if larger
-        // (below P(0) an equation of state with radiation may see no gas at
-        // all); a guess the opacity routine refuses is moved up by e^3, up to
-        // START_RETRIES times, before its error stands.
+        let fail = |reason| Err(Error::Integration { tau_reached: tau0, tau_target, reason });
+        let (mut y, a, mut retries) = match self.start_estimate(tau0, ln_gt, kap)? {
+            Ok(e) => e,
+            Err(reason) => return fail(reason),
+        };
+        let c = 1.0 + a;
+        let nodes = LAGUERRE.map(|(w, _)| self.temperature(tau0 * (-w).exp()));
+        // Newton's method on ln I(y) = ln g tau0, kept in a bracket: ln I
+        // increases with y (d ln I/dy = 1 + a (1 - r) > 0), so a step that
+        // would leave the bracket is a bisection, or a move by e^3 while a
+        // side is open; no cycle, whatever kinks the opacity has. A refused
+        // iterate is taken as too low (no gas there).
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        let inside = |next: f64, y: f64, lo: f64, hi: f64| {
+            if next > lo && next < hi {
+                next
+            } else if lo.is_finite() && hi.is_finite() {
+                0.5 * (lo + hi)
+            } else if hi.is_finite() {
+                y - 3.0
+            } else {
+                y + 3.0
+            }
+        };
+        let first_retry = retries;
+        for k in 0.. {
+            let q = match self.quadrature(y, c, &nodes, kap) {
+                Ok(q) => q,
+                Err(_) if retries < START_RETRIES => {
+                    lo = y;
+                    (y, retries) = (inside(y + 3.0, y, lo, hi), retries + 1);
+                    continue;
+                }
+                Err(e) => return Err(e),
+            };
+            let f = q.ln_i - ln_gt;
+            if f > 0.0 {
+                hi = y;
+            } else {
+                lo = y;
+            }
+            let next = inside(y - f / q.dy, y, lo, hi);
+            if (next - y).abs() <= 1e-12 {
+                // ln I(y, theta) = ln g + ln tau0: d ln I/dy S + d ln I/dtheta = d ln g/dtheta.
+                let k = 1.0 / q.dy;
+                return Ok([next, -q.dteff * k, (1.0 - q.dg) * k, -k]);
+            }
+            y = next;
+            if k == 100 + retries - first_retry {
+                return fail("the starting pressure did not converge");
+            }
+        }
+        unreachable!()
+    }
+
+    /// The start's first estimate: Newton's method on r(y) = y - ln((1 + a)
+    /// g tau0 / kappa(y)), r' = 1 + a, a = d ln kappa / d ln Q, at the
+    /// temperature of tau0. From the column of a kappa of 1 cm^2/g, or P(0)
+    /// if larger (below P(0) an equation of state with radiation may see no
+    /// gas at all). Its steps are damped where they turn back by more than
+    /// half the last: an opacity with a kink (a table's edge) makes the
+    /// undamped iteration cycle about it; and it stops where it is after a
+    /// hundred steps, the quadrature's bracketed iteration taking it from
+    /// there. Returns (y, a, refusals so far), or why no start exists.
+    fn start_estimate(&self, tau0: f64, ln_gt: f64, kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<Result<(f64, f64, usize), &'static str>, Error> {
+        let lnt0 = self.lnt(tau0);
         let mut y = ln_add(ln_gt, self.ln_p0);
-        let (mut a, mut retries) = (0.0, 0);
+        let (mut a, mut retries, mut last_step) = (0.0, 0, 0.0);
         for k in 0.. {
             let p = self.pressure(y);
             let o = match kap(p.lnp, lnt0) {
                 Ok(o) => o,
-                Err(_) if k == retries && retries < START_RETRIES => {
+                Err(_) if retries < START_RETRIES => {
                     (y, retries) = (y + 3.0, retries + 1);
                     continue;
                 }
@@ -502,33 +576,15 @@ impl<'l, 'a> Problem<'l, 'a> {
             };
             a = o.dlnkap_dlnp * (1.0 - p.r);
             if !(a > -1.0) {
-                return fail("d ln kappa / d ln P <= -1 at the top: no atmosphere starts from P = P(0)");
+                return Ok(Err("d ln kappa / d ln P <= -1 at the top: no atmosphere starts from P = P(0)"));
             }
-            let step = (y - ((1.0 + a).ln() + ln_gt - o.kappa.ln())) / (1.0 + a);
+            let step = damped((y - ((1.0 + a).ln() + ln_gt - o.kappa.ln())) / (1.0 + a), &mut last_step);
             y -= step;
-            if step.abs() <= 1e-6 {
+            if step.abs() <= 1e-6 || k == 100 + retries {
                 break;
             }
-            if k == 60 {
-                return fail("the starting pressure did not converge");
-            }
         }
-        let c = 1.0 + a;
-        let nodes = LAGUERRE.map(|(w, _)| self.temperature(tau0 * (-w).exp()));
-        for k in 0.. {
-            let q = self.quadrature(y, c, &nodes, kap)?;
-            let step = (q.ln_i - ln_gt) / q.dy;
-            y -= step;
-            if step.abs() <= 1e-12 {
-                // ln I(y, theta) = ln g + ln tau0: d ln I/dy S + d ln I/dtheta = d ln g/dtheta.
-                let k = 1.0 / q.dy;
-                return Ok([y, -q.dteff * k, (1.0 - q.dg) * k, -k]);
-            }
-            if k == 20 {
-                return fail("the starting pressure did not converge");
-            }
-        }
-        unreachable!()
+        Ok(Ok((y, a, retries)))
     }
 
     /// integral_0^Q kappa(P(0) + Q', T(tau(Q'))) dQ' as

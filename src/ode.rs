@@ -139,8 +139,42 @@ fn combine<const N: usize, const M: usize>(y: &[f64; N], h: f64, a: [f64; M], k:
     })
 }
 
+/// The stages k2 .. k7 and the new state of the step of length h from
+/// (x, y) with k1 = f(x, y), to x_new (x + h, or a break within rounding),
+/// and how many evaluations of f it took: the first refusal of f ends it.
+#[allow(clippy::type_complexity)] // the stages of the method, by name
+fn trial_step<const N: usize, E>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    x: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+    x_new: f64,
+) -> (Result<([f64; N], [f64; N], [f64; N], [f64; N], [f64; N], [f64; N]), E>, usize) {
+    let mut evaluated = 0;
+    let mut stage = |x: f64, y: &[f64; N]| {
+        evaluated += 1;
+        f(x, y)
+    };
+    let trial = (|| {
+        let k2 = stage(x + C2 * h, &combine(y, h, [A21], [k1]))?;
+        let k3 = stage(x + C3 * h, &combine(y, h, [A31, A32], [k1, &k2]))?;
+        let k4 = stage(x + C4 * h, &combine(y, h, [A41, A42, A43], [k1, &k2, &k3]))?;
+        let k5 = stage(x + C5 * h, &combine(y, h, [A51, A52, A53, A54], [k1, &k2, &k3, &k4]))?;
+        let k6 = stage(x + h, &combine(y, h, [A61, A62, A63, A64, A65], [k1, &k2, &k3, &k4, &k5]))?;
+        let y_new = combine(y, h, [A71, A73, A74, A75, A76], [k1, &k3, &k4, &k5, &k6]);
+        let k7 = stage(x_new, &y_new)?;
+        Ok((k3, k4, k5, k6, y_new, k7))
+    })();
+    (trial, evaluated)
+}
+
 /// Integrate y' = f(x, y) from (x0, y0) to x_end > x0. `f` may fail with its
-/// own error, which stops the integration. `next_break(x)` gives the first
+/// own error: at (x0, y0) that stops the integration; in a step's trial
+/// states it rejects the step, tried again ten times shorter (an opacity
+/// routine may refuse a state no accepted step reaches), and stops the
+/// integration with that error only when the step can get no shorter or
+/// the steps run out. `next_break(x)` gives the first
 /// point after x where the right-hand side is not smooth (a jump in a
 /// derivative): steps end there rather than cross it, which would cost the
 /// method its order. `on_step` sees every accepted step (for dense output)
@@ -161,9 +195,12 @@ pub(crate) fn integrate<const N: usize, E>(
     let mut brk = next_break(x);
     let mut h = control.h0.min(control.h_max).min(x_end - x);
     let mut last_rejected = false;
+    // The right-hand side's last refusal in a trial state, if no step has
+    // been accepted since: the error that stands if the step cannot shrink.
+    let mut refused: Option<E> = None;
     while x < x_end {
         if stats.steps + stats.rejected >= control.max_steps {
-            return Err(Stop::Failed { x, reason: "too many steps" });
+            return Err(refused.map_or(Stop::Failed { x, reason: "too many steps" }, Stop::Rhs));
         }
         // End at the next break or the end; stretch the step to it rather
         // than leave a sliver (Hairer's 1.01). A break within rounding of
@@ -174,23 +211,24 @@ pub(crate) fn integrate<const N: usize, E>(
             h = stop - x;
         }
         if !(h > 1e-14 * x.abs().max(1.0)) {
-            return Err(Stop::Failed { x, reason: "step size underflow" });
+            return Err(refused.map_or(Stop::Failed { x, reason: "step size underflow" }, Stop::Rhs));
         }
-        let mut stage = |x: f64, y: &[f64; N]| f(x, y).map_err(Stop::Rhs);
-        let k2 = stage(x + C2 * h, &combine(&y, h, [A21], [&k1]))?;
-        let k3 = stage(x + C3 * h, &combine(&y, h, [A31, A32], [&k1, &k2]))?;
-        let k4 = stage(x + C4 * h, &combine(&y, h, [A41, A42, A43], [&k1, &k2, &k3]))?;
-        let k5 = stage(x + C5 * h, &combine(&y, h, [A51, A52, A53, A54], [&k1, &k2, &k3, &k4]))?;
-        let k6 = stage(x + h, &combine(&y, h, [A61, A62, A63, A64, A65], [&k1, &k2, &k3, &k4, &k5]))?;
-        let y_new = combine(&y, h, [A71, A73, A74, A75, A76], [&k1, &k3, &k4, &k5, &k6]);
         let x_new = if last { stop } else { x + h };
-        let k7 = f(x_new, &y_new).map_err(Stop::Rhs)?;
-        stats.evaluations += 6;
-        let err_vec = combine(&[0.0; N], h, [E1, E3, E4, E5, E6, E7], [&k1, &k3, &k4, &k5, &k6, &k7]);
-        let local = err_vec.iter().fold(0.0f64, |m, e| m.max(e.abs()));
-        let err = local / control.tol_at(x_new);
+        let (trial, evaluated) = trial_step(&mut f, x, &y, &k1, h, x_new);
+        stats.evaluations += evaluated;
+        let (k3, k4, k5, k6, y_new, k7, err) = match trial {
+            Ok((k3, k4, k5, k6, y_new, k7)) => {
+                let err_vec = combine(&[0.0; N], h, [E1, E3, E4, E5, E6, E7], [&k1, &k3, &k4, &k5, &k6, &k7]);
+                (k3, k4, k5, k6, y_new, k7, err_vec.iter().fold(0.0f64, |m, e| m.max(e.abs())) / control.tol_at(x_new))
+            }
+            Err(e) => {
+                refused = Some(e);
+                ([f64::NAN; N], [f64::NAN; N], [f64::NAN; N], [f64::NAN; N], [f64::NAN; N], [f64::NAN; N], f64::NAN)
+            }
+        };
         if !err.is_finite() {
-            // A step so long that the state left the doubles: try shorter.
+            // A trial state refused, or a step so long that the state left
+            // the doubles: the same step, ten times shorter.
             stats.rejected += 1;
             h *= 0.1;
             last_rejected = true;
@@ -198,6 +236,7 @@ pub(crate) fn integrate<const N: usize, E>(
         }
         if err <= 1.0 {
             on_step(&Dense::of_step(x, h, &y, &y_new, [&k1, &k3, &k4, &k5, &k6, &k7])).map_err(Stop::Rhs)?;
+            refused = None;
             stats.steps += 1;
             x = x_new;
             y = y_new;
@@ -311,9 +350,24 @@ mod tests {
     }
 
     #[test]
+    fn a_trial_state_the_right_hand_side_refuses_rejects_the_step() {
+        // y' = y from 1; the right-hand side refuses any y above the exact
+        // solution by more than 1e-6 relative, which only the trial states
+        // of long steps reach: shorter steps get past, to the same answer.
+        let f = |x: f64, y: &[f64; 1]| if y[0] > x.exp() * (1.0 + 1e-6) { Err("refused") } else { Ok([y[0]]) };
+        let c = Control { h0: 1.0, ..control(1e-10) };
+        let (y, stats) = integrate(f, 0.0, [1.0], 2.0, c, |_| f64::INFINITY, |_| Ok(())).unwrap();
+        assert!((y[0] - 2f64.exp()).abs() < 1e-8 * 2f64.exp(), "{}", y[0]);
+        assert!(stats.rejected > 0, "{stats:?}");
+    }
+
+    #[test]
     fn stops_on_the_right_hand_sides_error_and_on_too_many_steps() {
         let r = integrate(|x, y: &[f64; 1]| if x > 1.0 { Err("boom") } else { Ok([y[0]]) }, 0.0, [1.0], 2.0, control(1e-8), |_| f64::INFINITY, |_| Ok(()));
         assert!(matches!(r, Err(Stop::Rhs("boom"))));
+        // A refusal at the start point stops it at once.
+        let r = integrate(|_, _: &[f64; 1]| Err::<[f64; 1], _>("at once"), 0.0, [1.0], 2.0, control(1e-8), |_| f64::INFINITY, |_| Ok(()));
+        assert!(matches!(r, Err(Stop::Rhs("at once"))));
         let c = Control { max_steps: 3, ..control(1e-12) };
         let r = integrate(|_, y: &[f64; 1]| Ok::<_, ()>([y[0]]), 0.0, [1.0], 20.0, c, |_| f64::INFINITY, |_| Ok(()));
         assert!(matches!(r, Err(Stop::Failed { reason: "too many steps", x }) if x > 0.0 && x < 20.0));

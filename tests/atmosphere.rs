@@ -396,6 +396,12 @@ fn every_error_of_the_atmosphere() {
     // An opacity that grows faster than P: no atmosphere from P = 0.
     let e = t.atmosphere().base(teff, log_g, 1.0, power_law(1e-3, -1.5, 0.0)).unwrap_err();
     assert_eq!(e.code(), -3, "{e}");
+    // The start's failure names the depth asked for, not the start's own.
+    assert!(matches!(e, Error::Integration { tau_target, .. } if tau_target == 1.0) && e.to_string().contains("before tau_base = 1:"), "{e}");
+    let mut lnp = [0.0; 2];
+    let mut lnt = [0.0; 2];
+    let e = t.atmosphere().profile(teff, log_g, &[0.1, 3.0], &mut lnp, &mut lnt, power_law(1e-3, -1.5, 0.0)).unwrap_err();
+    assert!(matches!(e, Error::Integration { tau_target, .. } if tau_target == 3.0), "{e}");
 }
 
 
@@ -496,4 +502,85 @@ fn the_photospheres_errors() {
     let out = t.photosphere(9000.0, 4.0, 0.5, 0.3).unwrap();
     assert!(!out.is_inside() && out.value.lnp.is_finite());
     assert_eq!(Grid::table1().ttau(Relation::Grid).photosphere(5774.0, 4.438, 0.5, 0.3).unwrap_err().code(), -2);
+}
+
+/// An equation of state with radiation sees no gas below P = a T^4/3, and
+/// an opacity routine behind it refuses such a state. The trial states of a
+/// long step high up may fall there although no accepted state does: the
+/// step is then tried shorter, and the atmosphere reaches even a TAUB far
+/// above the photosphere, for every relation, dwarfs and giants alike.
+#[test]
+fn a_refused_trial_state_shortens_the_step_instead_of_failing() {
+    let grid = grid();
+    for r in [Relation::Grid, Relation::ValC, Relation::Eddington] {
+        for &(teff, log_g) in &[(5772.0, 4.438), (4700.0, 2.5), (6400.0, 4.3), (4500.0, 4.6)] {
+            for tau_b in [1e-7, 1e-6, 1e-5, 1e-4, 2.0 / 3.0] {
+                let b = grid.ttau(r).atmosphere().base(teff, log_g, tau_b, h_minus_rad);
+                assert!(b.is_ok(), "{} ({teff}, {log_g}) at {tau_b}: {:?}", r.name(), b.err());
+            }
+            // Refusals in the integration, after the start (which has its
+            // own retries): the same atmosphere, to the tolerance.
+            let want = grid.ttau(r).atmosphere().base(teff, log_g, 1.0, toy).unwrap().value;
+            let calls = std::cell::Cell::new(0);
+            let picky = |lnp: f64, lnt: f64| {
+                calls.set(calls.get() + 1);
+                if [60, 61, 62, 95, 140].contains(&calls.get()) { Err(5) } else { toy(lnp, lnt) }
+            };
+            let got = grid.ttau(r).atmosphere().base(teff, log_g, 1.0, picky).unwrap().value;
+            assert!(calls.get() > 140, "{} ({teff}, {log_g}): {} calls", r.name(), calls.get());
+            assert!((got.lnp - want.lnp).abs() < 1e-8 && (got.dlnp_dlnteff - want.dlnp_dlnteff).abs() < 1e-7, "{} ({teff}, {log_g})", r.name());
+        }
+    }
+    // A routine that refuses everywhere below some depth: its own error, at last.
+    let t = grid.ttau(Relation::Grid);
+    let e = t.atmosphere().base(5772.0, 4.438, 1.0, |lnp, lnt| if lnt > 8.55 { Err(9) } else { toy(lnp, lnt) }).unwrap_err();
+    assert!(matches!(e, Error::Opacity { ierr: 9, .. }), "{e}");
+}
+
+/// The start's two Newton iterations (module docs of src/atmosphere.rs)
+/// against an opacity routine that refuses the first node of the layer's
+/// quadrature (as an equation of state with radiation refuses a node with
+/// no gas), and against an opacity with a jump (a table's edge) just where
+/// the first iteration's root would be, about which an undamped Newton's
+/// method cycles: the atmosphere still starts, to the atmosphere of the
+/// same opacity without those traps.
+#[test]
+fn the_start_survives_a_refused_node_and_a_jump_in_kappa() {
+    let grid = grid();
+    for &(teff, log_g) in &[(5772.0, 4.438), (4700.0, 2.5), (6400.0, 4.3)] {
+        let t = grid.ttau(Relation::Eddington).atmosphere();
+        let want = t.base(teff, log_g, 1e-5, toy).unwrap().value.lnp;
+        // The first call with another ln T than the first call's: the first
+        // node of the quadrature (the first iteration calls at one ln T).
+        let first_lnt = std::cell::Cell::new(f64::NAN);
+        let refused = std::cell::Cell::new(false);
+        let picky = |lnp: f64, lnt: f64| {
+            if first_lnt.get().is_nan() {
+                first_lnt.set(lnt);
+            }
+            if lnt != first_lnt.get() && !refused.get() {
+                refused.set(true);
+                return Err(1);
+            }
+            toy(lnp, lnt)
+        };
+        let got = t.base(teff, log_g, 1e-5, picky).unwrap().value.lnp;
+        assert!(refused.get() && (got - want).abs() < 1e-8, "({teff}, {log_g}): {got} vs {want}");
+    }
+    // kappa constant, 2 % higher above P_c: with P_c at the first
+    // iteration's root, that iteration has no root and cycles about P_c.
+    let (teff, log_g, tau_b): (f64, f64, f64) = (5772.0, 4.438, 1e-5);
+    let t = grid.ttau(Relation::Eddington).atmosphere();
+    let tau0 = 1e-5 * tau_b;
+    let p0 = A_RAD * teff.powi(4) / 4.0 * (2.0 / 3.0);
+    let p_c = p0 + 10f64.powf(log_g) * tau0 / 1e-3;
+    let jump = move |lnp: f64, _: f64| Ok::<_, i64>(Opacity { kappa: if lnp.exp() < p_c { 1e-3 } else { 1.02e-3 }, dlnkap_dlnp: 0.0, dlnkap_dlnt: 0.0 });
+    let b = t.base(teff, log_g, tau_b, jump);
+    assert!(b.is_ok(), "{:?}", b.err());
+    // Below the jump's column the pressure is that of kappa = 1e-3 and 1.02e-3 in turn: P - P0 = g (tau_c / 1e-3 + (tau - tau_c) / 1.02e-3).
+    let g = 10f64.powf(log_g);
+    let tau_c = (p_c - p0) * 1e-3 / g;
+    let exact = p0 + g * (tau_c / 1e-3 + (tau_b - tau_c) / 1.02e-3);
+    let lnp = b.unwrap().value.lnp;
+    assert!((lnp - exact.ln()).abs() < 1e-6, "{lnp} vs {}", exact.ln());
 }

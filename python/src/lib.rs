@@ -54,7 +54,7 @@ fn fill<const K: usize>(n: usize, mut f: impl FnMut(usize) -> Point<K>) -> Resul
                     o.push(x);
                 }
             }
-            Err(e @ (Error::InvalidArgument { .. } | Error::Unphysical { .. } | Error::NoSolution { .. })) => {
+            Err(e @ (Error::InvalidArgument { .. } | Error::Unphysical { .. } | Error::Subnormal { .. } | Error::NoSolution { .. })) => {
                 invalid += 1;
                 if first.is_none() {
                     first = Some((i, e));
@@ -82,7 +82,7 @@ fn point_message(e: &Error) -> String {
         // Debug: the shortest text that reads back, with an exponent for big numbers.
         Error::InvalidArgument { name, value, expected } => format!("{} = {value:?}, expected {expected}", py_name(name)),
         // The core's words, with the Python names.
-        Error::Unphysical { name, .. } => {
+        Error::Unphysical { name, .. } | Error::Subnormal { name, .. } => {
             let text = e.description().to_string();
             let text = text.strip_prefix("invalid argument: ").unwrap_or(&text).to_string();
             text.replacen(name, py_name(name), 1)
@@ -98,6 +98,7 @@ fn to_py(py: Python<'_>, e: Error) -> PyErr {
         Error::UnknownName { .. }
         | Error::InvalidArgument { .. }
         | Error::Unphysical { .. }
+        | Error::Subnormal { .. }
         | Error::NullArgument { .. }
         | Error::BlankArgument { .. } => PyValueError::new_err(e.description().to_string()),
         Error::Parse { ref file, line, column, .. } => {
@@ -316,18 +317,27 @@ impl Core {
         if let Some(tol) = tolerance {
             atmosphere = atmosphere.tolerance(tol);
         }
-        let mut raised: Option<(PyErr, f64, f64)> = None;
+        let mut failure: Option<(PyErr, f64, f64)> = None;
         let filled = fill(t.len(), |i| {
-            atmosphere.base(t[i], g[i], x[i], |lnp, lnt| match call_kappa(&kappa, lnp, lnt) {
-                Ok(o) => Ok(o),
-                Err(e) => {
-                    raised = Some((e, lnp, lnt));
-                    Err(1)
-                }
-            })
-            .map(|v| v.map(boundary))
+            let mut raised = None;
+            let point = atmosphere
+                .base(t[i], g[i], x[i], |lnp, lnt| match call_kappa(&kappa, lnp, lnt) {
+                    Ok(o) => Ok(o),
+                    Err(e) => {
+                        raised = Some((e, lnp, lnt));
+                        Err(1)
+                    }
+                })
+                .map(|v| v.map(boundary));
+            // An exception of kappa is the point's failure only if the
+            // integration failed on it: the start retries a refused first
+            // guess, and a point that then succeeds has no error.
+            if matches!(point, Err(Error::Opacity { .. })) && failure.is_none() {
+                failure = raised;
+            }
+            point
         });
-        if let Some((e, lnp, lnt)) = raised.take() {
+        if let Some((e, lnp, lnt)) = failure {
             let value = e.value(py);
             let _ = value.setattr("lnP", lnp);
             let _ = value.setattr("lnT", lnt);

@@ -470,6 +470,24 @@ def test_an_exception_inside_kappa_propagates_as_itself():
     assert len(calls) == 5, "the integration stops at the exception"
 
 
+def test_a_first_guess_kappa_refuses_is_no_failure():
+    """The start moves a first guess the opacity refuses: an exception of
+    kappa on that first call does not fail a point that then integrates,
+    and the atmosphere is the same as with a kappa that never refuses."""
+    calls = []
+
+    def picky(lnp, lnt):
+        calls.append((lnp, lnt))
+        if len(calls) == 1:
+            raise Opaque("not at this pressure")
+        return power_law(lnp, lnt)
+
+    want = tr.atmosphere(5772, 4.438, 2 / 3, power_law)
+    got = tr.atmosphere(5772, 4.438, 2 / 3, picky)
+    assert len(calls) > 1
+    assert abs(got.lnP - want.lnP) < 1e-9 and abs(got.dlnP_dlnTeff - want.dlnP_dlnTeff) < 1e-8
+
+
 def test_kappa_returning_nonsense_raises():
     with pytest.raises(TypeError, match="three numbers"):
         tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: 0.3)
