@@ -29,7 +29,7 @@ export! {
     fn alpha_interp_(teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
         by_isa!((teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
             // SAFETY: the pointers are null or valid (caller contract).
-            unsafe { fast::alpha::<IN_AVX2>(teff, logg, alpha, ierr, Quantity::Alpha) }
+            unsafe { fast::alpha(teff, logg, alpha, ierr, Quantity::Alpha) }
         })
     }
 }
@@ -46,7 +46,7 @@ export! {
     fn alpha_sigma_(teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
         by_isa!((teff: *const f64, logg: *const f64, sigma: *mut f64, ierr: *mut FInt) {
             // SAFETY: the pointers are null or valid (caller contract).
-            unsafe { fast::alpha::<IN_AVX2>(teff, logg, sigma, ierr, Quantity::Sigma) }
+            unsafe { fast::alpha(teff, logg, sigma, ierr, Quantity::Sigma) }
         })
     }
 }
@@ -89,62 +89,61 @@ export! {
     /// `alpha` and `ierr` overlap no other array.
     aka [alpha_interp_vec__, trampedach_alpha_interp_vec]
     fn alpha_interp_vec_(n: *const FInt, teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
-        by_isa!((n: *const FInt, teff: *const f64, logg: *const f64, alpha: *mut f64, ierr: *mut FInt) {
-            let outcome = panic_boundary(|| {
-                // SAFETY: n is null or valid (caller contract).
-                let len = unsafe { length(n, &[!teff.is_null(), !logg.is_null(), !alpha.is_null(), !ierr.is_null()]) }?;
-                // SAFETY: valid for len elements, outputs not aliased (caller contract).
-                let (teff, logg, alpha, ierr) = unsafe { (input(teff, len), input(logg, len), output(alpha, len), output(ierr, len)) };
-                let grid = grid()?;
-                let mut first: Option<Error> = None;
-                for k in 0..len {
-                    let (t, l) = (teff[k], logg[k]);
-                    // The cell's record (inline: clear inside a triangle, or in
-                    // an outside cell of one or two edges), then the cell
-                    // table's other answers, then the general path.
-                    let found = match grid.value_first(t, l, Quantity::Alpha) {
-                        First::Inside(v) => Ok((v, None)),
-                        First::Rest(u, Some(r)) if r.outside_pair().is_some() => {
-                            grid.value_in_outside_cell(r, u, l, Quantity::Alpha).map(|(v, n)| (v, Some(n))).ok_or(())
+        // One copy: the AVX2 copy gained 2-3 % here (docs/performance.md).
+        let outcome = panic_boundary(|| {
+            // SAFETY: n is null or valid (caller contract).
+            let len = unsafe { length(n, &[!teff.is_null(), !logg.is_null(), !alpha.is_null(), !ierr.is_null()]) }?;
+            // SAFETY: valid for len elements, outputs not aliased (caller contract).
+            let (teff, logg, alpha, ierr) = unsafe { (input(teff, len), input(logg, len), output(alpha, len), output(ierr, len)) };
+            let grid = grid()?;
+            let mut first: Option<Error> = None;
+            for k in 0..len {
+                let (t, l) = (teff[k], logg[k]);
+                // The cell's record (inline: clear inside a triangle, or in
+                // an outside cell of one or two edges), then the cell
+                // table's other answers, then the general path.
+                let found = match grid.value_first(t, l, Quantity::Alpha) {
+                    First::Inside(v) => Ok((v, None)),
+                    First::Rest(u, Some(r)) if r.outside_pair().is_some() => {
+                        grid.value_in_outside_cell(r, u, l, Quantity::Alpha).map(|(v, n)| (v, Some(n))).ok_or(())
+                    }
+                    First::Rest(u, r) => grid.value_after(t, u, r, l, Quantity::Alpha).ok_or(()),
+                };
+                let (value, code) = match found {
+                    Ok((v, None)) => (v, IERR_OK as FInt),
+                    Ok((v, Some(nearest))) => {
+                        if first.is_none() {
+                            first = Some(Outside::new(t, l, nearest).into());
                         }
-                        First::Rest(u, r) => grid.value_after(t, u, r, l, Quantity::Alpha).ok_or(()),
-                    };
-                    let (value, code) = match found {
-                        Ok((v, None)) => (v, IERR_OK as FInt),
-                        Ok((v, Some(nearest))) => {
-                            if first.is_none() {
-                                first = Some(Outside::new(t, l, nearest).into());
-                            }
-                            (v, IERR_OUTSIDE as FInt)
-                        }
-                        Err(()) => match grid.value_general(t, l, Quantity::Alpha) {
-                            Ok(a) => match a.location {
-                                Location::Inside => (a.value, IERR_OK as FInt),
-                                Location::Outside(o) => {
-                                    first.get_or_insert_with(|| o.into());
-                                    (a.value, IERR_OUTSIDE as FInt)
-                                }
-                            },
-                            Err(e) => {
-                                let code = e.code() as FInt;
-                                first.get_or_insert(e);
-                                (f64::NAN, code)
+                        (v, IERR_OUTSIDE as FInt)
+                    }
+                    Err(()) => match grid.value_general(t, l, Quantity::Alpha) {
+                        Ok(a) => match a.location {
+                            Location::Inside => (a.value, IERR_OK as FInt),
+                            Location::Outside(o) => {
+                                first.get_or_insert_with(|| o.into());
+                                (a.value, IERR_OUTSIDE as FInt)
                             }
                         },
-                    };
-                    alpha[k] = value;
-                    ierr[k] = code;
-                }
-                if let Some(e) = first {
-                    record(e);
-                }
-                Ok(())
-            });
-            if let Err(e) = outcome {
-                // A bad N or array, or a panic: the only IERR there is to set.
-                // SAFETY: ierr is null or valid for at least one element (caller contract).
-                unsafe { put(ierr, record(e)) };
+                        Err(e) => {
+                            let code = e.code() as FInt;
+                            first.get_or_insert(e);
+                            (f64::NAN, code)
+                        }
+                    },
+                };
+                alpha[k] = value;
+                ierr[k] = code;
             }
-        })
+            if let Some(e) = first {
+                record(e);
+            }
+            Ok(())
+        });
+        if let Err(e) = outcome {
+            // A bad N or array, or a panic: the only IERR there is to set.
+            // SAFETY: ierr is null or valid for at least one element (caller contract).
+            unsafe { put(ierr, record(e)) };
+        }
     }
 }

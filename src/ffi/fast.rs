@@ -83,7 +83,7 @@ fn any_null<const M: usize, const N: usize>(first: usize, inputs: [usize; M], ou
 /// # Safety
 /// As the exports: every pointer null or valid.
 #[inline(always)]
-pub(super) unsafe fn alpha<const AVX2: bool>(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
+pub(super) unsafe fn alpha(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity) {
     let Some(grid) = loaded_grid() else {
         // SAFETY: the pointers are null or valid (caller contract).
         return unsafe { alpha_general(teff, logg, out, ierr, q) };
@@ -106,29 +106,23 @@ pub(super) unsafe fn alpha<const AVX2: bool>(teff: *const f64, logg: *const f64,
             }
         }
         // SAFETY: as above, and non-null.
-        First::Rest(u, record) => unsafe { alpha_next::<AVX2>(teff, logg, out, ierr, q, u, record) },
+        First::Rest(u, record) => unsafe { alpha_next(teff, logg, out, ierr, q, u, record) },
     }
 }
 
 /// ALPHA_INTERP or ALPHA_SIGMA where [`alpha`] did not answer: an outside
-/// cell of one or two edges in a small frame ([`alpha_outside`], in the
-/// copy of the export's instruction set, `AVX2`: see `isa.rs`), every
-/// other point in [`alpha_rest`].
+/// cell of one or two edges in a small frame ([`alpha_outside`], baseline
+/// code in both copies of the exports: an AVX2 copy of it gained 3 %,
+/// docs/performance.md), every other point in [`alpha_rest`].
 ///
 /// # Safety
 /// As the exports, and every pointer non-null.
 #[inline(never)]
-unsafe fn alpha_next<const AVX2: bool>(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, record: Option<&'static Record>) {
+unsafe fn alpha_next(teff: *const f64, logg: *const f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, record: Option<&'static Record>) {
     match (loaded_grid(), record) {
         (Some(grid), Some(r)) if r.outside_pair().is_some() => {
             // SAFETY: non-null and valid (caller contract).
             let (t, l) = unsafe { (*teff, *logg) };
-            #[cfg(target_arch = "x86_64")]
-            if AVX2 {
-                // SAFETY: AVX2 is set only in the AVX2 copy of an export,
-                // which runs only where the processor has its features.
-                return unsafe { alpha_outside_avx2(grid, t, l, out, ierr, q, u, r) };
-            }
             // SAFETY: as above.
             unsafe { alpha_outside(grid, t, l, out, ierr, q, u, r) }
         }
@@ -147,30 +141,6 @@ unsafe fn alpha_next<const AVX2: bool>(teff: *const f64, logg: *const f64, out: 
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 unsafe fn alpha_outside(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, r: &Record) {
-    // SAFETY: as this function's.
-    unsafe { alpha_outside_body(grid, t, l, out, ierr, q, u, r) }
-}
-
-with_avx2! {
-    /// [`alpha_outside`] compiled as the AVX2 copies of the exports are.
-    ///
-    /// # Safety
-    /// As [`alpha_outside`], on a processor with the features enabled.
-    #[inline(never)]
-    #[allow(clippy::too_many_arguments)]
-    unsafe fn alpha_outside_avx2(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, r: &Record) {
-        // SAFETY: as this function's.
-        unsafe { alpha_outside_body(grid, t, l, out, ierr, q, u, r) }
-    }
-}
-
-/// The body of [`alpha_outside`].
-///
-/// # Safety
-/// As [`alpha_outside`].
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-unsafe fn alpha_outside_body(grid: &Grid, t: f64, l: f64, out: *mut f64, ierr: *mut FInt, q: Quantity, u: f64, r: &Record) {
     let (value, code) = match grid.value_in_outside_cell(r, u, l, q) {
         Some((value, nearest)) => (value, record_outside(Outside::new(t, l, nearest))),
         // Never (the record names its edges): the general path's answer.

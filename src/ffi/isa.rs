@@ -1,9 +1,13 @@
-//! The short paths compiled twice: for the baseline x86-64 the library is
-//! built for, and for processors with AVX2, BMI1/2, LZCNT and POPCNT (Intel
-//! since 2013, AMD since 2015), chosen when first called. The second copy
-//! has the three-operand VEX encoding, which drops most of the register
-//! copies of the two-operand SSE code, and BMI2's shifts: about a tenth
-//! fewer instructions on this library's lookups (docs/performance.md). Both
+//! The short paths of ALPHA_INTERP, ALPHA_SIGMA, HOPF_Q and T_OF_TAU
+//! compiled twice: for the baseline x86-64 the library is built for, and
+//! for processors with AVX2, BMI1/2, LZCNT and POPCNT (Intel since 2013,
+//! AMD since 2015), chosen when first called. The second copy has the
+//! three-operand VEX encoding, which drops most of the register copies of
+//! the two-operand SSE code, and BMI2's shifts: 9-24 % faster on those
+//! routines' rows of `make bench`, measured against a build with the
+//! baseline copy only, run by run in turn. ALPHA_INTERP_VEC, TAU_OF_T and
+//! the frame of ALPHA_INTERP's outside cells have one copy: an AVX2 copy
+//! gained 2-3 % there (docs/performance.md), not enough to keep. Both
 //! copies do the same IEEE operations in the same order (no FMA is enabled,
 //! and the compiler never fuses a multiply and an add on its own), so they
 //! give the same bits.

@@ -153,14 +153,13 @@ export! {
     /// Every pointer must be null or point to a valid variable of its type.
     aka [tau_of_t__, tau_of_T_, trampedach_tau_of_t]
     fn tau_of_t_(teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
-        by_isa!((teff: *const f64, logg: *const f64, t: *const f64, tau: *mut f64, ierr: *mut FInt) {
-            // SAFETY: the pointers are null or valid (caller contract).
-            unsafe {
-                if !fast::depth_if_clear([teff, logg, t], [tau], ierr, AtDepth::Tau) {
-                    fast::depth_general(teff, logg, t, [tau], ierr, AtDepth::Tau)
-                }
+        // One copy: the AVX2 copy gained 2 % here (docs/performance.md).
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            if !fast::depth_if_clear([teff, logg, t], [tau], ierr, AtDepth::Tau) {
+                fast::depth_general(teff, logg, t, [tau], ierr, AtDepth::Tau)
             }
-        })
+        }
     }
 }
 
