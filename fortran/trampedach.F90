@@ -49,6 +49,7 @@ module trampedach
   public :: alpha_interp, alpha_interp_d, alpha_interp_vec, alpha_sigma
   public :: hopf_q, hopf_q2, hopf_q_vec, t_of_tau, t_of_tau_d, tau_of_t, ttau_gradr_factor
   public :: ttau_atmosphere, ttau_atmosphere_profile, ttau_photosphere, ttau_kap_fn, ttau_set_atmosphere
+  public :: ttau_atmosphere_p
   public :: ttau_init, ttau_set_triangulation, ttau_set_relation, ttau_errmsg, ttau_errmsg_len, ttau_ierr_string
   public :: ttau_load_count, ttau_version
 
@@ -57,6 +58,8 @@ module trampedach
     ! (lnp, lnt), with d ln kappa / d ln P at constant T and d ln kappa /
     ! d ln T at constant P. kdata is the address of the caller's KDATA
     ! (c_f_pointer gives it back); ierr /= 0 stops the integration.
+    ! TTAU_ATMOSPHERE_P calls the same interface for kappa and ierr only:
+    ! it never reads dlnkap_dlnp, dlnkap_dlnt (they may be left unset).
     subroutine ttau_kap_fn(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
       import :: c_double, c_ptr, ttau_int
       real(c_double), intent(in) :: lnp, lnt
@@ -172,8 +175,21 @@ module trampedach
       integer(ttau_int), intent(out) :: ierr
     end subroutine ttau_atmosphere
 
-    ! The settings of ttau_atmosphere and ttau_atmosphere_profile for the
-    ! process: tol the error allowed per step (0: the default 5e-9, else
+    ! ln P and ln T at tau_base as ttau_atmosphere, without partials: ln P
+    ! integrated alone (its steps follow ln P only: fewer opacity calls
+    ! with the grid relations), kap asked for kappa only (its derivative
+    ! outputs are never read). ln P is ttau_atmosphere's within the tolerance.
+    subroutine ttau_atmosphere_p(teff, logg, tau_base, kap, kdata, lnp, lnt, ierr) bind(C, name='ttau_atmosphere_p_')
+      import :: c_double, c_ptr, ttau_int, ttau_kap_fn
+      real(c_double), intent(in) :: teff, logg, tau_base
+      procedure(ttau_kap_fn) :: kap
+      type(c_ptr), value :: kdata
+      real(c_double), intent(out) :: lnp, lnt
+      integer(ttau_int), intent(out) :: ierr
+    end subroutine ttau_atmosphere_p
+
+    ! The settings of ttau_atmosphere, ttau_atmosphere_p and
+    ! ttau_atmosphere_profile for the process: tol the error allowed per step (0: the default 5e-9, else
     ! 1e-14 to 1e-2), prad_top 1 for P(0) = a T(0)^4/3 at the top (the
     ! default), 0 for P(0) = 0. ierr -1 for a bad argument.
     subroutine ttau_set_atmosphere(tol, prad_top, ierr) bind(C, name='ttau_set_atmosphere_')

@@ -151,10 +151,12 @@ typedef int trampedach_int;
 #define TRAMPEDACH_ERRMSG_MAX 240
 
 /*
- The caller's opacity routine for `TTAU_ATMOSPHERE`: kappa (cm^2/g) at
- (ln P, ln T), with d ln kappa / d ln P at constant T and d ln kappa / d ln T
- at constant P; a non-zero ierr stops the integration (IERR = -6).
- `kdata` is the caller's KDATA, passed back untouched.
+ The caller's opacity routine for `TTAU_ATMOSPHERE` and the profile:
+ kappa (cm^2/g) at (ln P, ln T), with d ln kappa / d ln P at constant T and
+ d ln kappa / d ln T at constant P; a non-zero ierr stops the integration
+ (IERR = -6). `kdata` is the caller's KDATA, passed back untouched.
+ `TTAU_ATMOSPHERE_P` calls the same signature for kappa and ierr alone:
+ its `dlnkap_dlnp` and `dlnkap_dlnt` point to scratch it never reads.
  */
 typedef void (*ttau_kap_fn)(const double *lnp,
                             const double *lnt,
@@ -324,8 +326,8 @@ void trampedach_alpha_interp_vec(const trampedach_int *n,
                                  trampedach_int *ierr);
 
 /*
- The settings of TTAU_ATMOSPHERE and TTAU_ATMOSPHERE_PROFILE for the
- whole process: TOL the absolute error allowed per integration step in
+ The settings of TTAU_ATMOSPHERE, TTAU_ATMOSPHERE_P and
+ TTAU_ATMOSPHERE_PROFILE for the whole process: TOL the absolute error allowed per integration step in
  ln P and each partial (0 for the default 5e-9, else 1e-14 to 1e-2;
  docs/atmosphere.md gives what each costs), PRAD_TOP 1 for P(0) =
  a T(0)^4/3 at tau -> 0 (the default: the radiation pressure of the
@@ -341,7 +343,9 @@ void trampedach_alpha_interp_vec(const trampedach_int *n,
  # Safety
  Every pointer must be null or point to a valid variable of its type.
  */
-void ttau_set_atmosphere_(const double *tol, const trampedach_int *prad_top, trampedach_int *ierr);
+void ttau_set_atmosphere_(const double *tol,
+                          const trampedach_int *prad_top,
+                          trampedach_int *ierr);
 
 /*
  Alias of `ttau_set_atmosphere_`.
@@ -437,6 +441,73 @@ void trampedach_atmosphere(const double *teff,
                            double *dlnt_dlnteff,
                            double *dlnt_dlng,
                            trampedach_int *ierr);
+
+/*
+ The outer boundary condition without partials: ln P and ln T at
+ optical depth TAUB, as TTAU_ATMOSPHERE (the same settings of
+ TTAU_SET_ATMOSPHERE, the same P(0)) but integrating ln P alone, for
+ codes that need P and T and no partials. Its ln P is TTAU_ATMOSPHERE's
+ to within the tolerance, from fewer opacity calls: the step sizes
+ follow ln P alone (TTAU_ATMOSPHERE's also follow its partials), and
+ the start asks KAP for kappa only.
+
+ Fortran: `CALL TTAU_ATMOSPHERE_P(TEFF, LOGG, TAUB, KAP, KDATA, LNP,
+ LNT, IERR)` with `EXTERNAL KAP`, KAP called as TTAU_ATMOSPHERE calls
+ it, `CALL KAP(LNP, LNT, KDATA, KAPPA, DLNKAP_DLNP, DLNKAP_DLNT, IERR)`,
+ but asked for KAPPA and IERR only: DLNKAP_DLNP and DLNKAP_DLNT point
+ to scratch variables that are never read, so KAP may leave them
+ unset, and a routine that sets them costs only its own time. The
+ signature is TTAU_ATMOSPHERE's on purpose: one opacity routine serves
+ both, and no compiler checks a Fortran 77 EXTERNAL, so a routine of
+ the other signature passed by mistake would write through pointers
+ that are not there. A code whose opacity gives no derivatives writes
+ a KAP that sets KAPPA and IERR and nothing else.
+ IERR as TTAU_ATMOSPHERE: 0, 1 (outside the grid: q(tau) of the nearest
+ boundary point), -1 bad argument, -2 no q(tau) table, -3 the
+ integration cannot reach TAUB, -6 KAP set its IERR or returned a kappa
+ that is not finite and > 0. On IERR < 0 LNP and LNT are NaN.
+
+ # Safety
+ As `ttau_atmosphere_`.
+ */
+void ttau_atmosphere_p_(const double *teff,
+                        const double *logg,
+                        const double *tau_base,
+                        ttau_kap_fn kap,
+                        void *kdata,
+                        double *lnp,
+                        double *lnt,
+                        trampedach_int *ierr);
+
+/*
+ Alias of `ttau_atmosphere_p_`.
+
+ # Safety
+ As `ttau_atmosphere_p_`.
+ */
+void ttau_atmosphere_p__(const double *teff,
+                         const double *logg,
+                         const double *tau_base,
+                         ttau_kap_fn kap,
+                         void *kdata,
+                         double *lnp,
+                         double *lnt,
+                         trampedach_int *ierr);
+
+/*
+ Alias of `ttau_atmosphere_p_`.
+
+ # Safety
+ As `ttau_atmosphere_p_`.
+ */
+void trampedach_atmosphere_p(const double *teff,
+                             const double *logg,
+                             const double *tau_base,
+                             ttau_kap_fn kap,
+                             void *kdata,
+                             double *lnp,
+                             double *lnt,
+                             trampedach_int *ierr);
 
 /*
  The atmosphere on the caller's mesh: LNP(K) and LNT(K) at the N depths

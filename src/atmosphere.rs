@@ -46,6 +46,9 @@ use crate::ode::{self, Control, Stop};
 pub use crate::ode::Stats;
 use crate::ttau::{self, Local, Ttau};
 
+mod pressure;
+pub use pressure::AtmosphereBaseP;
+
 /// What an opacity routine returns at one (P, T).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Opacity {
@@ -290,7 +293,7 @@ impl<'a> Atmosphere<'a> {
             // Every depth is a result: relaxed only above the first.
             let control = Control { x_relax: first.min(RELAX_TAU).ln(), ..self.control(s0, s1, RELAX) };
             let (y, stats) =
-                ode::integrate(|s, y: &[f64; 1]| p.rhs_p(s, y, &mut kap), s0, [y0[0]], s1, control, |s| p.next_kink(s, control.tol_at(s)), &mut out)
+                ode::integrate(|s, y: &[f64; 1]| p.rhs_p(s, y, &mut |lnp, lnt| kap(lnp, lnt).map(|o| o.kappa)), s0, [y0[0]], s1, control, |s| p.next_kink(s, control.tol_at(s)), &mut out)
                     .map_err(|e| stopped(e, last))?;
             // The last depth is the end point itself, not an interpolation.
             lnp[tau.len() - 1] = p.pressure(y[0]).lnp;
@@ -314,7 +317,7 @@ impl<'a> Atmosphere<'a> {
     }
 
     fn control(&self, s0: f64, s1: f64, relax: f64) -> Control {
-        Control { tol: self.tol, relax, x_relax: s1.min(RELAX_TAU.ln()), h0: (s1 - s0).min(1.0), h_max: f64::INFINITY, max_steps: self.max_steps }
+        Control { tol: self.tol, relax, x_relax: s1.min(RELAX_TAU.ln()), h0: (s1 - s0).min(1.0), h_max: f64::INFINITY, x_cap: f64::NEG_INFINITY, max_steps: self.max_steps }
     }
 }
 
@@ -565,11 +568,11 @@ impl<'l, 'a> Problem<'l, 'a> {
         ])
     }
 
-    /// dy/ds alone, for profiles.
+    /// dy/ds alone, from kappa alone (profiles, and the base without partials).
     #[inline]
-    fn rhs_p(&self, s: f64, y: &[f64; 1], kap: &mut impl FnMut(f64, f64) -> Result<Opacity, Error>) -> Result<[f64; 1], Error> {
-        let o = kap(self.pressure(y[0]).lnp, self.lnt(s.exp()))?;
-        Ok([(s + self.ln_g - o.kappa.ln() - y[0]).exp()])
+    fn rhs_p(&self, s: f64, y: &[f64; 1], kap: &mut impl FnMut(f64, f64) -> Result<f64, Error>) -> Result<[f64; 1], Error> {
+        let kappa = kap(self.pressure(y[0]).lnp, self.lnt(s.exp()))?;
+        Ok([(s + self.ln_g - kappa.ln() - y[0]).exp()])
     }
 }
 

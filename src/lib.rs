@@ -49,7 +49,7 @@ mod atmosphere;
 #[allow(unsafe_code)]
 pub mod ffi;
 
-pub use atmosphere::{Atmosphere, AtmosphereBase, DEFAULT_START_FACTOR, DEFAULT_TOLERANCE, Opacity, OpacityError, Stats};
+pub use atmosphere::{Atmosphere, AtmosphereBase, AtmosphereBaseP, DEFAULT_START_FACTOR, DEFAULT_TOLERANCE, Opacity, OpacityError, Stats};
 pub use data::Node;
 pub use error::Error;
 pub use grid::{AlphaD, Grid, Source, same_simulation};

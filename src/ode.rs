@@ -30,8 +30,10 @@ pub(crate) struct Control {
     pub x_relax: f64,
     /// First trial step.
     pub h0: f64,
-    /// Largest step.
+    /// Largest step, past x_cap (a step reaching past it ends at most
+    /// h_max beyond it); -inf for every step.
     pub h_max: f64,
+    pub x_cap: f64,
     /// Most steps (accepted and rejected) before giving up.
     pub max_steps: usize,
 }
@@ -159,7 +161,7 @@ pub(crate) fn integrate<const N: usize, E>(
     let mut k1 = f(x, &y).map_err(Stop::Rhs)?;
     stats.evaluations += 1;
     let mut brk = next_break(x);
-    let mut h = control.h0.min(control.h_max).min(x_end - x);
+    let mut h = control.h0.min(x_end - x);
     let mut last_rejected = false;
     while x < x_end {
         if stats.steps + stats.rejected >= control.max_steps {
@@ -169,6 +171,7 @@ pub(crate) fn integrate<const N: usize, E>(
         // than leave a sliver (Hairer's 1.01). A break within rounding of
         // the end is the end.
         let stop = if brk < x_end - 1e-12 * x_end.abs().max(1.0) { brk } else { x_end };
+        h = h.min((control.x_cap - x).max(0.0) + control.h_max);
         let last = x + 1.01 * h >= stop;
         if last {
             h = stop - x;
@@ -209,7 +212,7 @@ pub(crate) fn integrate<const N: usize, E>(
             // (err = 0 is a step with no error: pow(0, -0.2) would divide by
             // zero, a trap in a debug build, so err is floored first.)
             let grow = (0.9 * err.max(1e-30).powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
-            h = (h * grow).min(control.h_max);
+            h *= grow;
             last_rejected = false;
         } else {
             stats.rejected += 1;
@@ -225,7 +228,7 @@ mod tests {
     use super::*;
 
     fn control(tol: f64) -> Control {
-        Control { tol, relax: 0.0, x_relax: 0.0, h0: 0.1, h_max: f64::INFINITY, max_steps: 100_000 }
+        Control { tol, relax: 0.0, x_relax: 0.0, h0: 0.1, h_max: f64::INFINITY, x_cap: f64::NEG_INFINITY, max_steps: 100_000 }
     }
 
     fn solve<const N: usize>(f: impl Fn(f64, &[f64; N]) -> [f64; N], y0: [f64; N], x1: f64, tol: f64) -> ([f64; N], Stats) {
@@ -251,7 +254,7 @@ mod tests {
         // y' = cos(x) y shrinks by 2^5 per halving of h.
         let exact = (3f64.sin()).exp();
         let err = |h: f64| {
-            let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: h, h_max: h, max_steps: 1_000_000 };
+            let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: h, h_max: h, x_cap: f64::NEG_INFINITY, max_steps: 1_000_000 };
             let (y, _) = integrate(|x, y: &[f64; 1]| Ok::<_, ()>([x.cos() * y[0]]), 0.0, [1.0], 3.0, c, |_| f64::INFINITY, |_| Ok(())).unwrap();
             (y[0] - exact).abs()
         };
@@ -287,7 +290,7 @@ mod tests {
     #[test]
     fn dense_output_is_of_fourth_order_between_steps() {
         let mut worst = 0.0f64;
-        let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: 0.05, h_max: 0.05, max_steps: 1_000_000 };
+        let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: 0.05, h_max: 0.05, x_cap: f64::NEG_INFINITY, max_steps: 1_000_000 };
         integrate(
             |_, y: &[f64; 2]| Ok::<_, ()>([y[1], -y[0]]),
             0.0,

@@ -96,8 +96,9 @@ fn every_path(rounds: usize) -> ([usize; 8], usize) {
                 ffi::ttau_errmsg_(msg.as_mut_ptr().cast::<c_char>(), msg.len());
                 ffi::trampedach_errmsg(msg.as_mut_ptr().cast::<c_char>(), msg.len());
                 ffi::ttau_errmsg_len_(&mut ierr);
-                // The atmosphere's settings (good and bad), the atmosphere with and
-                // without an opacity routine and without P(0), and its profile.
+                // The atmosphere's settings (good and bad), the atmosphere (with
+                // and without partials) with and without an opacity routine and
+                // without P(0), and its profile.
                 for (tol, prad) in [(1e-8, 0 as FInt), (-1.0, 1), (0.0, 2), (0.0, 1)] {
                     ffi::ttau_set_atmosphere_(&tol, &prad, &mut ierr);
                     seen[(ierr + 6) as usize] += 1;
@@ -107,6 +108,8 @@ fn every_path(rounds: usize) -> ([usize; 8], usize) {
                     let (tol, prad) = (0.0, FInt::from(k != 3));
                     ffi::ttau_set_atmosphere_(&tol, &prad, &mut ierr);
                     ffi::ttau_atmosphere_(&teff, &logg, &tau_b, Some(kap), std::ptr::null_mut(), &mut p, &mut t, &mut d1, &mut d2, &mut d3, &mut d4, &mut d5, &mut ierr);
+                    seen[(ierr + 6) as usize] += 1;
+                    ffi::ttau_atmosphere_p_(&teff, &logg, &tau_b, Some(kap), std::ptr::null_mut(), &mut p, &mut t, &mut ierr);
                     seen[(ierr + 6) as usize] += 1;
                 }
                 ffi::ttau_atmosphere_(&teff, &logg, &1.0, None, std::ptr::null_mut(), &mut p, &mut t, &mut d1, &mut d2, &mut d3, &mut d4, &mut d5, &mut ierr);

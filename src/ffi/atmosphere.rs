@@ -7,7 +7,7 @@ use super::boundary::{Outputs, arrays, scalar};
 use super::boundary::status_only;
 use super::process::{atmosphere, set_atmosphere, ttau};
 use super::{FInt, KapFn};
-use crate::atmosphere::AtmosphereBase;
+use crate::atmosphere::{AtmosphereBase, AtmosphereBaseP};
 
 impl Outputs<7> for AtmosphereBase {
     fn outputs(&self) -> [f64; 7] {
@@ -15,9 +15,15 @@ impl Outputs<7> for AtmosphereBase {
     }
 }
 
+impl Outputs<2> for AtmosphereBaseP {
+    fn outputs(&self) -> [f64; 2] {
+        [self.lnp, self.lnt]
+    }
+}
+
 export! {
-    /// The settings of TTAU_ATMOSPHERE and TTAU_ATMOSPHERE_PROFILE for the
-    /// whole process: TOL the absolute error allowed per integration step in
+    /// The settings of TTAU_ATMOSPHERE, TTAU_ATMOSPHERE_P and
+    /// TTAU_ATMOSPHERE_PROFILE for the whole process: TOL the absolute error allowed per integration step in
     /// ln P and each partial (0 for the default 5e-9, else 1e-14 to 1e-2;
     /// docs/atmosphere.md gives what each costs), PRAD_TOP 1 for P(0) =
     /// a T(0)^4/3 at tau -> 0 (the default: the radiation pressure of the
@@ -92,6 +98,56 @@ export! {
                 let tau_base = arg(tau_base, "tau_base")?;
                 let kap = opacity(kap, kdata)?;
                 atmosphere()?.base(t, l, tau_base, kap)
+            })
+        }
+    }
+}
+
+export! {
+    /// The outer boundary condition without partials: ln P and ln T at
+    /// optical depth TAUB, as TTAU_ATMOSPHERE (the same settings of
+    /// TTAU_SET_ATMOSPHERE, the same P(0)) but integrating ln P alone, for
+    /// codes that need P and T and no partials. Its ln P is TTAU_ATMOSPHERE's
+    /// to within the tolerance, from fewer opacity calls: the step sizes
+    /// follow ln P alone (TTAU_ATMOSPHERE's also follow its partials), and
+    /// the start asks KAP for kappa only.
+    ///
+    /// Fortran: `CALL TTAU_ATMOSPHERE_P(TEFF, LOGG, TAUB, KAP, KDATA, LNP,
+    /// LNT, IERR)` with `EXTERNAL KAP`, KAP called as TTAU_ATMOSPHERE calls
+    /// it, `CALL KAP(LNP, LNT, KDATA, KAPPA, DLNKAP_DLNP, DLNKAP_DLNT, IERR)`,
+    /// but asked for KAPPA and IERR only: DLNKAP_DLNP and DLNKAP_DLNT point
+    /// to scratch variables that are never read, so KAP may leave them
+    /// unset, and a routine that sets them costs only its own time. The
+    /// signature is TTAU_ATMOSPHERE's on purpose: one opacity routine serves
+    /// both, and no compiler checks a Fortran 77 EXTERNAL, so a routine of
+    /// the other signature passed by mistake would write through pointers
+    /// that are not there. A code whose opacity gives no derivatives writes
+    /// a KAP that sets KAPPA and IERR and nothing else.
+    /// IERR as TTAU_ATMOSPHERE: 0, 1 (outside the grid: q(tau) of the nearest
+    /// boundary point), -1 bad argument, -2 no q(tau) table, -3 the
+    /// integration cannot reach TAUB, -6 KAP set its IERR or returned a kappa
+    /// that is not finite and > 0. On IERR < 0 LNP and LNT are NaN.
+    ///
+    /// # Safety
+    /// As `ttau_atmosphere_`.
+    aka [ttau_atmosphere_p__, trampedach_atmosphere_p]
+    fn ttau_atmosphere_p_(
+        teff: *const f64,
+        logg: *const f64,
+        tau_base: *const f64,
+        kap: KapFn,
+        kdata: *mut c_void,
+        lnp: *mut f64,
+        lnt: *mut f64,
+        ierr: *mut FInt,
+    ) {
+        // SAFETY: the pointers are null or valid (caller contract).
+        unsafe {
+            scalar(ierr, [lnp, lnt], || {
+                let (t, l) = point(teff, logg)?;
+                let tau_base = arg(tau_base, "tau_base")?;
+                let mut kap = opacity(kap, kdata)?;
+                atmosphere()?.base_p(t, l, tau_base, |lnp, lnt| kap(lnp, lnt).map(|o| o.kappa))
             })
         }
     }

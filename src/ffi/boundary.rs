@@ -45,8 +45,9 @@ pub(super) fn install_quiet_panic_hook() {
 /// This crate's source files under `src/` (a test keeps the list
 /// complete), as the panic location names them: relative when this crate is
 /// built itself, absolute when it is someone's dependency.
-pub(super) const SOURCE_FILES: [&str; 29] = [
+pub(super) const SOURCE_FILES: [&str; 30] = [
     "atmosphere.rs",
+    "atmosphere/pressure.rs",
     "cells.rs",
     "cells/columns.rs",
     "cells/geometry.rs",

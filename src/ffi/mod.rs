@@ -35,10 +35,12 @@ pub type FInt = c_int;
 #[cfg(feature = "ilp64")]
 pub type FInt = i64;
 
-/// The caller's opacity routine for `TTAU_ATMOSPHERE`: kappa (cm^2/g) at
-/// (ln P, ln T), with d ln kappa / d ln P at constant T and d ln kappa / d ln T
-/// at constant P; a non-zero ierr stops the integration (IERR = -6).
-/// `kdata` is the caller's KDATA, passed back untouched.
+/// The caller's opacity routine for `TTAU_ATMOSPHERE` and the profile:
+/// kappa (cm^2/g) at (ln P, ln T), with d ln kappa / d ln P at constant T and
+/// d ln kappa / d ln T at constant P; a non-zero ierr stops the integration
+/// (IERR = -6). `kdata` is the caller's KDATA, passed back untouched.
+/// `TTAU_ATMOSPHERE_P` calls the same signature for kappa and ierr alone:
+/// its `dlnkap_dlnp` and `dlnkap_dlnt` point to scratch it never reads.
 pub type KapFn = Option<
     unsafe extern "C" fn(
         lnp: *const f64,

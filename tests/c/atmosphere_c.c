@@ -51,6 +51,106 @@ static const char *message(void) {
     return buf;
 }
 
+/* The H- form kappa = 2.5e-31 rho^(1/2) T^9 + 1e-4 of an ideal gas of mean
+ * molecular weight 1.3 (P the gas pressure), with its derivatives, counting
+ * its calls in KDATA. */
+static double h_minus(const double *lnp, const double *lnt, double *dlnkap_dlnp, double *dlnkap_dlnt) {
+    double t = exp(*lnt), rho = exp(*lnp) * 1.3 * 1.66054e-24 / (1.380649e-16 * t);
+    double hm = 2.5e-31 * sqrt(rho) * pow(t, 9), kappa = hm + 1e-4;
+    *dlnkap_dlnp = 0.5 * hm / kappa;
+    *dlnkap_dlnt = 8.5 * hm / kappa;
+    return kappa;
+}
+
+static void h_minus_full(const double *lnp, const double *lnt, void *kdata, double *kappa, double *dlnkap_dlnp,
+                         double *dlnkap_dlnt, trampedach_int *ierr) {
+    struct kdata *d = kdata;
+    d->calls++;
+    *kappa = h_minus(lnp, lnt, dlnkap_dlnp, dlnkap_dlnt);
+    *ierr = d->magic == 0x7e57 ? 0 : 99;
+}
+
+/* The same kappa for TTAU_ATMOSPHERE_P: the derivative outputs are poisoned
+ * with NaN, which TTAU_ATMOSPHERE would refuse (IERR -6) and TTAU_ATMOSPHERE_P
+ * never reads. */
+static void h_minus_only(const double *lnp, const double *lnt, void *kdata, double *kappa, double *dlnkap_dlnp,
+                         double *dlnkap_dlnt, trampedach_int *ierr) {
+    struct kdata *d = kdata;
+    double dp, dt;
+    d->calls++;
+    *kappa = h_minus(lnp, lnt, &dp, &dt);
+    *dlnkap_dlnp = NAN;
+    *dlnkap_dlnt = NAN;
+    *ierr = d->magic == 0x7e57 ? 0 : 99;
+    if (d->fail_ierr != 0 && *lnp > d->fail_lnp) *ierr = d->fail_ierr;
+    if (d->bad_kappa != 0.0) *kappa = d->bad_kappa;
+}
+
+/* TTAU_ATMOSPHERE_P: ln P alone, its callback asked for kappa only. */
+static void without_partials(void) {
+    double teff = 5400.0, logg = 4.1, lnp, lnt, part[5], p_lnp, p_lnt;
+    double tol0 = 0.0;
+    trampedach_int ierr, on = 1;
+    struct kdata d = {0x7e57, 0.37, 0.0, 0, 0, 0.0, 0.0};
+    ttau_set_atmosphere_(&tol0, &on, &ierr);
+    /* A constant kappa: the photosphere's closed form, P(0) included. */
+    double taus[3] = {2.0 / 3.0, 10.0, 100.0};
+    int k;
+    for (k = 0; k < 3; k++) {
+        double ph[7];
+        trampedach_int e;
+        ttau_photosphere_(&teff, &logg, &taus[k], &d.k0, &ph[0], &ph[1], &ph[2], &ph[3], &ph[4], &ph[5], &ph[6], &e);
+        ttau_atmosphere_p_(&teff, &logg, &taus[k], power_law, &d, &p_lnp, &p_lnt, &ierr);
+        check(ierr == 0 && fabs(p_lnp - ph[0]) < 1e-10 && fabs(p_lnt - ph[1]) < 1e-14,
+              "TTAU_ATMOSPHERE_P: constant kappa gives TTAU_PHOTOSPHERE's P and T");
+    }
+    /* The H- opacity: ln P as TTAU_ATMOSPHERE's within the default
+     * tolerance, from fewer calls, and at TOL = 1e-10 to 1e-11 of ln P; the
+     * NaN derivatives never read. */
+    double tols[2] = {0.0, 1e-10}, bound[1] = {5e-9};
+    for (k = 0; k < 2; k++) {
+        trampedach_set_atmosphere(&tols[k], &on, &ierr);
+        int t;
+        for (t = 0; t < 3; t++) {
+            d.calls = 0;
+            ttau_atmosphere_(&teff, &logg, &taus[t], h_minus_full, &d, &lnp, &lnt, &part[0], &part[1], &part[2], &part[3], &part[4], &ierr);
+            int calls_full = d.calls;
+            check(ierr == 0, "TTAU_ATMOSPHERE with the H- opacity: 0");
+            d.calls = 0;
+            trampedach_atmosphere_p(&teff, &logg, &taus[t], h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
+            check(ierr == 0, "TTAU_ATMOSPHERE_P: NaN in the derivative outputs is never read");
+            check(fabs(p_lnp - lnp) <= (k == 0 ? bound[0] : 1e-11 * fabs(lnp)), "TTAU_ATMOSPHERE_P: ln P as TTAU_ATMOSPHERE's at the same tolerance");
+            check(p_lnt == lnt, "TTAU_ATMOSPHERE_P: ln T as TTAU_ATMOSPHERE's");
+            if (k == 0) check(d.calls < calls_full, "TTAU_ATMOSPHERE_P: fewer opacity calls than TTAU_ATMOSPHERE (default tolerance)");
+        }
+        ttau_atmosphere_(&teff, &logg, &taus[0], h_minus_only, &d, &lnp, &lnt, &part[0], &part[1], &part[2], &part[3], &part[4], &ierr);
+        check(ierr == TRAMPEDACH_IERR_OPACITY, "TTAU_ATMOSPHERE reads the derivatives (NaN: -6)");
+    }
+    ttau_set_atmosphere_(&tol0, &on, &ierr);
+    ttau_atmosphere_p__(&teff, &logg, &taus[0], h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
+    check(ierr == 0 && isfinite(p_lnp) && d.magic == 0x7e57, "TTAU_ATMOSPHERE_P: the -fsecond-underscore name; KDATA untouched");
+    /* Errors: KAP's ierr, a bad kappa, a null KAP, a bad TAUB: NaN. */
+    d.fail_ierr = 7;
+    d.fail_lnp = 5.0;
+    ttau_atmosphere_p_(&teff, &logg, &taus[0], h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
+    check(ierr == TRAMPEDACH_IERR_OPACITY && isnan(p_lnp) && isnan(p_lnt) && strstr(message(), "ierr = 7") != NULL,
+          "TTAU_ATMOSPHERE_P: KAP's ierr gives -6, NaN and the message");
+    d.fail_ierr = 0;
+    d.bad_kappa = -1.0;
+    ttau_atmosphere_p_(&teff, &logg, &taus[0], h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
+    check(ierr == TRAMPEDACH_IERR_OPACITY && isnan(p_lnp) && strstr(message(), "kappa = -1") != NULL, "TTAU_ATMOSPHERE_P: bad kappa: -6");
+    d.bad_kappa = 0.0;
+    ttau_atmosphere_p_(&teff, &logg, &taus[0], NULL, &d, &p_lnp, &p_lnt, &ierr);
+    check(ierr == -1 && isnan(p_lnp) && strstr(message(), "kap") != NULL, "TTAU_ATMOSPHERE_P: null KAP: -1");
+    double zero = 0.0, hot = 9000.0;
+    ttau_atmosphere_p_(&teff, &logg, &zero, h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
+    check(ierr == -1 && isnan(p_lnt) && strstr(message(), "tau_base") != NULL, "TTAU_ATMOSPHERE_P: tau_base = 0: -1");
+    ttau_atmosphere_p_(&hot, &logg, &taus[0], h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
+    check(ierr == TRAMPEDACH_IERR_OUTSIDE && isfinite(p_lnp), "TTAU_ATMOSPHERE_P: outside: 1, finite");
+    ttau_atmosphere_p_(&teff, &logg, &taus[0], h_minus_only, &d, NULL, &p_lnt, &ierr);
+    check(ierr == -1, "TTAU_ATMOSPHERE_P: a null output: -1");
+}
+
 int main(void) {
     double teff = 5400.0, logg = 4.1, g = pow(10.0, 4.1);
     double lnp, lnt, dp_dteff, dp_dg, dp_dkap, dt_dteff, dt_dg;
@@ -193,5 +293,6 @@ int main(void) {
     ttau_atmosphere_profile_(&teff, &logg, &n, NULL, power_law, &d, NULL, NULL, &ierr);
     check(ierr == 0, "profile: N = 0 is fine");
 
-    return summary(60);
+    without_partials();
+    return summary(96);
 }

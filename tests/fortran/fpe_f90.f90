@@ -85,6 +85,8 @@ program fpe_f90
         call ttau_atmosphere(v(i), v(j), depth(k), constant_kap, c_null_ptr, out(1), out(2), out(3), out(4), &
              out(5), out(6), out(7), ierr)
         call expect('TTAU_ATMOSPHERE', v(i), v(j), 7, depth(k))
+        call ttau_atmosphere_p(v(i), v(j), depth(k), constant_kap, c_null_ptr, out(1), out(2), ierr)
+        call expect('TTAU_ATMOSPHERE_P', v(i), v(j), 2, depth(k))
       end do
       vec_t((i - 1) * nv + j) = v(i)
       vec_g((i - 1) * nv + j) = v(j)
@@ -96,6 +98,8 @@ program fpe_f90
       call ttau_atmosphere(edge_t(i), edge_g(i), depth(k), constant_kap, &
            c_null_ptr, out(1), out(2), out(3), out(4), out(5), out(6), out(7), ierr)
       call expect('TTAU_ATMOSPHERE', edge_t(i), edge_g(i), 7, depth(k))
+      call ttau_atmosphere_p(edge_t(i), edge_g(i), depth(k), constant_kap, c_null_ptr, out(1), out(2), ierr)
+      call expect('TTAU_ATMOSPHERE_P', edge_t(i), edge_g(i), 2, depth(k))
     end do
   end do
 
