@@ -312,10 +312,7 @@ impl Core {
         if !kappa.is_callable() {
             return Err(PyTypeError::new_err("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)"));
         }
-        let mut atmosphere = self.grid.ttau(self.relation).atmosphere().radiation_at_top(prad_top);
-        if let Some(tol) = tolerance {
-            atmosphere = atmosphere.tolerance(tol);
-        }
+        let atmosphere = self.atmosphere_of(tolerance, prad_top);
         let mut raised: Option<(PyErr, f64, f64)> = None;
         let filled = fill(t.len(), |i| {
             atmosphere.base(t[i], g[i], x[i], |lnp, lnt| match call_kappa(&kappa, lnp, lnt) {
@@ -327,17 +324,86 @@ impl Core {
             })
             .map(|v| v.map(boundary))
         });
-        if let Some((e, lnp, lnt)) = raised.take() {
-            let value = e.value(py);
-            let _ = value.setattr("lnP", lnp);
-            let _ = value.setattr("lnT", lnt);
-            if value.hasattr("add_note").unwrap_or(false) {
-                let _ = value.call_method1("add_note", (format!("raised by kappa at ln P = {lnp}, ln T = {lnt} (trampedach.atmosphere)"),));
-            }
-            return Err(e);
-        }
+        reraise(py, raised)?;
         result(py, filled)
     }
+
+    /// The atmosphere without partials (TTAU_ATMOSPHERE_P): ln P and ln T
+    /// alone, kappa(lnP, lnT) -> kappa, or the three numbers of
+    /// `atmosphere`'s kappa, of which only the first is read.
+    #[pyo3(signature = (teff, logg, tau_base, kappa, tolerance=None, prad_top=true))]
+    #[allow(clippy::too_many_arguments)] // one per argument of the Python signature
+    fn atmosphere_p<'py>(
+        &self,
+        py: Python<'py>,
+        teff: PyReadonlyArray1<'py, f64>,
+        logg: PyReadonlyArray1<'py, f64>,
+        tau_base: PyReadonlyArray1<'py, f64>,
+        kappa: Bound<'py, PyAny>,
+        tolerance: Option<f64>,
+        prad_top: bool,
+    ) -> PyResult<Bound<'py, PyTuple>> {
+        let [t, g, x] = slices([&teff, &logg, &tau_base])?;
+        if !kappa.is_callable() {
+            return Err(PyTypeError::new_err("kappa must be a callable kappa(lnP, lnT) -> kappa"));
+        }
+        let atmosphere = self.atmosphere_of(tolerance, prad_top);
+        let mut raised: Option<(PyErr, f64, f64)> = None;
+        let filled = fill(t.len(), |i| {
+            atmosphere.base_p(t[i], g[i], x[i], |lnp, lnt| match call_kappa_only(&kappa, lnp, lnt) {
+                Ok(k) => Ok(k),
+                Err(e) => {
+                    raised = Some((e, lnp, lnt));
+                    Err(1)
+                }
+            })
+            .map(|v| v.map(|b| [b.lnp, b.lnt]))
+        });
+        reraise(py, raised)?;
+        result(py, filled)
+    }
+}
+
+impl Core {
+    /// This relation's atmosphere with the call's settings.
+    fn atmosphere_of(&self, tolerance: Option<f64>, prad_top: bool) -> trampedach::Atmosphere<'_> {
+        let atmosphere = self.grid.ttau(self.relation).atmosphere().radiation_at_top(prad_top);
+        match tolerance {
+            Some(tol) => atmosphere.tolerance(tol),
+            None => atmosphere,
+        }
+    }
+}
+
+/// The exception kappa raised, if it did, with where: attributes lnP and
+/// lnT, and a note.
+fn reraise(py: Python<'_>, raised: Option<(PyErr, f64, f64)>) -> PyResult<()> {
+    let Some((e, lnp, lnt)) = raised else { return Ok(()) };
+    let value = e.value(py);
+    let _ = value.setattr("lnP", lnp);
+    let _ = value.setattr("lnT", lnt);
+    if value.hasattr("add_note").unwrap_or(false) {
+        let _ = value.call_method1("add_note", (format!("raised by kappa at ln P = {lnp}, ln T = {lnt} (trampedach.atmosphere)"),));
+    }
+    Err(e)
+}
+
+/// kappa(lnP, lnT) as a number: a float, or the first of three numbers (the
+/// derivatives are not read); or the exception it raised, or why its return
+/// value is neither.
+fn call_kappa_only(kappa: &Bound<'_, PyAny>, lnp: f64, lnt: f64) -> PyResult<f64> {
+    let r = kappa.call1((lnp, lnt))?;
+    let k: f64 = match r.extract::<f64>() {
+        Ok(k) => k,
+        Err(_) => r
+            .extract::<(f64, f64, f64)>()
+            .map(|t| t.0)
+            .map_err(|_| PyTypeError::new_err(format!("kappa(lnP, lnT) must return a number (or the three numbers kappa, dlnkap_dlnP, dlnkap_dlnT), not {r}")))?,
+    };
+    if !(k.is_finite() && k > 0.0) {
+        return Err(PyValueError::new_err(format!("kappa(lnP, lnT) returned kappa = {k}: kappa must be finite and > 0")));
+    }
+    Ok(k)
 }
 
 /// kappa(lnP, lnT) as an Opacity, or the exception it raised (or why its

@@ -132,6 +132,47 @@ def test_atmosphere_as_ttau_atmosphere():
         assert same(list(b), [o.value for o in outs])
 
 
+def test_atmosphere_without_partials_as_ttau_atmosphere_p():
+    calls = {"c": 0, "py": 0}
+
+    @KAPFN
+    def c_kappa_only(lnp, lnt, kdata, kappa, dp, dt, ierr):
+        # The derivative outputs are never read: NaN changes nothing.
+        calls["c"] += 1
+        kappa[0], dp[0], dt[0] = power_law(lnp[0], lnt[0])[0], math.nan, math.nan
+        ierr[0] = 0
+
+    def kappa_only(lnp, lnt):
+        calls["py"] += 1
+        return power_law(lnp, lnt)[0]
+
+    for t, g, x in [(5772, 4.438, 2 / 3), (4700, 2.5, 1.0), (6300, 4.2, 10.0), (3600, 4.9, 0.5)]:
+        outs = [D() for _ in range(2)]
+        ierr = I()
+        calls["c"] = calls["py"] = 0
+        LIB.ttau_atmosphere_p_(ctypes.byref(D(t)), ctypes.byref(D(g)), ctypes.byref(D(x)), c_kappa_only, None,
+                               *[ctypes.byref(o) for o in outs], ctypes.byref(ierr))
+        assert ierr.value in (0, 1)
+        b = quiet(tr.atmosphere, t, g, x, kappa_only, partials=False)
+        assert isinstance(b, tr.BoundaryPT) and all(isinstance(v, float) for v in b)
+        assert same(list(b), [o.value for o in outs]) and calls["py"] == calls["c"]
+        # atmosphere's own kappa serves too: its derivatives are not read.
+        assert same(list(quiet(tr.atmosphere, t, g, x, power_law, partials=False)), list(b))
+        full = quiet(tr.atmosphere, t, g, x, power_law)
+        assert abs(b.lnP - full.lnP) <= 5e-9 and b.lnT == full.lnT
+    arrays = quiet(tr.atmosphere, [5772, 4700], 4.438, 2 / 3, kappa_only, partials=False)
+    assert arrays.lnP.shape == (2,)
+    with pytest.raises(TypeError, match="a number"):
+        tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: "x", partials=False)
+    with pytest.raises(ValueError, match="kappa must be finite and > 0"):
+        tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: -1.0, partials=False)
+    with pytest.raises(TypeError, match="partials must be True or False"):
+        tr.atmosphere(5772, 4.438, 2 / 3, kappa_only, partials="no")
+    with pytest.raises(Opaque) as e:
+        tr.atmosphere(5772, 4.438, 2 / 3, lambda lnp, lnt: (_ for _ in ()).throw(Opaque("no table")), partials=False)
+    assert math.isfinite(e.value.lnP) and math.isfinite(e.value.lnT)
+
+
 # --- NumPy behaviour ---------------------------------------------------------
 
 @pytest.mark.filterwarnings("ignore::trampedach.OutsideGridWarning")

@@ -30,14 +30,14 @@ trampedach.Grid('table1')
 from ._base import RELATIONS, TRIANGULATIONS, DataError, InvalidValueWarning, OutsideGridWarning
 from ._functions import T, alpha, atmosphere, gradr_factor, hopf_q, outside, photosphere, sigma_alpha, tau_eff, tau_of_T
 from ._grid import Grid
-from ._records import Boundary, Hopf, Hopf2, TemperatureD
+from ._records import Boundary, BoundaryPT, Hopf, Hopf2, TemperatureD
 from ._core import version as _version
 
 __version__: str = _version()
 
 __all__ = [
     "Grid", "DataError", "OutsideGridWarning", "InvalidValueWarning", "RELATIONS", "TRIANGULATIONS",
-    "Hopf", "Hopf2", "TemperatureD", "Boundary",
+    "Hopf", "Hopf2", "TemperatureD", "Boundary", "BoundaryPT",
     "alpha", "sigma_alpha", "outside", "hopf_q", "T", "tau_of_T", "tau_eff",
     "gradr_factor", "photosphere", "atmosphere",
 ]

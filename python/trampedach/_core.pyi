@@ -4,7 +4,7 @@
 # and why it is invalid (None, None when all are valid). `make test` checks this
 # stub against the module with mypy's stubtest.
 
-from typing import Callable, Optional, Tuple, final
+from typing import Callable, Optional, Tuple, Union, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -50,3 +50,12 @@ class Core:
         tolerance: Optional[float] = None,
         prad_top: bool = True,
     ) -> Tuple[_A, _A, _A, _A, _A, _A, _A, int, int, Optional[int], Optional[str]]: ...
+    def atmosphere_p(
+        self,
+        teff: _A,
+        logg: _A,
+        tau_base: _A,
+        kappa: Callable[[float, float], Union[float, Tuple[float, float, float]]],
+        tolerance: Optional[float] = None,
+        prad_top: bool = True,
+    ) -> Tuple[_A, _A, int, int, Optional[int], Optional[str]]: ...

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._base import _F, _public
 from ._grid import Grid
-from ._records import Boundary, Hopf, Hopf2, TemperatureD
+from ._records import Boundary, BoundaryPT, Hopf, Hopf2, TemperatureD
 
 # --- the module-level functions: the default grid --------------------------------
 
@@ -132,8 +132,13 @@ def photosphere(teff: ArrayLike, logg: ArrayLike, tau: ArrayLike, kappa: ArrayLi
     return _grid().photosphere(teff, logg, tau, kappa)
 
 
-@_for_module(Grid.atmosphere)
+@overload
 def atmosphere(teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
-               tolerance: Optional[float] = None, prad_top: bool = True) -> Boundary:
-    return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance, prad_top)
-
+               tolerance: Optional[float] = ..., prad_top: bool = ..., partials: Literal[True] = ...) -> Boundary: ...
+@overload
+def atmosphere(teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Union[float, Tuple[float, float, float]]],
+               tolerance: Optional[float] = ..., prad_top: bool = ..., *, partials: Literal[False]) -> BoundaryPT: ...
+@_for_module(Grid.atmosphere)
+def atmosphere(teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Any],
+               tolerance: Optional[float] = None, prad_top: bool = True, partials: bool = True) -> Union[Boundary, BoundaryPT]:
+    return _grid().atmosphere(teff, logg, tau_base, kappa, tolerance, prad_top, partials)  # type: ignore[call-overload, no-any-return]

@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from ._base import Floats, _doc, _public, _warn
-from ._records import Boundary, Hopf, Hopf2, TemperatureD
+from ._records import Boundary, BoundaryPT, Hopf, Hopf2, TemperatureD
 
 # --- arguments and results -----------------------------------------------------
 
@@ -721,11 +721,19 @@ class Grid:
         return Boundary(*_run(self._core.photosphere, "photosphere", ("teff", "logg", "tau", "kappa"),
                               (teff, logg, tau, kappa)))
 
+    @overload
+    def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
+                   tolerance: Optional[float] = ..., prad_top: bool = ..., partials: Literal[True] = ...) -> Boundary: ...
+    @overload
+    def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Union[float, Tuple[float, float, float]]],
+                   tolerance: Optional[float] = ..., prad_top: bool = ..., *, partials: Literal[False]) -> BoundaryPT: ...
     @_doc(f"""The ln P and ln T at tau_base from hydrostatic equilibrium integrated from tau -> 0.
 
     dP/dtau = g / kappa(P, T(tau)) with this relation's T(tau) and the
     caller's opacity, from the top of the atmosphere down to tau_base, with
-    the partial derivatives of the result, as TTAU_ATMOSPHERE.
+    the partial derivatives of the result, as TTAU_ATMOSPHERE; or, with
+    ``partials=False``, ln P and ln T alone, as TTAU_ATMOSPHERE_P: ln P
+    integrated by itself, kappa asked for kappa only, fewer calls of it.
 
     Parameters
     ----------
@@ -737,6 +745,8 @@ class Grid:
         ``kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)``: the
         Rosseland opacity in cm^2 g^-1 (finite, > 0) and its logarithmic
         derivatives (finite), at ln P (P in dyn cm^-2) and ln T (T in K).
+        With ``partials=False``, ``kappa(lnP, lnT) -> kappa`` (a number), or
+        the same three numbers, of which only the first is read.
     tolerance : float, optional
         The error allowed per step (finite, > 0); default 5e-9, which gives
         ln P to about 5e-9.
@@ -745,17 +755,22 @@ class Grid:
         P(0) = a T(0)^4 / 3, at tau -> 0 (True, the default, with its
         partials), or at 0 (for an opacity whose P is the column's weight
         alone).
+    partials : bool, optional
+        True (the default): ln P, ln T and their partials; False: ln P and
+        ln T alone (the same ln P within the tolerance).
 
     Returns
     -------
-    Boundary
-        The ln P, ln T at tau_base and their partials; each field a float or an
-        array of the broadcast shape, NaN where the arguments are invalid.
+    Boundary or BoundaryPT
+        The ln P, ln T at tau_base and their partials (a BoundaryPT of ln P
+        and ln T with ``partials=False``); each field a float or an array of
+        the broadcast shape, NaN where the arguments are invalid.
 
     Raises
     ------
     TypeError
-        kappa not callable, or returning other than three numbers.
+        kappa not callable, or returning other than three numbers (one
+        number or three with ``partials=False``).
     ValueError
         tolerance not a finite number > 0; kappa returning a kappa that is
         not finite and > 0, or non-finite derivatives.
@@ -792,11 +807,18 @@ class Grid:
     >>> on = trampedach.Grid().atmosphere(5772, 4.438, 2 / 3, lambda lnP, lnT: (0.3, 0.0, 0.0))
     >>> abs(on.lnP - trampedach.photosphere(5772, 4.438, 2 / 3, 0.3).lnP) < 1e-9
     True
+
+    Without partials, kappa may return kappa alone:
+
+    >>> p = trampedach.Grid().atmosphere(5772, 4.438, 2 / 3, lambda lnP, lnT: 0.3, partials=False)
+    >>> abs(p.lnP - on.lnP) < 1e-9
+    True
     """)
-    def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Tuple[float, float, float]],
-                   tolerance: Optional[float] = None, prad_top: bool = True) -> Boundary:
+    def atmosphere(self, teff: ArrayLike, logg: ArrayLike, tau_base: ArrayLike, kappa: Callable[[float, float], Any],
+                   tolerance: Optional[float] = None, prad_top: bool = True, partials: bool = True) -> Union[Boundary, BoundaryPT]:
         if not callable(kappa):
-            raise TypeError("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)")
+            what = "kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)" if partials else "kappa(lnP, lnT) -> kappa"
+            raise TypeError(f"kappa must be a callable {what}")
         if tolerance is not None:
             try:
                 tol = float(tolerance)
@@ -805,8 +827,12 @@ class Grid:
             if not (np.isfinite(tol) and tol > 0):
                 raise ValueError(f"tolerance must be a finite number > 0, not {tolerance!r}")
             tolerance = tol
-        return Boundary(*_run(self._core.atmosphere, "atmosphere", ("teff", "logg", "tau_base"),
-                              (teff, logg, tau_base), (kappa, tolerance, bool(prad_top))))
+        if not isinstance(partials, (bool, np.bool_)):
+            raise TypeError(f"partials must be True or False, not {partials!r}")
+        core = self._core.atmosphere if partials else self._core.atmosphere_p
+        record = Boundary if partials else BoundaryPT
+        return record(*_run(core, "atmosphere", ("teff", "logg", "tau_base"),
+                            (teff, logg, tau_base), (kappa, tolerance, bool(prad_top))))
 
 
 _doc(Grid.__doc__ or "")(Grid)

@@ -123,3 +123,28 @@ class Boundary(NamedTuple):
     dlnP_dlnkap: Floats
     dlnT_dlnTeff: Floats
     dlnT_dlng: Floats
+
+
+@_public
+class BoundaryPT(NamedTuple):
+    """The ln P and ln T at the base of the atmosphere, without partial derivatives.
+
+    What ``atmosphere(..., partials=False)`` returns, as TTAU_ATMOSPHERE_P.
+
+    Attributes
+    ----------
+    lnP : float or numpy.ndarray
+        ln of the total pressure P (dyn cm^-2) at tau_base.
+    lnT : float or numpy.ndarray
+        ln of the temperature T (K) at tau_base.
+
+    Examples
+    --------
+    >>> import trampedach
+    >>> b = trampedach.atmosphere(5772, 4.438, [0.5, 2 / 3], lambda lnP, lnT: 0.3, partials=False)
+    >>> b.lnP.shape, b._fields
+    ((2,), ('lnP', 'lnT'))
+    """
+
+    lnP: Floats
+    lnT: Floats

@@ -47,6 +47,15 @@ def kappa(lnp: float, lnt: float) -> tuple[float, float, float]:
 
 b = trampedach.atmosphere(5772.0, 4.438, 2 / 3, kappa, tolerance=1e-9)
 assert_type(b, trampedach.Boundary)
+
+
+def kappa_only(lnp: float, lnt: float) -> float:
+    return 1e-3 * math.exp(0.5 * lnp)
+
+
+bp = trampedach.atmosphere(5772.0, 4.438, 2 / 3, kappa_only, partials=False)
+assert_type(bp, trampedach.BoundaryPT)
+assert_type(trampedach.Grid().atmosphere(5772.0, 4.438, 2 / 3, kappa, partials=False), trampedach.BoundaryPT)
 p = trampedach.photosphere(5772.0, 4.438, 2 / 3, 0.3)
 nodes: dict[str, NDArray[np.float64]] = trampedach.Grid().nodes()
 names: tuple[str, ...] = trampedach.RELATIONS
