@@ -141,11 +141,22 @@ fn combine<const N: usize, const M: usize>(y: &[f64; N], h: f64, a: [f64; M], k:
     })
 }
 
+/// How often, in one integration, a failure of the right-hand side at a
+/// step's stages is retried with a step four times shorter before it stops
+/// the integration. The stages of a step too long for the problem can leave
+/// the solution's range (the pair has negative weights) where the
+/// right-hand side fails: such a stray stage fails once or twice, and later
+/// steps are kept below half the failed one; a solution that runs into the
+/// region where the right-hand side fails uses the retries up within a few
+/// steps, and its error stands.
+const STAGE_RETRIES: usize = 8;
+
 /// Integrate y' = f(x, y) from (x0, y0) to x_end > x0. `f` may fail with its
-/// own error, which stops the integration. `next_break(x)` gives the first
-/// point after x where the right-hand side is not smooth (a jump in a
-/// derivative): steps end there rather than cross it, which would cost the
-/// method its order. `on_step` sees every accepted step (for dense output)
+/// own error, which stops the integration (at an accepted point at once; at
+/// the stages of a step once STAGE_RETRIES shorter tries are used up).
+/// `next_break(x)` gives the first point after x where the right-hand side
+/// is not smooth (a jump in a derivative): steps end there rather than
+/// cross it, which would cost the method its order. `on_step` sees every accepted step (for dense output)
 /// and may stop it too. Returns y(x_end).
 pub(crate) fn integrate<const N: usize, E>(
     mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
@@ -163,6 +174,7 @@ pub(crate) fn integrate<const N: usize, E>(
     let mut brk = next_break(x);
     let mut h = control.h0.min(x_end - x);
     let mut last_rejected = false;
+    let (mut stage_failures, mut h_stage) = (0, f64::INFINITY);
     while x < x_end {
         if stats.steps + stats.rejected >= control.max_steps {
             return Err(Stop::Failed { x, reason: "too many steps" });
@@ -171,7 +183,7 @@ pub(crate) fn integrate<const N: usize, E>(
         // than leave a sliver (Hairer's 1.01). A break within rounding of
         // the end is the end.
         let stop = if brk < x_end - 1e-12 * x_end.abs().max(1.0) { brk } else { x_end };
-        h = h.min((control.x_cap - x).max(0.0) + control.h_max);
+        h = h.min((control.x_cap - x).max(0.0) + control.h_max).min(h_stage);
         let last = x + 1.01 * h >= stop;
         if last {
             h = stop - x;
@@ -179,15 +191,21 @@ pub(crate) fn integrate<const N: usize, E>(
         if !(h > 1e-14 * x.abs().max(1.0)) {
             return Err(Stop::Failed { x, reason: "step size underflow" });
         }
-        let mut stage = |x: f64, y: &[f64; N]| f(x, y).map_err(Stop::Rhs);
-        let k2 = stage(x + C2 * h, &combine(&y, h, [A21], [&k1]))?;
-        let k3 = stage(x + C3 * h, &combine(&y, h, [A31, A32], [&k1, &k2]))?;
-        let k4 = stage(x + C4 * h, &combine(&y, h, [A41, A42, A43], [&k1, &k2, &k3]))?;
-        let k5 = stage(x + C5 * h, &combine(&y, h, [A51, A52, A53, A54], [&k1, &k2, &k3, &k4]))?;
-        let k6 = stage(x + h, &combine(&y, h, [A61, A62, A63, A64, A65], [&k1, &k2, &k3, &k4, &k5]))?;
-        let y_new = combine(&y, h, [A71, A73, A74, A75, A76], [&k1, &k3, &k4, &k5, &k6]);
         let x_new = if last { stop } else { x + h };
-        let k7 = f(x_new, &y_new).map_err(Stop::Rhs)?;
+        // A failure at a stage is retried shorter (STAGE_RETRIES), and no
+        // later step is as long as half the failed one.
+        let (k3, k4, k5, k6, k7, y_new) = match stages(&mut f, x, &y, h, &k1, x_new) {
+            Ok(k) => k,
+            Err(_) if stage_failures < STAGE_RETRIES => {
+                stage_failures += 1;
+                stats.rejected += 1;
+                h_stage = h_stage.min(0.5 * h);
+                h *= 0.25;
+                last_rejected = true;
+                continue;
+            }
+            Err(e) => return Err(Stop::Rhs(e)),
+        };
         stats.evaluations += 6;
         let err_vec = combine(&[0.0; N], h, [E1, E3, E4, E5, E6, E7], [&k1, &k3, &k4, &k5, &k6, &k7]);
         let local = err_vec.iter().fold(0.0f64, |m, e| m.max(e.abs()));
@@ -208,11 +226,9 @@ pub(crate) fn integrate<const N: usize, E>(
             if x >= brk {
                 brk = next_break(x);
             }
-            // Grow by at most 5, and not at all just after a rejection.
-            // (err = 0 is a step with no error: pow(0, -0.2) would divide by
-            // zero, a trap in a debug build, so err is floored first.)
-            let grow = (0.9 * err.max(1e-30).powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
-            h *= grow;
+            // Grow by at most 5, not at all just after a rejection; err = 0
+            // is floored (pow(0, -0.2) would divide by zero, a trap in debug).
+            h *= (0.9 * err.max(1e-30).powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
             last_rejected = false;
         } else {
             stats.rejected += 1;
@@ -221,6 +237,28 @@ pub(crate) fn integrate<const N: usize, E>(
         }
     }
     Ok((y, stats))
+}
+
+/// The stages k3 .. k7 of one Dormand-Prince step from (x, y) of length h
+/// (k7 at (x_new, y_new)), and y_new; k2 is needed only for them.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+fn stages<const N: usize, E>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    x: f64,
+    y: &[f64; N],
+    h: f64,
+    k1: &[f64; N],
+    x_new: f64,
+) -> Result<([f64; N], [f64; N], [f64; N], [f64; N], [f64; N], [f64; N]), E> {
+    let k2 = f(x + C2 * h, &combine(y, h, [A21], [k1]))?;
+    let k3 = f(x + C3 * h, &combine(y, h, [A31, A32], [k1, &k2]))?;
+    let k4 = f(x + C4 * h, &combine(y, h, [A41, A42, A43], [k1, &k2, &k3]))?;
+    let k5 = f(x + C5 * h, &combine(y, h, [A51, A52, A53, A54], [k1, &k2, &k3, &k4]))?;
+    let k6 = f(x + h, &combine(y, h, [A61, A62, A63, A64, A65], [k1, &k2, &k3, &k4, &k5]))?;
+    let y_new = combine(y, h, [A71, A73, A74, A75, A76], [k1, &k3, &k4, &k5, &k6]);
+    let k7 = f(x_new, &y_new)?;
+    Ok((k3, k4, k5, k6, k7, y_new))
 }
 
 #[cfg(test)]
@@ -311,6 +349,15 @@ mod tests {
         // h^5 = 3e-7 per step: the continuous extension's error is of that order.
         assert!(worst < 3e-8, "dense output error {worst:e}");
         assert!(worst > 0.0);
+    }
+
+    #[test]
+    fn a_stage_outside_the_solutions_range_is_retried_shorter() {
+        // y' = -y, y > 0 always, but a long step's second stage y (1 - h/5)
+        // is negative once h > 5, where this right-hand side fails.
+        let f = |_: f64, y: &[f64; 1]| if y[0] < 0.0 { Err("negative") } else { Ok([-y[0]]) };
+        let (y, stats) = integrate(f, 0.0, [1.0], 60.0, control(1e-3), |_| f64::INFINITY, |_| Ok(())).unwrap();
+        assert!(y[0] >= 0.0 && y[0] < 1e-3 && stats.rejected > 0, "{y:?} {stats:?}");
     }
 
     #[test]

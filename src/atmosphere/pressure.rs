@@ -36,8 +36,13 @@ use crate::ode::{self, Control};
 const H_MAX: f64 = 0.5;
 
 /// The first guess's iteration stops at a step below this in ln Q (the
-/// quadrature's steps refine it).
+/// quadrature's steps refine it), or, after GUESS_CYCLE iterations, below
+/// GUESS_CLOSE: the secant of an opacity interpolated in a table, whose
+/// derivative jumps from cell to cell, can cycle in steps of 1e-3 (measured
+/// with YREC's opacity at Teff = 4467 K, log g = 3.41).
 const GUESS_TOL: f64 = 1e-4;
+const GUESS_CYCLE: usize = 8;
+const GUESS_CLOSE: f64 = 1e-2;
 
 /// The quadrature's iteration stops at a step below this in ln Q: what is
 /// left is smaller by the error of the step's slope (1 % at the first step,
@@ -139,7 +144,9 @@ impl Problem<'_, '_> {
             }
             let step = (y - ((1.0 + a).ln() + ln_gt - lnk)) / (1.0 + a);
             y -= step;
-            if step.abs() <= GUESS_TOL {
+            // The secant of a tabulated opacity can cycle within a table
+            // cell: a guess that close is good enough for the quadrature.
+            if step.abs() <= GUESS_TOL || (k >= GUESS_CYCLE && step.abs() <= GUESS_CLOSE) {
                 break;
             }
             if k == 60 {
