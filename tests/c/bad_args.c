@@ -62,6 +62,9 @@ int main(int argc, char **argv) {
             ttau_atmosphere_(&in[0], &in[1], &in[2], constant_kap, NULL, &out[0], &out[1], &out[2], &out[3], &out[4],
                              &out[5], &out[6], &ierr);
             nout = 7;
+        } else if (strcmp(routine, "TTAU_ATMOSPHERE_P") == 0) {
+            ttau_atmosphere_p_(&in[0], &in[1], &in[2], constant_kap, NULL, &out[0], &out[1], &ierr);
+            nout = 2;
         } else if (strcmp(routine, "TTAU_PHOTOSPHERE") == 0) {
             ttau_photosphere_(&in[0], &in[1], &in[2], &in[3], &out[0], &out[1], &out[2], &out[3], &out[4], &out[5],
                               &out[6], &ierr);

@@ -76,6 +76,9 @@ program bad_args_f90
       call ttau_atmosphere(in(1), in(2), in(3), constant_kap, c_null_ptr, out(1), out(2), out(3), out(4), out(5), out(6), &
            out(7), ierr)
       nout = 7
+    case ('TTAU_ATMOSPHERE_P')
+      call ttau_atmosphere_p(in(1), in(2), in(3), constant_kap, c_null_ptr, out(1), out(2), ierr)
+      nout = 2
     case ('TTAU_PHOTOSPHERE')
       call ttau_photosphere(in(1), in(2), in(3), in(4), out(1), out(2), out(3), out(4), out(5), out(6), out(7), ierr)
       nout = 7
