@@ -8,11 +8,19 @@ Richardson-extrapolated differences of the reference's ln P.
 
     python atm_reference.py OUT_EDDINGTON OUT_VAL_C
     python atm_reference.py --mesa OUT_MESA
+    python atm_reference.py --table OUT... [OUT_MESA_TABLE]
 
 reads what bench/atm_mesa.c printed for each relation and prints the table;
-with --mesa, what bench/mesa_atm.f90 printed (MESA's own integration).
+with --mesa, what bench/mesa_atm.f90 printed (MESA's own integration); with
+--table, what bench/atm_table.c printed (every tolerance, with and without
+partials) and mesa_atm.f90's "table" lines, and prints the cost-accuracy
+tables of docs/performance.md. The grid relation's q(tau) is the library's
+own (HOPF_Q through ctypes, TRAMPEDACH_LIB or target/release): the
+integration of the reference stays independent of the library's.
 """
+import ctypes
 import math
+import os
 import sys
 
 from scipy.integrate import solve_ivp
@@ -32,6 +40,30 @@ Q = {
 MESA = "560-1350 calls, 260-630 us (hot path, -O2), ln P off by 8.5e-6 to 3.7e-3, partials by finite differences (3x the calls), dlnP/dlnkap = 0"
 
 
+_LIB = None
+
+# ln tau of the grid's tabulated depths (data/TtauFeH0.dat: the first column of its depth rows).
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "TtauFeH0.dat")) as _f:
+    GRID_DEPTHS = [float(line.split()[0]) * math.log(10) for line in _f.readlines()[6:] if line.strip()]
+
+
+def grid_q(teff, logg):
+    """q(tau) of the grid relation at (teff, logg), from the library's HOPF_Q."""
+    global _LIB
+    if _LIB is None:
+        here = os.path.dirname(os.path.abspath(__file__))
+        _LIB = ctypes.CDLL(os.environ.get("TRAMPEDACH_LIB", os.path.join(here, "..", "target", "release", "libtrampedach.so")))
+    D = ctypes.c_double
+    q, dq, ierr = D(), D(), ctypes.c_int()
+
+    def f(tau):
+        _LIB.hopf_q_(ctypes.byref(D(teff)), ctypes.byref(D(logg)), ctypes.byref(D(max(tau, 1e-100))),
+                     ctypes.byref(q), ctypes.byref(dq), ctypes.byref(ierr))
+        assert ierr.value >= 0, ierr.value
+        return q.value
+    return f
+
+
 def kappa(lnp, lnt):
     p, t = math.exp(lnp), math.exp(lnt)
     pgas = p - A_RAD * t**4 / 3.0
@@ -44,7 +76,8 @@ def kappa(lnp, lnt):
 def ln_p(relation, lnteff, lng, lnf, tau_b):
     """ln P at tau_b: DOP853 in s = ln tau for z = ln(P - P(0)), from
     tau = 1e-14 tau_b, where the start's error decays 1e14-fold by tau_b."""
-    q, teff, g = Q[relation], math.exp(lnteff), math.exp(lng)
+    teff, g = math.exp(lnteff), math.exp(lng)
+    q = grid_q(teff, lng / math.log(10)) if relation == "grid" else Q[relation]
     p0 = 0.25 * A_RAD * teff**4 * q(0.0)
 
     def lnt(tau):
@@ -59,9 +92,14 @@ def ln_p(relation, lnteff, lng, lnf, tau_b):
     z = math.log(g * tau0 / 1e-10)
     for _ in range(200):  # Q = (1 + a) g tau0 / kappa, a = 1/2 at the top
         z = math.log(1.5 * g * tau0 / (math.exp(lnf) * kappa(math.log(p0 + math.exp(z)), lnt(tau0))))
-    sol = solve_ivp(rhs, (math.log(tau0), math.log(tau_b)), [z], method="DOP853", rtol=1e-13, atol=1e-13)
-    assert sol.success, sol.message
-    return math.log(p0 + math.exp(sol.y[0, -1]))
+    # The grid's q is a C1 cubic between its tabulated depths: the
+    # integration ends at each of them, as the library's steps do.
+    edges = [math.log(tau0)] + [x for x in GRID_DEPTHS if relation == "grid" and math.log(tau0) < x < math.log(tau_b)] + [math.log(tau_b)]
+    for a, b in zip(edges, edges[1:]):
+        sol = solve_ivp(rhs, (a, b), [z], method="DOP853", rtol=1e-13, atol=1e-13)
+        assert sol.success, sol.message
+        z = sol.y[0, -1]
+    return math.log(p0 + math.exp(z))
 
 
 def richardson(f, h=2e-3):
@@ -128,8 +166,63 @@ def mesa(path):
               f"{abs(float(dte) - dte_ref):17.1e} {float(dg):8.3g} (is {dg_ref:6.4f}) {float(dk):8.3g} (is {dk_ref:7.4f})")
 
 
+TABLE_STARS = [("Sun", "Sun (5772 K, 4.438)"), ("K_dwarf", "K dwarf (4400 K, 4.6)"), ("giant", "giant (4800 K, 2.5)")]
+
+
+def table(paths):
+    """The cost-accuracy tables: per relation, per TOL, per star, opacity
+    calls and ln P error with partials (TTAU_ATMOSPHERE) and without
+    (TTAU_ATMOSPHERE_P); MESA's rows where its output is given."""
+    ours, theirs = {}, {}
+    for path in paths:
+        for line in open(path):
+            w = line.split()
+            if w[0] == "table":
+                rel, star, teff, logg, taub, routine, tol, calls, us, lnp = w[1:]
+                ours[(rel, float(tol), star, routine)] = (int(calls), float(us), float(lnp), float(teff), float(logg), float(taub))
+            elif w[0] == "mtable":
+                rel, star, teff, logg, taub, routine, errtol, calls, us, lnp = w[1:]
+                theirs[(rel, float(errtol), star, routine)] = (int(calls), float(us), float(lnp), float(teff), float(logg), float(taub))
+    refs = {}
+
+    def ref(rel, star, teff, logg, taub):
+        if (rel, star) not in refs:
+            refs[(rel, star)] = ln_p(rel, math.log(teff), logg * math.log(10), 0.0, taub)
+        return refs[(rel, star)]
+
+    rels = sorted({k[0] for k in ours}, key=["grid", "eddington", "val_c"].index)
+    print("Cost and accuracy of the atmosphere (make bench-atm-table): ideal gas of mu = 0.6 with radiation,")
+    print("kappa = 2.5e-31 rho^(1/2) T^9, P(0) = a T(0)^4/3, tau_base = 2/3; opacity calls per boundary and the")
+    print("error of ln P against SciPy DOP853 at rtol = atol = 1e-13; 'with' TTAU_ATMOSPHERE (partials),")
+    print("'without' TTAU_ATMOSPHERE_P; MESA: atm_eval_T_tau_varying at its errtol, with and without its partials.\n")
+    for rel in rels:
+        print(f"#### {rel}\n")
+        head = " | ".join(f"{label}: calls with / without | ln P error with / without" for _, label in TABLE_STARS)
+        print(f"| TOL | {head} |")
+        print("| ---: |" + " ---: | ---: |" * len(TABLE_STARS))
+        for tol in sorted({k[1] for k in ours if k[0] == rel}, reverse=True):
+            cells = []
+            for star, _ in TABLE_STARS:
+                f, p = ours[(rel, tol, star, "full")], ours[(rel, tol, star, "p")]
+                r = ref(rel, star, *f[3:])
+                cells.append(f"{f[0]} / {p[0]} | {abs(f[2] - r):.1e} / {abs(p[2] - r):.1e}")
+            label = f"{tol:.0e}" + (" (default)" if tol == 5e-9 else "")
+            print(f"| {label} | " + " | ".join(cells) + " |")
+        for errtol in sorted({k[1] for k in theirs if k[0] == rel}, reverse=True):
+            cells = []
+            for star, _ in TABLE_STARS:
+                f, p = theirs[(rel, errtol, star, "full")], theirs[(rel, errtol, star, "p")]
+                r = ref(rel, star, *f[3:])
+                cells.append(f"{f[0]} / {p[0]} | {abs(f[2] - r):.1e} / {abs(p[2] - r):.1e}")
+            label = f"MESA errtol {errtol:.0e}" + (" (default)" if errtol == 1e-7 else "")
+            print(f"| {label} | " + " | ".join(cells) + " |")
+        print()
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "--mesa":
         mesa(sys.argv[2])
+    elif sys.argv[1] == "--table":
+        table(sys.argv[2:])
     else:
         main(sys.argv[1:])

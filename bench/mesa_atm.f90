@@ -8,6 +8,10 @@
 ! R, M: L ~ Teff^4) and ln g (at fixed Teff: M at fixed R, L). The opacity
 ! calls are counted in kap; run with OMP_NUM_THREADS=1 (MESA computes its
 ! finite differences in OpenMP sections). Times: min of 21 runs of 5 calls.
+! With the argument 'table' (make bench-atm-table): tau_base = 2/3 only, at
+! errtol 1e-4, 1e-7 (its default) and 1e-10, with and without partials
+! (skip_partials), one line per case read by bench/atm_reference.py --table:
+!   mtable RELATION STAR TEFF LOGG TAUB PARTIALS ERRTOL CALLS US LNP
 module drv_procs
   use const_def, only: dp, crad
   implicit none
@@ -50,8 +54,15 @@ program drv
   integer :: ids(2), ir, is, ib, ierr, k, rep, nrep, cnt
   real(dp) :: m, r, l, g, lnT, dlt(4), lnP, dlp(4), best
   integer(8) :: c0, c1, rate
+  character(len=16) :: mode
   ids = [ATM_T_TAU_EDDINGTON, ATM_T_TAU_SOLAR_HOPF]
   nrep = 21
+  mode = ''
+  if (command_argument_count() >= 1) call get_command_argument(1, mode)
+  if (mode == 'table') then
+    call table()
+    stop
+  end if
   do ir = 1, 2
     do is = 1, 3
       do ib = 1, 2
@@ -80,4 +91,42 @@ program drv
       end do
     end do
   end do
+contains
+
+  ! The cost and ln P of MESA's integration at three errtols, with and without partials.
+  subroutine table()
+    real(dp) :: errtols(3) = [1d-4, 1d-7, 1d-10]
+    integer :: ie, ip
+    logical :: skip
+    do ir = 1, 2
+      do is = 1, 3
+        do ie = 1, 3
+          do ip = 0, 1
+            skip = ip == 0
+            m = msun; g = 10**loggs(is)
+            r = sqrt(standard_cgrav * m / g)
+            l = 4 * pi * r**2 * boltz_sigma * teffs(is)**4
+            ncalls = 0
+            call atm_eval_T_tau_varying(taubs(1), l, r, m, standard_cgrav, ids(ir), eos, kap, errtols(ie), 500, skip, &
+                 teffs(is), lnT, dlt(1), dlt(2), dlt(3), dlt(4), lnP, dlp(1), dlp(2), dlp(3), dlp(4), ierr)
+            if (ierr /= 0) stop 'atm failed'
+            cnt = ncalls
+            best = 1d300
+            do rep = 1, 7
+              call system_clock(c0, rate)
+              do k = 1, 5
+                call atm_eval_T_tau_varying(taubs(1), l, r, m, standard_cgrav, ids(ir), eos, kap, errtols(ie), 500, skip, &
+                     teffs(is), lnT, dlt(1), dlt(2), dlt(3), dlt(4), lnP, dlp(1), dlp(2), dlp(3), dlp(4), ierr)
+              end do
+              call system_clock(c1)
+              best = min(best, (c1 - c0) * 1d6 / rate / 5)
+            end do
+            write(*, '(a, 1x, a, 1x, a, 3(1x, es24.17), 1x, a, 1x, es8.1, 1x, i0, 1x, f10.2, 1x, es24.17)') &
+                 'mtable', trim(rels(ir)), trim(names(is)), teffs(is), loggs(is), taubs(1), &
+                 merge('p   ', 'full', skip), errtols(ie), cnt, best, lnP
+          end do
+        end do
+      end do
+    end do
+  end subroutine table
 end program drv
