@@ -17,16 +17,17 @@ c          three per triangle, STARIN's, the output routines') goes
 c          through it.
 c  SURFP   YREC's name and interface: the photosphere where T = Teff,
 c          tau_eff = TAU_OF_T(Teff, log g, Teff) (2/3 for eddington),
-c          P there from TTAU_ATMOSPHERE with YREC's own equation of state
-c          (EQSTAT, or MEQOS when LMHD) and opacity (GETOPAC) behind
-c          the callback TRYKAP; AD, AO, AFXION from them at that point. With
+c          P there from TTAU_ATMOSPHERE_P (ln P alone, no partials) with
+c          YREC's own equation of state (EQSTAT, or MEQOS when LMHD) and
+c          opacity (GETOPAC) behind the callback TRYKAP, one call of each
+c          per evaluation; AD, AO, AFXION from them at that point. With
 c          TRAMPEDACH_YREC_ALPHA = f, CMIXL (COMMON/CONST3, which TPGRAD
 c          reads at every call) = f * ALPHA_INTERP(Teff, log g) of this
 c          envelope. One log line per call with TRAMPEDACH_YREC_LOG.
 c  WRTOUT  YREC's name, the same 43 arguments: notes the model number
 c          and calls YREC's WRTOUT (renamed YREC_WRTOUT), for the log.
-c  TRYKAP  the opacity routine TTAU_ATMOSPHERE calls (TRYK1, TRYEOS:
-c          YREC's equation of state and opacity at one point).
+c  TRYKAP  the opacity routine TTAU_ATMOSPHERE_P calls: kappa alone
+c          (TRYEOS: YREC's equation of state and opacity at one point).
 c
 c  log g is that of the envelope, GL + log10(FPL) (YREC's QATM uses the
 c  same effective gravity; FPL = 1 without rotation). The library's P is
@@ -34,9 +35,16 @@ c  the total pressure, as YREC's: its integration starts at the radiation
 c  pressure at the top, a T(0)**4/3 (TTAU_SET_ATMOSPHERE's default), as
 c  YREC's own atmosphere starts with CA3 T(0)**4.
 c
+c  The atmosphere's tolerance is TTAU_SET_ATMOSPHERE's TOL = 1e-8 by
+c  default: with YREC's equation of state and opacity, ln P to 1.1e-7
+c  (median) and 2.1e-6 (worst) over a solar track, within the 2.7e-6 by
+c  which YREC's own atmosphere (ATMERR = 1e-9, started at rho = ATMD0)
+c  differs from a converged one (docs/yrec.md, Measurements).
+c
 c  Environment: TRAMPEDACH_TTAU (the relation; default the grid, read by
 c  the library), TRAMPEDACH_YREC_ALPHA = f (a positive number; unset:
-c  CMIXL untouched), TRAMPEDACH_YREC_LOG = path (one line per envelope:
+c  CMIXL untouched), TRAMPEDACH_YREC_TOL = the atmosphere's TOL (1e-14
+c  to 1e-2; default 1e-8), TRAMPEDACH_YREC_LOG = path (one line per envelope:
 c  model, age/Gyr, Teff, log g, alpha, tau_eff, IERR; '#' comments;
 c  model: the number of the last model YREC wrote plus one, 0 before
 c  its first).
@@ -53,7 +61,7 @@ c
       IMPLICIT INTEGER*4(I,J,K,M,N)
       DIMENSION ESTORE(4),PS(3),RS(3),TS(3)
       COMMON/ATMOS/HRAS,KTTAU,KTTAU0,LTTAU
-      COMMON/TRYRC1/TXZ(3),TFPL,TFALF
+      COMMON/TRYRC1/TXZ(3),TFPL,TFALF,TTOL
       COMMON/TRYRC2/MODELW,IULOG,LTINIT,LTOUT
       CALL TRYINI
       TXZ(1) = X
@@ -76,7 +84,7 @@ c
       COMMON/CONST3/CDELRL,CMIXL,CMIXL2,CMIXL3,CLNDP,CSECYR
       COMMON/LUOUT/ILAST,IDEBUG,ITRACK,ISHORT,IMILNE,IMODPT,ISTOR,IOWR
       COMMON/THEAGE/DAGE
-      COMMON/TRYRC1/TXZ(3),TFPL,TFALF
+      COMMON/TRYRC1/TXZ(3),TFPL,TFALF,TTOL
       COMMON/TRYRC2/MODELW,IULOG,LTINIT,LTOUT
       EXTERNAL TRYKAP
       DIMENSION FXION(3)
@@ -90,14 +98,13 @@ C  The photosphere: T = Teff.
       IERRS = IERR
 C  The radiation pressure at the top is the library's own P(0).
       TXZ(3) = 0.0D0
-      CALL TTAU_ATMOSPHERE(TEFF,GLA,TAUEFF,TRYKAP,TXZ,ALNP,ALNT,
-     *  D1,D2,D3,D4,D5,IERR)
-      IF(IERR.LT.0) CALL TRYERR(IERR,'TTAU_ATMOSPHERE')
+      CALL TTAU_ATMOSPHERE_P(TEFF,GLA,TAUEFF,TRYKAP,TXZ,ALNP,ALNT,IERR)
+      IF(IERR.LT.0) CALL TRYERR(IERR,'TTAU_ATMOSPHERE_P')
       IERRS = MAX(IERRS,IERR)
       TAU = LOG10(TAUEFF)
       AP = ALNP/LOG(10.0D0)
       AT = ALNT/LOG(10.0D0)
-      CALL TRYEOS(AP,AT,TXZ(1),TXZ(2),DL,O,QOD,QOT,QDP,QDT,FXION,IOK)
+      CALL TRYEOS(AP,AT,TXZ(1),TXZ(2),DL,O,FXION,IOK)
       AD = DL
       AO = O
       AFXION(1) = FXION(1)
@@ -125,7 +132,7 @@ C  The radiation pressure at the top is the library's own P(0).
          WRITE(ISHORT,30)
          WRITE(ISTOR,30)
    30    FORMAT('********PRESSURE AT T=TEFF FROM TRAMPEDACH',
-     *          ' (TTAU_ATMOSPHERE AT TAU_EFF)********')
+     *          ' (TTAU_ATMOSPHERE_P AT TAU_EFF)********')
          WRITE(ISHORT,40) TEFFL,AP,TAUEFF
          WRITE(ISTOR,40) TEFFL,AP,TAUEFF
    40    FORMAT(' ',20X,'LOG (Teff) =',F10.5,' LOG P =',F10.5,
@@ -133,37 +140,19 @@ C  The radiation pressure at the top is the library's own P(0).
       ENDIF
       END
 c
-c  The opacity routine for TTAU_ATMOSPHERE: kappa at (ln P, ln T), P the
+c  The opacity routine for TTAU_ATMOSPHERE_P: kappa at (ln P, ln T), P the
 c  total pressure; XZ = (X, Z, a pressure added to P: 0, the library's P
-c  having the radiation pressure at the top in it). d ln kappa/d ln P is a centred difference over +-0.02 in ln P,
-c  not YREC's analytic one: YREC's opacity tables are interpolated
-c  cell by cell, so its derivative jumps between cells, and the
-c  library's first guess of the starting pressure (a Newton iteration
-c  on the local power law kappa ~ P**a) can cycle across such a jump.
-c  The library uses the derivatives only for that guess and for the
-c  partials (not used here); P itself depends on kappa alone.
+c  having the radiation pressure at the top in it). One call of YREC's
+c  equation of state and opacity. TTAU_ATMOSPHERE_P never reads DKDLP and
+c  DKDLT (the signature is TTAU_ATMOSPHERE's): they are left unset.
+c  YREC's own atmosphere starts at gas pressure CGAS*ATMD0*T (ATMD0 =
+c  1e-10 by default, COMMON/INTATM/); YREC's equation of state is not
+c  asked below that here either: kappa is held there (only the library's
+c  starting quadrature, above its first depth, goes so low).
       SUBROUTINE TRYKAP(ALNP,ALNT,XZ,AKAP,DKDLP,DKDLT,IERR)
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
       INTEGER IERR
-      DIMENSION XZ(3)
-      PARAMETER(H=0.02D0)
-      CALL TRYK1(ALNP,ALNT,XZ,AKAP,DKDLT,IOK)
-      CALL TRYK1(ALNP+H,ALNT,XZ,AKP,DUM,IOK1)
-      CALL TRYK1(ALNP-H,ALNT,XZ,AKM,DUM,IOK2)
-      IERR = MAX(IOK,IOK1,IOK2)
-      DKDLP = 0.0D0
-      IF(IERR.EQ.0) DKDLP = LOG(AKP/AKM)/(2.0D0*H)
-      END
-c
-c  kappa and d ln kappa/d ln T at constant P at one (ln P, ln T) of the
-c  library. YREC's own atmosphere starts at gas pressure CGAS*ATMD0*T
-c  (ATMD0 = 1e-10 by default, COMMON/INTATM/); YREC's equation of state
-c  is not asked below that here either: kappa is held there (only the
-c  library's starting quadrature, above its first depth, goes so low).
-      SUBROUTINE TRYK1(ALNP,ALNT,XZ,AKAP,DKDLT,IOK)
-      IMPLICIT REAL*8(A-H,O-Z)
-      IMPLICIT LOGICAL*4(L)
       COMMON/CONST2/CGAS,CA3,CA3L,CSIG,CSIGL,CGL,CMKH,CMKHN
       COMMON/INTATM/ATMERR,ATMD0,ATMBEG,ATMMIN,ATMMAX
       DIMENSION XZ(3),FXION(3)
@@ -172,16 +161,16 @@ c  library's starting quadrature, above its first depth, goes so low).
       P = MAX(P,CGAS*ATMD0*T + CA3*T**4)
       PL = LOG10(P)
       TL = ALNT/LOG(10.0D0)
-      CALL TRYEOS(PL,TL,XZ(1),XZ(2),DL,O,QOD,QOT,QDP,QDT,FXION,IOK)
+      CALL TRYEOS(PL,TL,XZ(1),XZ(2),DL,O,FXION,IERR)
       AKAP = O
-C  QDT = dln rho/dln T at P (YREC's EQSTAT); QOD, QOT = dln kappa/dln
-C  rho, dln kappa/dln T (GETOPAC).
-      DKDLT = QOT + QOD*QDT
+      IF(.FALSE.) PRINT *, DKDLP, DKDLT
       END
 c
 c  YREC's equation of state and opacity at (log10 P, log10 T): log10 rho,
-c  kappa and their derivatives; IOK = 1 unless all are finite, kappa > 0.
-      SUBROUTINE TRYEOS(PL,TL,X,Z,DL,O,QOD,QOT,QDP,QDT,FXION,IOK)
+c  kappa; IOK = 1 unless both are finite, kappa > 0. No derivatives:
+c  LDERIV = .FALSE., LATMO = .TRUE., as YREC's own atmosphere calls
+c  EQSTAT (its Saha solver then skips them).
+      SUBROUTINE TRYEOS(PL,TL,X,Z,DL,O,FXION,IOK)
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
       COMMON/MHD/LMHD,IOMHD1,IOMHD2,IOMHD3,IOMHD4,IOMHD5,IOMHD6,
@@ -189,10 +178,8 @@ c  kappa and their derivatives; IOK = 1 unless all are finite, kappa > 0.
       DIMENSION FXION(3)
       DATA KSAHA/0/
       SAVE KSAHA
-C  LATMO = .FALSE.: YREC's Saha solver (EQSAHA) skips the derivatives
-C  QDT, QDP when LATMO is .TRUE. (its own atmosphere needs none).
-      LDERIV = .TRUE.
-      LATMO = .FALSE.
+      LDERIV = .FALSE.
+      LATMO = .TRUE.
       IF(LMHD) THEN
          CALL MEQOS(TL,T,PL,P,DL,D,X,Z,BETA,BETAI,BETA14,FXION,RMU,
      *     AMU,EMU,ETA,QDT,QDP,QCP,DELA,QDTT,QDTP,QAT,QAP,QCPT,QCPP)
@@ -203,7 +190,7 @@ C  QDT, QDP when LATMO is .TRUE. (its own atmosphere needs none).
       ENDIF
       CALL GETOPAC(DL,TL,X,Z,O,OL,QOD,QOT,FXION)
       IOK = 0
-      S = DL + O + QOD + QOT + QDP + QDT
+      S = DL + O
       IF(.NOT.(O.GT.0.0D0) .OR. S.NE.S .OR. ABS(S).GT.HUGE(S)) IOK = 1
       END
 c
@@ -226,7 +213,7 @@ c  Once per run: the switches, the log's header, one line on IOWR.
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
       COMMON/LUOUT/ILAST,IDEBUG,ITRACK,ISHORT,IMILNE,IMODPT,ISTOR,IOWR
-      COMMON/TRYRC1/TXZ(3),TFPL,TFALF
+      COMMON/TRYRC1/TXZ(3),TFPL,TFALF,TTOL
       COMMON/TRYRC2/MODELW,IULOG,LTINIT,LTOUT
       CHARACTER*256 ENV,REL
       CHARACTER*80 AMSG
@@ -251,6 +238,20 @@ c  Once per run: the switches, the log's header, one line on IOWR.
          TFALF = 0.0D0
          AMSG = 'alpha: YREC''s CMIXL'
       ENDIF
+C  The atmosphere's tolerance (TRYBD: 1e-8).
+      CALL GET_ENVIRONMENT_VARIABLE('TRAMPEDACH_YREC_TOL',ENV,NENV)
+      IF(NENV.GT.0) THEN
+         READ(ENV,*,IOSTAT=IOS) TTOL
+         IF(IOS.NE.0) TTOL = -1.0D0
+      ENDIF
+      CALL TTAU_SET_ATMOSPHERE(TTOL,1,IERR)
+      IF(IERR.NE.0) THEN
+         WRITE(0,15) ENV(1:MAX(NENV,1))
+         WRITE(IOWR,15) ENV(1:MAX(NENV,1))
+   15    FORMAT(' trampedach: TRAMPEDACH_YREC_TOL must be a tolerance',
+     *     ' in [1e-14, 1e-2], not ',A)
+         STOP 2
+      ENDIF
       CALL GET_ENVIRONMENT_VARIABLE('TRAMPEDACH_YREC_LOG',ENV,NENV)
       IF(NENV.GT.0) THEN
          OPEN(NEWUNIT=IULOG,FILE=ENV(1:NENV),STATUS='REPLACE',
@@ -264,14 +265,15 @@ c  Once per run: the switches, the log's header, one line on IOWR.
          WRITE(IULOG,'(4A)') '# trampedach in YREC: one line per ',
      *     'envelope; T(tau) relation ',REL(1:LEN_TRIM(REL)),
      *     ', P at tau_eff (T = Teff)'
-         WRITE(IULOG,'(2A)') '# ',AMSG(1:LEN_TRIM(AMSG))
+         WRITE(IULOG,'(2A,1P,E8.1)') '# ',AMSG(1:LEN_TRIM(AMSG))//
+     *     '; atmosphere TOL =',TTOL
          WRITE(IULOG,'(2A)') '#  model        age_Gyr        Teff_K',
      *     '       log_g        alpha      tau_eff IERR'
       ENDIF
-      WRITE(IOWR,30) REL(1:LEN_TRIM(REL)),AMSG(1:LEN_TRIM(AMSG))
+      WRITE(IOWR,30) REL(1:LEN_TRIM(REL)),TTOL,AMSG(1:LEN_TRIM(AMSG))
    30 FORMAT(' trampedach: the surface comes from the library',
-     *  ' (T(tau) ',A,', P at tau_eff where T = Teff), whatever',
-     *  ' KTTAU the namelist names; ',A)
+     *  ' (T(tau) ',A,', P at tau_eff where T = Teff, TOL',1P,E8.1,
+     *  '), whatever KTTAU the namelist names; ',A)
       END
 c
       SUBROUTINE TRYERR(IERR,WHAT)
@@ -289,8 +291,8 @@ c
       BLOCK DATA TRYBD
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
-      COMMON/TRYRC1/TXZ(3),TFPL,TFALF
+      COMMON/TRYRC1/TXZ(3),TFPL,TFALF,TTOL
       COMMON/TRYRC2/MODELW,IULOG,LTINIT,LTOUT
-      DATA TXZ,TFPL,TFALF/0.7D0,0.02D0,0.0D0,1.0D0,0.0D0/
+      DATA TXZ,TFPL,TFALF,TTOL/0.7D0,0.02D0,0.0D0,1.0D0,0.0D0,1.0D-8/
       DATA MODELW,IULOG,LTINIT,LTOUT/-1,0,.FALSE.,.FALSE./
       END

@@ -9,8 +9,10 @@ C         and the namelist's after; ATMPRT against closed forms (tau_eff
 C         = 2/3, T = Teff there, P = g tau/kappa + a T(0)**4/3 for a
 C         constant kappa, with FPL's effective gravity), and against an
 C         integration of dP/dtau = g/kappa written here (RK4) for a
-C         kappa(rho, T); TRYKAP's derivatives against differences;
-C         CMIXL untouched.
+C         kappa(rho, T) (to 3 TOL, TOL the drop-in's, or the
+C         TRAMPEDACH_YREC_TOL given); TRYKAP is kappa of the EOS's rho,
+C         one EOS and one opacity call per evaluation of the library (and
+C         one more for AD, AO); CMIXL untouched.
 C       grid: T(10**TAU) = Teff and AT = log Teff, the closed-form P.
 C       alpha (TRAMPEDACH_YREC_ALPHA=1.0355, TRAMPEDACH_YREC_LOG=file):
 C         CMIXL = 1.0355 ALPHA_INTERP(Teff, log g) per envelope; WRTOUT
@@ -32,9 +34,11 @@ C         same with a negative opacity.
      1           IOMHD7,IOMHD8
       COMMON/STANDK/AKAP0,AEXP,BEXP,AMU
       COMMON/STANDE/KTIN,NENV
+      COMMON/STANDC/NEOS,NOPAC,NKAP
       CHARACTER*16 MODE
       CHARACTER*200 LINE
       DIMENSION TE(4),GG(4),XZ(3)
+      EXTERNAL CNTKAP
       DATA TE/5777D0,4800D0,6300D0,3000D0/
       DATA GG/4.438D0,4.6D0,4.2D0,4.5D0/
       CLN = LOG(10D0)
@@ -106,33 +110,53 @@ C     Constant kappa: P(tau) = g tau/kappa + a T(0)**4/3 exactly.
    10 CONTINUE
       IF (MODE .NE. 'eddington') GO TO 90
 C
-C     kappa = K rho**0.6 T**3: the callback's derivatives against centred
-C     differences, and P at 2/3 against an RK4 integration here.
+C     kappa = K rho**0.6 T**3: the callback is kappa at the EOS's rho,
+C     one EOS and one opacity call per evaluation; P at 2/3 against an
+C     RK4 integration here, to the drop-in's tolerance.
       AEXP = 0.6D0
       BEXP = 3D0
       AKAP0 = 1D-8
       XZ(1) = 0.7D0
       XZ(2) = 0.02D0
-      XZ(3) = CA3*5777D0**4/2
+      XZ(3) = 0D0
       ALP = LOG(3D4)
       ALT = LOG(5000D0)
-      H = 1D-5
+      DKP = 7D0
+      DKT = 7D0
       CALL TRYKAP(ALP, ALT, XZ, AK, DKP, DKT, IERR)
-      CALL TRYKAP(ALP+H, ALT, XZ, AK1, D1, D2, IERR)
-      CALL TRYKAP(ALP-H, ALT, XZ, AK2, D1, D2, IERR)
-      CALL CHECK(ABS(DKP - LOG(AK1/AK2)/(2*H)) .LT. 1D-7,
-     *  'TRYKAP: dln kappa/dln P')
-      CALL TRYKAP(ALP, ALT+H, XZ, AK1, D1, D2, IERR)
-      CALL TRYKAP(ALP, ALT-H, XZ, AK2, D1, D2, IERR)
-      CALL CHECK(ABS(DKT - LOG(AK1/AK2)/(2*H)) .LT. 1D-7,
-     *  'TRYKAP: dln kappa/dln T')
-      CALL CHECK(IERR .EQ. 0, 'TRYKAP: IERR = 0')
+      RHO = AMU*(3D4 - CA3*5000D0**4)/(CGAS*5000D0)
+      CALL CHECK(ABS(AK/(AKAP0*RHO**0.6D0*5000D0**3) - 1) .LT. 1D-12
+     *  .AND. IERR .EQ. 0, 'TRYKAP: kappa of the EOS''s rho')
+      CALL CHECK(DKP .EQ. 7D0 .AND. DKT .EQ. 7D0,
+     *  'TRYKAP: the derivative outputs are not written')
       TEFF = 5777D0
       GL = 4.438D0
+      NEOS = 0
+      NOPAC = 0
       CALL ENV1(LOG10(TEFF), GL, 1D0)
+      NE = NEOS
+      NO = NOPAC
+      NKAP = 0
+      CALL TTAU_ATMOSPHERE_P(TEFF, GL, 2D0/3D0, CNTKAP, XZ, ALP, ALT,
+     *  IERR)
+      CALL CHECK(NKAP .GT. 10 .AND. NE .EQ. NKAP + 1 .AND.
+     *  NO .EQ. NKAP + 1, 'SURFP: one EOS and one opacity call per '//
+     *  'evaluation, one more for AD and AO')
+C     The drop-in holds kappa below YREC's starting density ATMD0
+C     (1e-10 g/cm3, 40 dyn/cm2 of gas here), which moves this P by 9e-7
+C     in ln P (the layer above, 1e-6 of tau_eff, with the held kappa);
+C     the RK4 integration has no such floor: ATMD0 = 1e-20 for the check.
+      ATMD0 = 1D-20
+      CALL ENV1(LOG10(TEFF), GL, 1D0)
+      ATMD0 = 1D-10
       PREF = RK4P(TEFF, 10D0**GL)
-      CALL CHECK(ABS(AP - LOG10(PREF)) .LT. 1D-6,
-     *  'AP against an RK4 integration, kappa(rho, T)')
+      TOL = 1D-8
+      CALL GET_ENVIRONMENT_VARIABLE('TRAMPEDACH_YREC_TOL', LINE)
+      IF (LINE .NE. ' ') READ(LINE, *) TOL
+      CALL CHECK(ABS(AP - LOG10(PREF)) .LT. 3*TOL/LOG(10D0) + 1D-9,
+     *  'AP against an RK4 integration to 3 TOL, kappa(rho, T)')
+      PRINT '(A, 1P, E8.1, A, E8.1)', ' TOL', TOL,
+     *  ': |AP - log10 P(RK4)| =', ABS(AP - LOG10(PREF))
       GO TO 90
 C
 C     alpha per envelope, the log, WRTOUT.
@@ -287,6 +311,8 @@ C     YREC's Saha solver, no derivatives (here NaN) with LATMO = .TRUE.
       DIMENSION FXION(3)
       COMMON/CONST2/CGAS,CA3,CA3L,CSIG,CSIGL,CGL,CMKH,CMKHN
       COMMON/STANDK/AKAP0,AEXP,BEXP,AMUS
+      COMMON/STANDC/NEOS,NOPAC,NKAP
+      NEOS = NEOS + 1
       T = 10D0**TL
       P = 10D0**PL
       PG = P - CA3*T**4
@@ -317,11 +343,22 @@ C
       IMPLICIT REAL*8(A-H,O-Z)
       DIMENSION FXION(3)
       COMMON/STANDK/AKAP0,AEXP,BEXP,AMUS
+      COMMON/STANDC/NEOS,NOPAC,NKAP
+      NOPAC = NOPAC + 1
       O = AKAP0*10D0**(AEXP*DL + BEXP*TL)
       OL = LOG10(ABS(O))
       QOD = AEXP
       QOT = BEXP
       IF (.FALSE.) PRINT *, X,Z,FXION
+      END
+C
+C     TRYKAP, counted (NKAP): the calls the library makes in one SURFP.
+      SUBROUTINE CNTKAP(ALNP, ALNT, XZ, AKAP, DKDLP, DKDLT, IERR)
+      IMPLICIT REAL*8(A-H,O-Z)
+      DIMENSION XZ(3)
+      COMMON/STANDC/NEOS,NOPAC,NKAP
+      NKAP = NKAP + 1
+      CALL TRYKAP(ALNP, ALNT, XZ, AKAP, DKDLP, DKDLT, IERR)
       END
 C
 C     P at tau = 2/3, Eddington T(tau), kappa = K rho**A T**B, by RK4 in
