@@ -30,8 +30,10 @@ pub(crate) struct Control {
     pub x_relax: f64,
     /// First trial step.
     pub h0: f64,
-    /// Largest step.
+    /// Largest step, past x_cap (a step reaching past it ends at most
+    /// h_max beyond it); -inf for every step.
     pub h_max: f64,
+    pub x_cap: f64,
     /// Most steps (accepted and rejected) before giving up.
     pub max_steps: usize,
 }
@@ -139,45 +141,17 @@ fn combine<const N: usize, const M: usize>(y: &[f64; N], h: f64, a: [f64; M], k:
     })
 }
 
-/// The stages k2 .. k7 and the new state of the step of length h from
-/// (x, y) with k1 = f(x, y), to x_new (x + h, or a break within rounding),
-/// and how many evaluations of f it took: the first refusal of f ends it.
-#[allow(clippy::type_complexity)] // the stages of the method, by name
-fn trial_step<const N: usize, E>(
-    f: &mut impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
-    x: f64,
-    y: &[f64; N],
-    k1: &[f64; N],
-    h: f64,
-    x_new: f64,
-) -> (Result<([f64; N], [f64; N], [f64; N], [f64; N], [f64; N], [f64; N]), E>, usize) {
-    let mut evaluated = 0;
-    let mut stage = |x: f64, y: &[f64; N]| {
-        evaluated += 1;
-        f(x, y)
-    };
-    let trial = (|| {
-        let k2 = stage(x + C2 * h, &combine(y, h, [A21], [k1]))?;
-        let k3 = stage(x + C3 * h, &combine(y, h, [A31, A32], [k1, &k2]))?;
-        let k4 = stage(x + C4 * h, &combine(y, h, [A41, A42, A43], [k1, &k2, &k3]))?;
-        let k5 = stage(x + C5 * h, &combine(y, h, [A51, A52, A53, A54], [k1, &k2, &k3, &k4]))?;
-        let k6 = stage(x + h, &combine(y, h, [A61, A62, A63, A64, A65], [k1, &k2, &k3, &k4, &k5]))?;
-        let y_new = combine(y, h, [A71, A73, A74, A75, A76], [k1, &k3, &k4, &k5, &k6]);
-        let k7 = stage(x_new, &y_new)?;
-        Ok((k3, k4, k5, k6, y_new, k7))
-    })();
-    (trial, evaluated)
-}
-
 /// Integrate y' = f(x, y) from (x0, y0) to x_end > x0. `f` may fail with its
-/// own error: at (x0, y0) that stops the integration; in a step's trial
-/// states it rejects the step, tried again ten times shorter (an opacity
-/// routine may refuse a state no accepted step reaches), and stops the
-/// integration with that error only when the step can get no shorter or
-/// the steps run out. `next_break(x)` gives the first
-/// point after x where the right-hand side is not smooth (a jump in a
-/// derivative): steps end there rather than cross it, which would cost the
-/// method its order. `on_step` sees every accepted step (for dense output)
+/// own error: at (x0, y0) that stops the integration; at a step's stages it
+/// rejects the step, tried again four times shorter, with the next steps
+/// kept below half the failed one until they have grown back (doubling the
+/// limit at every accepted step). The stages of a step too long for the
+/// problem can leave the solution's range (the pair has negative weights),
+/// and an opacity routine may refuse a state no accepted step reaches. The
+/// error stands only when the step can get no shorter or the steps run out.
+/// `next_break(x)` gives the first point after x where the right-hand side
+/// is not smooth (a jump in a derivative): steps end there rather than
+/// cross it, which would cost the method its order. `on_step` sees every accepted step (for dense output)
 /// and may stop it too. Returns y(x_end).
 pub(crate) fn integrate<const N: usize, E>(
     mut f: impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
@@ -193,11 +167,10 @@ pub(crate) fn integrate<const N: usize, E>(
     let mut k1 = f(x, &y).map_err(Stop::Rhs)?;
     stats.evaluations += 1;
     let mut brk = next_break(x);
-    let mut h = control.h0.min(control.h_max).min(x_end - x);
+    let mut h = control.h0.min(x_end - x);
     let mut last_rejected = false;
-    // The right-hand side's last refusal in a trial state, if no step has
-    // been accepted since: the error that stands if the step cannot shrink.
-    let mut refused: Option<E> = None;
+    // A refusal at a stage since the last accepted step (the error if the steps cannot get past it), and the limit it puts on the steps.
+    let (mut refused, mut h_stage): (Option<E>, f64) = (None, f64::INFINITY);
     while x < x_end {
         if stats.steps + stats.rejected >= control.max_steps {
             return Err(refused.map_or(Stop::Failed { x, reason: "too many steps" }, Stop::Rhs));
@@ -206,6 +179,7 @@ pub(crate) fn integrate<const N: usize, E>(
         // than leave a sliver (Hairer's 1.01). A break within rounding of
         // the end is the end.
         let stop = if brk < x_end - 1e-12 * x_end.abs().max(1.0) { brk } else { x_end };
+        h = h.min((control.x_cap - x).max(0.0) + control.h_max).min(h_stage);
         let last = x + 1.01 * h >= stop;
         if last {
             h = stop - x;
@@ -214,21 +188,20 @@ pub(crate) fn integrate<const N: usize, E>(
             return Err(refused.map_or(Stop::Failed { x, reason: "step size underflow" }, Stop::Rhs));
         }
         let x_new = if last { stop } else { x + h };
-        let (trial, evaluated) = trial_step(&mut f, x, &y, &k1, h, x_new);
-        stats.evaluations += evaluated;
-        let (k3, k4, k5, k6, y_new, k7, err) = match trial {
-            Ok((k3, k4, k5, k6, y_new, k7)) => {
-                let err_vec = combine(&[0.0; N], h, [E1, E3, E4, E5, E6, E7], [&k1, &k3, &k4, &k5, &k6, &k7]);
-                (k3, k4, k5, k6, y_new, k7, err_vec.iter().fold(0.0f64, |m, e| m.max(e.abs())) / control.tol_at(x_new))
-            }
+        let (k3, k4, k5, k6, k7, y_new) = match stages(&mut f, x, &y, h, &k1, x_new) {
+            Ok(k) => k,
             Err(e) => {
-                refused = Some(e);
-                ([f64::NAN; N], [f64::NAN; N], [f64::NAN; N], [f64::NAN; N], [f64::NAN; N], [f64::NAN; N], f64::NAN)
+                (refused, h_stage, h, last_rejected) = (Some(e), h_stage.min(0.5 * h), 0.25 * h, true);
+                stats.rejected += 1;
+                continue;
             }
         };
+        stats.evaluations += 6;
+        let err_vec = combine(&[0.0; N], h, [E1, E3, E4, E5, E6, E7], [&k1, &k3, &k4, &k5, &k6, &k7]);
+        let local = err_vec.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+        let err = local / control.tol_at(x_new);
         if !err.is_finite() {
-            // A trial state refused, or a step so long that the state left
-            // the doubles: the same step, ten times shorter.
+            // A step so long that the state left the doubles: try shorter.
             stats.rejected += 1;
             h *= 0.1;
             last_rejected = true;
@@ -237,6 +210,7 @@ pub(crate) fn integrate<const N: usize, E>(
         if err <= 1.0 {
             on_step(&Dense::of_step(x, h, &y, &y_new, [&k1, &k3, &k4, &k5, &k6, &k7])).map_err(Stop::Rhs)?;
             refused = None;
+            h_stage *= 2.0;
             stats.steps += 1;
             x = x_new;
             y = y_new;
@@ -244,11 +218,9 @@ pub(crate) fn integrate<const N: usize, E>(
             if x >= brk {
                 brk = next_break(x);
             }
-            // Grow by at most 5, and not at all just after a rejection.
-            // (err = 0 is a step with no error: pow(0, -0.2) would divide by
-            // zero, a trap in a debug build, so err is floored first.)
-            let grow = (0.9 * err.max(1e-30).powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
-            h = (h * grow).min(control.h_max);
+            // Grow by at most 5, not at all just after a rejection; err = 0
+            // is floored (pow(0, -0.2) would divide by zero, a trap in debug).
+            h *= (0.9 * err.max(1e-30).powf(-0.2)).clamp(0.2, if last_rejected { 1.0 } else { 5.0 });
             last_rejected = false;
         } else {
             stats.rejected += 1;
@@ -259,12 +231,34 @@ pub(crate) fn integrate<const N: usize, E>(
     Ok((y, stats))
 }
 
+/// The stages k3 .. k7 of one Dormand-Prince step from (x, y) of length h
+/// (k7 at (x_new, y_new)), and y_new; k2 is needed only for them.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+fn stages<const N: usize, E>(
+    f: &mut impl FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    x: f64,
+    y: &[f64; N],
+    h: f64,
+    k1: &[f64; N],
+    x_new: f64,
+) -> Result<([f64; N], [f64; N], [f64; N], [f64; N], [f64; N], [f64; N]), E> {
+    let k2 = f(x + C2 * h, &combine(y, h, [A21], [k1]))?;
+    let k3 = f(x + C3 * h, &combine(y, h, [A31, A32], [k1, &k2]))?;
+    let k4 = f(x + C4 * h, &combine(y, h, [A41, A42, A43], [k1, &k2, &k3]))?;
+    let k5 = f(x + C5 * h, &combine(y, h, [A51, A52, A53, A54], [k1, &k2, &k3, &k4]))?;
+    let k6 = f(x + h, &combine(y, h, [A61, A62, A63, A64, A65], [k1, &k2, &k3, &k4, &k5]))?;
+    let y_new = combine(y, h, [A71, A73, A74, A75, A76], [k1, &k3, &k4, &k5, &k6]);
+    let k7 = f(x_new, &y_new)?;
+    Ok((k3, k4, k5, k6, k7, y_new))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn control(tol: f64) -> Control {
-        Control { tol, relax: 0.0, x_relax: 0.0, h0: 0.1, h_max: f64::INFINITY, max_steps: 100_000 }
+        Control { tol, relax: 0.0, x_relax: 0.0, h0: 0.1, h_max: f64::INFINITY, x_cap: f64::NEG_INFINITY, max_steps: 100_000 }
     }
 
     fn solve<const N: usize>(f: impl Fn(f64, &[f64; N]) -> [f64; N], y0: [f64; N], x1: f64, tol: f64) -> ([f64; N], Stats) {
@@ -290,7 +284,7 @@ mod tests {
         // y' = cos(x) y shrinks by 2^5 per halving of h.
         let exact = (3f64.sin()).exp();
         let err = |h: f64| {
-            let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: h, h_max: h, max_steps: 1_000_000 };
+            let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: h, h_max: h, x_cap: f64::NEG_INFINITY, max_steps: 1_000_000 };
             let (y, _) = integrate(|x, y: &[f64; 1]| Ok::<_, ()>([x.cos() * y[0]]), 0.0, [1.0], 3.0, c, |_| f64::INFINITY, |_| Ok(())).unwrap();
             (y[0] - exact).abs()
         };
@@ -326,7 +320,7 @@ mod tests {
     #[test]
     fn dense_output_is_of_fourth_order_between_steps() {
         let mut worst = 0.0f64;
-        let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: 0.05, h_max: 0.05, max_steps: 1_000_000 };
+        let c = Control { tol: 1e300, relax: 0.0, x_relax: 0.0, h0: 0.05, h_max: 0.05, x_cap: f64::NEG_INFINITY, max_steps: 1_000_000 };
         integrate(
             |_, y: &[f64; 2]| Ok::<_, ()>([y[1], -y[0]]),
             0.0,
@@ -359,15 +353,24 @@ mod tests {
         let (y, stats) = integrate(f, 0.0, [1.0], 2.0, c, |_| f64::INFINITY, |_| Ok(())).unwrap();
         assert!((y[0] - 2f64.exp()).abs() < 1e-8 * 2f64.exp(), "{}", y[0]);
         assert!(stats.rejected > 0, "{stats:?}");
+        // A refusal at the start point stops it at once.
+        let r = integrate(|_, _: &[f64; 1]| Err::<[f64; 1], _>("at once"), 0.0, [1.0], 2.0, control(1e-8), |_| f64::INFINITY, |_| Ok(()));
+        assert!(matches!(r, Err(Stop::Rhs("at once"))));
+    }
+
+    #[test]
+    fn a_stage_outside_the_solutions_range_is_retried_shorter() {
+        // y' = -y, y > 0 always, but a long step's second stage y (1 - h/5)
+        // is negative once h > 5, where this right-hand side fails.
+        let f = |_: f64, y: &[f64; 1]| if y[0] < 0.0 { Err("negative") } else { Ok([-y[0]]) };
+        let (y, stats) = integrate(f, 0.0, [1.0], 60.0, control(1e-3), |_| f64::INFINITY, |_| Ok(())).unwrap();
+        assert!(y[0] >= 0.0 && y[0] < 1e-3 && stats.rejected > 0, "{y:?} {stats:?}");
     }
 
     #[test]
     fn stops_on_the_right_hand_sides_error_and_on_too_many_steps() {
         let r = integrate(|x, y: &[f64; 1]| if x > 1.0 { Err("boom") } else { Ok([y[0]]) }, 0.0, [1.0], 2.0, control(1e-8), |_| f64::INFINITY, |_| Ok(()));
         assert!(matches!(r, Err(Stop::Rhs("boom"))));
-        // A refusal at the start point stops it at once.
-        let r = integrate(|_, _: &[f64; 1]| Err::<[f64; 1], _>("at once"), 0.0, [1.0], 2.0, control(1e-8), |_| f64::INFINITY, |_| Ok(()));
-        assert!(matches!(r, Err(Stop::Rhs("at once"))));
         let c = Control { max_steps: 3, ..control(1e-12) };
         let r = integrate(|_, y: &[f64; 1]| Ok::<_, ()>([y[0]]), 0.0, [1.0], 20.0, c, |_| f64::INFINITY, |_| Ok(()));
         assert!(matches!(r, Err(Stop::Failed { reason: "too many steps", x }) if x > 0.0 && x < 20.0));
