@@ -141,10 +141,10 @@ static void without_partials(void) {
     check(ierr == TRAMPEDACH_IERR_OPACITY && isnan(p_lnp) && strstr(message(), "kappa = -1") != NULL, "TTAU_ATMOSPHERE_P: bad kappa: -6");
     d.bad_kappa = 0.0;
     ttau_atmosphere_p_(&teff, &logg, &taus[0], NULL, &d, &p_lnp, &p_lnt, &ierr);
-    check(ierr == -1 && isnan(p_lnp) && strstr(message(), "kap") != NULL, "TTAU_ATMOSPHERE_P: null KAP: -1");
+    check(ierr == -1 && isnan(p_lnp) && strstr(message(), "KAP is a null pointer") != NULL, "TTAU_ATMOSPHERE_P: null KAP: -1");
     double zero = 0.0, hot = 9000.0;
     ttau_atmosphere_p_(&teff, &logg, &zero, h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
-    check(ierr == -1 && isnan(p_lnt) && strstr(message(), "tau_base") != NULL, "TTAU_ATMOSPHERE_P: tau_base = 0: -1");
+    check(ierr == -1 && isnan(p_lnt) && strstr(message(), "TAUB = 0") != NULL, "TTAU_ATMOSPHERE_P: tau_base = 0: -1");
     ttau_atmosphere_p_(&hot, &logg, &taus[0], h_minus_only, &d, &p_lnp, &p_lnt, &ierr);
     check(ierr == TRAMPEDACH_IERR_OUTSIDE && isfinite(p_lnp), "TTAU_ATMOSPHERE_P: outside: 1, finite");
     ttau_atmosphere_p_(&teff, &logg, &taus[0], h_minus_only, &d, NULL, &p_lnt, &ierr);

@@ -35,6 +35,7 @@ C         same with a negative opacity.
       COMMON/STANDK/AKAP0,AEXP,BEXP,AMU
       COMMON/STANDE/KTIN,NENV
       COMMON/STANDC/NEOS,NOPAC,NKAP
+      COMMON/STANDZ/ZENV
       CHARACTER*16 MODE
       CHARACTER*200 LINE
       DIMENSION TE(4),GG(4),XZ(3)
@@ -56,8 +57,16 @@ C         same with a negative opacity.
       AEXP = 0
       BEXP = 0
       DAGE = 1.25D0
+      ZENV = 0.02D0
       CALL GET_COMMAND_ARGUMENT(1, MODE)
       IF (MODE .EQ. 'badkap') AKAP0 = -1
+C     A metal-poor envelope ([M/H] = -0.65): the note, once, for two.
+      IF (MODE .EQ. 'metal') THEN
+        ZENV = 0.004D0
+        CALL ENV1(LOG10(5777D0), 4.438D0, 1D0)
+        CALL ENV1(LOG10(5700D0), 4.4D0, 1D0)
+        STOP
+      END IF
       IF (MODE .EQ. 'run' .OR. MODE .EQ. 'badkap') THEN
         KTTAU = 0
         CALL ENV1(LOG10(5777D0), 4.438D0, 1D0)
@@ -209,9 +218,10 @@ C     One envelope as YREC's SURFBC asks for it.
       SUBROUTINE ENV1(TEFFL, GL, FPL)
       IMPLICIT REAL*8(A-H,O-Z)
       IMPLICIT LOGICAL*4(L)
+      COMMON/STANDZ/ZENV
       DIMENSION ESTORE(4),PS(3),RS(3),TS(3)
       CALL ENVINT(33.5D0,FPL,1D0,GL,0D0,1,.FALSE.,.TRUE.,5D0,10.8D0,
-     *  TEFFL,0.7D0,0.02D0,ESTORE,0,0,0,0,PS,RS,TS,.FALSE.)
+     *  TEFFL,0.7D0,ZENV,ESTORE,0,0,0,0,PS,RS,TS,.FALSE.)
       END
 C
 C     YREC's ENVINT at KTTAU = 3 calls SURFP first (then integrates the
