@@ -3,7 +3,8 @@
 #
 #   make mesa-example   (in make test) the hooks of modes 0 and 1 on stand-in
 #                       stars against hydro_Ttau's numbers; mode 2 against
-#                       hydro_Ttau's own code to 1e-12; the astero example's
+#                       hydro_Ttau's own code to 1e-12, its walk and q nodes
+#                       bit for bit; the astero example's
 #                       set_param and constraints; the work directory as
 #                       shipped: its make/makefile, ./mk and ./rn on a stand-in
 #                       MESA_DIR
@@ -24,7 +25,9 @@ mesa-example: lib | $(BUILD)
 	@$(MESA_HOOKS) $(MESA)/standin/check_hooks.f90 $(CHECK) -o $(BUILD)/mesa/standin $(LDLIBS)
 	$(call run_quiet,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers,$(QUIET) $(BUILD)/mesa/standin)
 	@$(MESA_HOOKS) $(MESA)/standin/check_compat.f90 $(CHECK) -o $(BUILD)/mesa/compat $(LDLIBS)
-	$(call run_quiet,MESA mode 2 (hydro_Ttau's boundary) against hydro_Ttau's own code to 1e-12,$(QUIET) $(BUILD)/mesa/compat)
+	$(call run_quiet,MESA mode 2 (hydro_Ttau's numbers) against hydro_Ttau's own code to 1e-12,$(QUIET) TRAMPEDACH_DATA=$(CURDIR)/data/TtauFeH0.dat $(BUILD)/mesa/compat)
+	@$(MESA_HOOKS) $(MESA)/standin/check_walk.f90 $(CHECK) -o $(BUILD)/mesa/walk $(LDLIBS)
+	$(call run_quiet,MESA mode 2: hydro_Ttau's walk and q nodes bit for bit over 150 points in a row,$(QUIET) TRAMPEDACH_DATA=$(CURDIR)/data/TtauFeH0.dat $(BUILD)/mesa/walk)
 	@mkdir -p $(BUILD)/mesa-astero
 	@$(FC) $(FFLAGS) -Wno-unused-dummy-argument -J $(BUILD)/mesa-astero -I $(MESA) -o $(BUILD)/mesa-astero/check \
 	  $(MODULE) $(MESA)/standin/mesa_standin.f90 $(MESA)/standin/astero_standin.f90 $(MESA)/astero/src/run_star_extras.f90 \

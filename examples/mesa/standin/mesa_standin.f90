@@ -5,7 +5,8 @@
 ! has them in MESA release 26.4.1 (MESAHub/mesa on GitHub, tag 26.4.1:
 ! const/public/const_def.f90, star_data/public/star_data_def.f90 and .inc,
 ! star_data/private/star_controls.inc, star/public/star_lib.f90,
-! eos/public/eos_def.f90, kap/public/kap_def.f90). The values behind them are
+! eos/public/eos_def.f90, kap/public/kap_def.f90, math/public/math_lib_intrinsic.f90,
+! interp_1d/public/interp_1d_lib.f90, num/public/num_lib.f90). The values behind them are
 ! NOT MESA's: an ideal gas with radiation, and the toy opacity of
 ! tests/README.md, on a stand-in star. Nothing here is MESA code.
 module const_def
@@ -30,6 +31,158 @@ module kap_def
   implicit none
   integer, parameter :: num_kap_fracs = 4
 end module kap_def
+
+! math_lib: exp10 (MESA's, with its intrinsic backend, is its own
+! algorithm; here 10**x).
+module math_lib
+  use const_def, only: dp
+  implicit none
+contains
+  subroutine math_init()
+  end subroutine math_init
+
+  elemental real(dp) function exp10(x)
+    real(dp), intent(in) :: x
+    exp10 = 10.0_dp**x
+  end function exp10
+end module math_lib
+
+! interp_1d_lib: the piecewise monotonic cubic that mode 2 builds q(tau)
+! with (Steffen 1990, A&A 239, 443: the slope at a node the parabola's
+! through it and its neighbours, limited to keep each interval monotonic;
+! at the ends the parabola's through the first or last three nodes, 0 if
+! its sign is not the interval's, at most twice the interval's slope), in
+! interp_1d_lib's layout (f1 = (4, nx): value, slope, then the quadratic
+! and cubic coefficients of each interval); values and slopes at x held
+! to the end nodes outside.
+module interp_1d_lib
+  use const_def, only: dp
+  implicit none
+contains
+  subroutine interp_pm(x, nx, f1, nwork, work1, str, ierr)
+    integer, intent(in) :: nx, nwork
+    real(dp), intent(in) :: x(:)
+    real(dp), intent(inout), pointer :: f1(:)
+    real(dp), intent(inout), pointer :: work1(:)
+    character(len=*) :: str
+    integer, intent(out) :: ierr
+    real(dp) :: h(nx), sl(nx), p
+    integer :: i
+    ierr = 0
+    if (nx < 5 .or. nwork < 3 .or. size(work1) < 3 * nx .or. size(f1) < 4 * nx) then
+      ierr = -1
+      return
+    end if
+    do i = 1, nx - 1
+      h(i) = x(i + 1) - x(i)
+      if (h(i) == 0) then
+        ierr = -1
+        return
+      end if
+      sl(i) = (f1(4 * i + 1) - f1(4 * i - 3)) / h(i)
+    end do
+    do i = 2, nx - 1
+      p = (sl(i - 1) * h(i) + sl(i) * h(i - 1)) / (h(i - 1) + h(i))
+      f1(4 * i - 2) = (sign(1d0, sl(i - 1)) + sign(1d0, sl(i))) * min(abs(sl(i - 1)), abs(sl(i)), 0.5d0 * abs(p))
+    end do
+    f1(2) = end_slope(sl(1), sl(2), h(1), h(2))
+    f1(4 * nx - 2) = end_slope(sl(nx - 1), sl(nx - 2), h(nx - 1), h(nx - 2))
+    do i = 1, nx - 1
+      f1(4 * i - 1) = (3 * sl(i) - 2 * f1(4 * i - 2) - f1(4 * i + 2)) / h(i)
+      f1(4 * i) = (f1(4 * i - 2) + f1(4 * i + 2) - 2 * sl(i)) / (h(i) * h(i))
+    end do
+    f1(4 * nx - 1:4 * nx) = 0
+  contains
+    real(dp) function end_slope(s0, s1, h0, h1)
+      real(dp), intent(in) :: s0, s1, h0, h1
+      end_slope = s0 * (1 + h0 / (h0 + h1)) - s1 * h0 / (h0 + h1)
+      if (end_slope * s0 <= 0) then
+        end_slope = 0
+      else if (abs(end_slope) > 2 * abs(s0)) then
+        end_slope = 2 * s0
+      end if
+    end function end_slope
+  end subroutine interp_pm
+
+  subroutine interp_value_and_slope(init_x, nx, f1, xval, val, slope, ierr)
+    real(dp), intent(in) :: init_x(:)
+    integer, intent(in) :: nx
+    real(dp), intent(in), pointer :: f1(:)
+    real(dp), intent(in) :: xval
+    real(dp), intent(out) :: val, slope
+    integer, intent(out) :: ierr
+    real(dp) :: x, d
+    integer :: k
+    ierr = 0
+    x = min(max(xval, init_x(1)), init_x(nx))
+    k = 1
+    do while (k < nx - 1 .and. x > init_x(k + 1))
+      k = k + 1
+    end do
+    d = x - init_x(k)
+    val = f1(4 * k - 3) + d * (f1(4 * k - 2) + d * (f1(4 * k - 1) + d * f1(4 * k)))
+    slope = f1(4 * k - 2) + 2 * d * (f1(4 * k - 1) + 1.5d0 * d * f1(4 * k))
+  end subroutine interp_value_and_slope
+end module interp_1d_lib
+
+! num_lib: safe_root_with_guess, as mode 2 calls it: Newton from the guess
+! while |f| falls, converged when |f| < max(epsy, epsx |df/dx|) (returning
+! that x, not the next); else bisection between the brackets x1, x3.
+module num_lib
+  use const_def, only: dp
+  implicit none
+contains
+  real(dp) function safe_root_with_guess(f, x_guess, dx, x1, x3, y1, y3, newt_imax, imax, epsx, epsy, &
+       lrpar, rpar, lipar, ipar, ierr)
+    interface
+      real(dp) function f(x, dfdx, lrpar, rpar, lipar, ipar, ierr)
+        import :: dp
+        integer, intent(in) :: lrpar, lipar
+        real(dp), intent(in) :: x
+        real(dp), intent(out) :: dfdx
+        integer, intent(inout), pointer :: ipar(:)
+        real(dp), intent(inout), pointer :: rpar(:)
+        integer, intent(out) :: ierr
+      end function f
+    end interface
+    real(dp), intent(in) :: x_guess, dx, x1, x3, y1, y3, epsx, epsy
+    integer, intent(in) :: newt_imax, imax, lrpar, lipar
+    integer, intent(inout), pointer :: ipar(:)
+    real(dp), intent(inout), pointer :: rpar(:)
+    integer, intent(out) :: ierr
+    real(dp) :: x, y, dydx, absy_prev, a, b, ya, ym, m
+    integer :: i
+    ierr = 0
+    x = x_guess
+    absy_prev = 0
+    do i = 1, newt_imax
+      y = f(x, dydx, lrpar, rpar, lipar, ipar, ierr)
+      if (ierr /= 0) exit
+      if (abs(y) < max(epsy, abs(dydx) * epsx)) then
+        safe_root_with_guess = x
+        return
+      end if
+      if (dydx == 0 .or. (i > 1 .and. abs(y) > absy_prev)) exit
+      absy_prev = abs(y)
+      x = x - y / dydx
+    end do
+    ! Bisection between x1 and x3 (dx, y1 and y3 are not needed here).
+    a = x1; b = x3
+    ya = f(a, dydx, lrpar, rpar, lipar, ipar, ierr)
+    do i = 1, max(imax, 200)
+      if (ierr /= 0) exit
+      m = (a + b) / 2
+      ym = f(m, dydx, lrpar, rpar, lipar, ipar, ierr)
+      if (abs(b - a) < epsx .or. abs(ym) < epsy) exit
+      if ((ym < 0) .eqv. (ya < 0)) then
+        a = m; ya = ym
+      else
+        b = m
+      end if
+    end do
+    safe_root_with_guess = (a + b) / 2
+  end function safe_root_with_guess
+end module num_lib
 
 module star_def
   use const_def, only: dp

@@ -15,7 +15,9 @@
 ! and alpha, tau_base (where T = Teff) and the q(tau) of the gradient
 ! factor and of the photosphere come from that point. Inside the Newton
 ! iterations of a step they do not move, so no partial is missing from
-! MESA's Jacobian (as in hydro_Ttau).
+! MESA's Jacobian (as in hydro_Ttau). An update that reads what the last
+! one read (the same s% Teff, s% photosphere_logg and factor, as in
+! extras_start_step after extras_check_model) keeps the last one's point.
 
   subroutine trampedach_mesa_setup(id, ierr)
     integer, intent(in) :: id
@@ -34,30 +36,45 @@
     s% other_gradr_factor => trampedach_mesa_gradr_factor
     trampedach_mesa_state(id) = p
     ! hydro_Ttau's setup: the Sun's point (5772 K, g = 27437 cm/s^2) until the
-    ! first update, its root from the guess log10 tau = -0.3.
-    if (trampedach_mesa_mode(s) == trampedach_mesa_hydro_ttau) &
-         call trampedach_mesa_set_point(s, 5772d0, log10(27437d0), ierr)
+    ! first update, its walk from node 1, its root from the guess log10 tau = -0.3.
+    if (trampedach_mesa_mode(s) == trampedach_mesa_hydro_ttau) then
+      call trampedach_mesa_routine_load(ierr)
+      if (ierr /= 0) return
+      trampedach_mesa_walk(id) = trampedach_mesa_routine()
+      call trampedach_mesa_set_point(s, 5772d0, log10(27437d0), 27437d0, ierr)
+    end if
   end subroutine trampedach_mesa_setup
 
   ! The step's point: MESA's Teff and photosphere log g (as hydro_Ttau reads
   ! them; MESA sets both together, Teff < 0 until it has), else the
   ! outermost cell's.
   subroutine trampedach_mesa_update(id, ierr)
+    use math_lib, only: exp10
     integer, intent(in) :: id
     integer, intent(out) :: ierr
     type(star_info), pointer :: s
-    real(dp) :: teff, logg
+    real(dp) :: teff, logg, from(3)
     call star_ptr(id, s, ierr)
     if (ierr /= 0) return
     call trampedach_mesa_check_mode(s, ierr)
     if (ierr /= 0) return
+    from = [s% Teff, s% photosphere_logg, trampedach_mesa_factor(s)]
+    ! What the last update read: its point stands (in mode 2 a second call
+    ! would move hydro_Ttau's walk and root guess, which its example does not).
+    if (trampedach_mesa_state(id)% set .and. all(trampedach_mesa_state(id)% from == from)) then
+      s% mixing_length_alpha = trampedach_mesa_state(id)% alpha
+      s% tau_base = trampedach_mesa_state(id)% tau_base
+      return
+    end if
     if (s% Teff > 0) then
       teff = s% Teff
       logg = s% photosphere_logg
     else
       call trampedach_mesa_surface(s, teff, logg)
     end if
-    call trampedach_mesa_set_point(s, teff, logg, ierr)
+    ! g = 10**logg as hydro_Ttau has it, MESA's exp10 (mode 2 takes log10 of it).
+    call trampedach_mesa_set_point(s, teff, logg, exp10(logg), ierr)
+    if (ierr == 0) trampedach_mesa_state(id)% from = from
   end subroutine trampedach_mesa_update
 
   integer function trampedach_mesa_how_many_history(id)
@@ -101,36 +118,46 @@
     ierr = -1
   end subroutine trampedach_mesa_check_mode
 
-  ! Alpha and tau_base at (teff, logg), for MESA and for the step's hooks.
-  subroutine trampedach_mesa_set_point(s, teff, logg, ierr)
+  ! The factor on alpha: x_ctrl(trampedach_mesa_alpha_slot), 0 (unset) meaning 1.
+  real(dp) function trampedach_mesa_factor(s)
+    type(star_info), pointer :: s
+    trampedach_mesa_factor = s% x_ctrl(trampedach_mesa_alpha_slot)
+    if (trampedach_mesa_factor <= 0) trampedach_mesa_factor = 1
+  end function trampedach_mesa_factor
+
+  ! Alpha and tau_base at (teff, logg), for MESA and for the step's hooks;
+  ! grav = 10**logg, which mode 2 takes (as hydro_Ttau takes g).
+  subroutine trampedach_mesa_set_point(s, teff, logg, grav, ierr)
     use trampedach, only: alpha_interp, tau_of_t, ttau_int
     type(star_info), pointer :: s
-    real(dp), intent(in) :: teff, logg
+    real(dp), intent(in) :: teff, logg, grav
     integer, intent(out) :: ierr
     type(trampedach_mesa_point) :: p
-    real(dp) :: alpha, factor
+    real(dp) :: alpha
     integer(ttau_int) :: e
+    integer :: outside
     ierr = 0
     p = trampedach_mesa_state(s% id)
     p% teff = teff
     p% logg = logg
-    call alpha_interp(teff, logg, alpha, e)
-    if (e >= 0) then
-      p% outside = merge(1, 0, e > 0)
-      if (trampedach_mesa_mode(s) == trampedach_mesa_hydro_ttau) then
-        call trampedach_mesa_hydro_root(p, e)
-      else
+    if (trampedach_mesa_mode(s) == trampedach_mesa_hydro_ttau) then
+      call trampedach_mesa_routine_point(s, teff, grav, alpha, p% tau_base, outside, ierr)
+      if (ierr /= 0) return
+      p% outside = outside
+    else
+      call alpha_interp(teff, logg, alpha, e)
+      if (e >= 0) then
+        p% outside = merge(1, 0, e > 0)
         call tau_of_t(teff, logg, teff, p% tau_base, e)
       end if
+      if (e < 0) then
+        call trampedach_mesa_failed(s, ierr)
+        return
+      end if
     end if
-    if (e < 0) then
-      call trampedach_mesa_failed(s, ierr)
-      return
-    end if
-    factor = s% x_ctrl(trampedach_mesa_alpha_slot)
-    if (factor <= 0) factor = 1
-    p% alpha = alpha * factor
+    p% alpha = alpha * trampedach_mesa_factor(s)
     p% set = .true.
+    p% from = -1
     trampedach_mesa_state(s% id) = p
     s% mixing_length_alpha = p% alpha
     s% tau_base = p% tau_base
@@ -200,7 +227,7 @@
     if (ierr /= 0) return
     do k = 1, s% nz
       if (trampedach_mesa_mode(s) == trampedach_mesa_hydro_ttau) then
-        call trampedach_mesa_hydro_gradr(p, s% tau(k), f, e)
+        call trampedach_mesa_routine_gradr(s, s% tau(k), f, e)
       else
         call ttau_gradr_factor(p% teff, p% logg, s% tau(k), f, e)
       end if
@@ -237,12 +264,12 @@
     if (ierr /= 0) return
     call trampedach_mesa_get_point(s, p, ierr)
     if (ierr /= 0) return
-    tau_surf = s% tau_factor * s% tau_base
     if (trampedach_mesa_mode(s) == trampedach_mesa_hydro_ttau) then
-      call trampedach_mesa_hydro_pt(s, p, tau_surf, skip_partials, &
+      call trampedach_mesa_routine_pt(s, skip_partials, &
            lnT_surf, dlnT_dL, dlnT_dlnR, dlnP_dlnM, lnP_surf, dlnP_dL, dlnP_dlnR, dlnP_dlnkap, ierr)
       return
     end if
+    tau_surf = s% tau_factor * s% tau_base
     call trampedach_mesa_surface(s, teff, logg)
     ! d: d ln T/d ln Teff, d ln T/d ln g, d ln P/d ln Teff, d ln P/d ln g,
     ! d ln P/d ln kappa.
@@ -385,106 +412,500 @@
     dlnkap_dlnt = dlnkap_dlnt_rho - dlnkap_dlnrho * res(i_chiT) / res(i_chiRho)
   end subroutine trampedach_mesa_kap
 
-  ! ---- Mode 2: hydro_Ttau's boundary as hydro_Ttau computes it. ----
-  ! Written from hydro_Ttau's recipe (MESA-contrib hooks/hydro_Ttau, its
-  ! README and docs/mesa.md's table); no hydro_Ttau code is in here.
+  ! ---- Mode 2: hydro_Ttau's numbers, bit for bit. ----
+  ! MESA-contrib's hooks/hydro_Ttau computes alpha and q(tau) with the
+  ! interpolation routine distributed with the paper: Renka's ACM 624 walk
+  ! to the triangle of the point from the node where its previous call
+  ! ended, barycentric weights, and outside its triangles the nearest point
+  ! of the boundary; then q(tau) with MESA's interp_pm, tau_base with MESA's
+  ! safe_root_with_guess from the previous root, and the boundary with
+  ! MESA's simple photosphere's formulas. MESA's Newton iterations and
+  ! remeshing turn any difference in the last bit into different models
+  ! (docs/mesa.md), so mode 2 computes each of these as hydro_Ttau does, in
+  ! the same order of operations, written here from the algorithms (no
+  ! hydro_Ttau or ACM 624 code is in here): the same table, the same walk,
+  ! the same rounding.
 
-  ! tau_base as hydro_Ttau finds it: the root of q(x) + 10^x - 4/3 in x =
-  ! log10 tau by Newton steps from the previous root (the first from -0.3),
-  ! stopping as soon as |f| < max(1e-9, 1e-9 |df/dx|) without the last step,
-  ! as MESA's safe_root_with_guess with hydro_Ttau's epsx = epsy = 1e-9.
-  ! Where that would not converge (|f| grows, df/dx = 0, 100 steps) MESA
-  ! falls back to bisection-like bracketing; here the exact root is taken.
-  subroutine trampedach_mesa_hydro_root(p, e)
-    use const_def, only: ln10
-    use trampedach, only: hopf_q, tau_of_t, ttau_int
-    type(trampedach_mesa_point), intent(inout) :: p
-    integer(ttau_int), intent(out) :: e
-    real(dp) :: x, tau, q, dqdtau, y, dydx, absy_prev
-    integer :: i
-    x = p% log_tau_guess
-    absy_prev = 0
-    do i = 1, 100
-      tau = 10**x
-      call hopf_q(p% teff, p% logg, tau, q, dqdtau, e)
-      if (e < 0) return
-      y = q + tau - 4 / 3d0
-      dydx = (dqdtau + 1) * tau * ln10
-      if (abs(y) < max(1d-9, abs(dydx) * 1d-9)) then
-        p% log_tau_guess = x
-        p% tau_base = 10**x
+  ! The table, read once per process as hydro_Ttau reads TtauFeH0.dat, its
+  ! nodes sorted by Teff.
+  subroutine trampedach_mesa_routine_load(ierr)
+    integer, intent(out) :: ierr
+    character(len=1024) :: path, dir
+    character(len=4) :: fmt_n
+    real(dp) :: teff(trampedach_mesa_nsim), logg(trampedach_mesa_nsim), feh(trampedach_mesa_nsim), &
+         alpha(trampedach_mesa_nsim), sigma(trampedach_mesa_nsim), rows(trampedach_mesa_nsim + 1, trampedach_mesa_ntau)
+    integer :: u, ntau, nsim, i, k, col, where
+    logical :: sorted, there
+    ierr = 0
+    if (trampedach_mesa_tab% loaded) return
+    ! The file: TRAMPEDACH_DATA (the file the library would read instead of
+    ! its own copy), else the copy `make install` puts in
+    ! $TRAMPEDACH_PREFIX/share/trampedach/data, else hydro_Ttau's in
+    ! $MESA_CONTRIB_DIR/hooks/hydro_Ttau, else /usr/local's.
+    there = .false.
+    do where = 1, 4
+      path = ''
+      select case (where)
+      case (1)
+        call get_environment_variable('TRAMPEDACH_DATA', path)
+      case (2)
+        call get_environment_variable('TRAMPEDACH_PREFIX', dir)
+        if (len_trim(dir) > 0) path = trim(dir) // '/share/trampedach/data/TtauFeH0.dat'
+      case (3)
+        call get_environment_variable('MESA_CONTRIB_DIR', dir)
+        if (len_trim(dir) > 0) path = trim(dir) // '/hooks/hydro_Ttau/TtauFeH0.dat'
+      case (4)
+        path = '/usr/local/share/trampedach/data/TtauFeH0.dat'
+      end select
+      if (len_trim(path) == 0) cycle
+      inquire (file=trim(path), exist=there)
+      if (there) exit
+    end do
+    if (.not. there) then
+      write (*, '(a)') 'trampedach: mode 2 reads TtauFeH0.dat: set TRAMPEDACH_DATA to its path, or ' // &
+           'TRAMPEDACH_PREFIX to the library''s (make install puts it in share/trampedach/data)'
+      ierr = -1
+      return
+    end if
+    open (newunit=u, file=trim(path), status='old', action='read', iostat=ierr)
+    if (ierr /= 0) then
+      write (*, '(a)') 'trampedach: mode 2 cannot open ' // trim(path)
+      ierr = -1
+      return
+    end if
+    write (fmt_n, '(i0)') trampedach_mesa_nsim
+    read (u, '(12x,2i12)', iostat=ierr) ntau, nsim
+    if (ierr == 0 .and. ntau == trampedach_mesa_ntau .and. nsim == trampedach_mesa_nsim) then
+      read (u, '(12x,' // trim(fmt_n) // 'f12.3)', iostat=ierr) teff
+      if (ierr == 0) read (u, '(12x,' // trim(fmt_n) // 'f12.3)', iostat=ierr) logg
+      if (ierr == 0) read (u, '(12x,' // trim(fmt_n) // 'f12.3)', iostat=ierr) feh
+      if (ierr == 0) read (u, '(12x,' // trim(fmt_n) // 'f12.3)', iostat=ierr) alpha
+      if (ierr == 0) read (u, '(12x,' // trim(fmt_n) // 'f12.3)', iostat=ierr) sigma
+      write (fmt_n, '(i0)') trampedach_mesa_nsim + 1
+      if (ierr == 0) read (u, '(' // trim(fmt_n) // 'f12.8)', iostat=ierr) rows
+    else
+      ierr = -1
+    end if
+    close (u)
+    ! The mesh belongs to the paper's 37 nodes: sorted by Teff they must fall
+    ! in its order.
+    sorted = ierr == 0
+    do i = 2, trampedach_mesa_nsim
+      if (.not. sorted) exit
+      sorted = teff(trampedach_mesa_column(i)) > teff(trampedach_mesa_column(i - 1))
+    end do
+    if (.not. sorted .or. abs(sum(teff) - 195627.706_dp) > 1d-3 .or. abs(sum(logg) - 144.732_dp) > 1d-6) then
+      write (*, '(a)') 'trampedach: mode 2 needs the paper''s TtauFeH0.dat (37 simulations, 82 depths): ' // trim(path)
+      ierr = -1
+      return
+    end if
+    do i = 1, trampedach_mesa_nsim
+      col = trampedach_mesa_column(i)
+      trampedach_mesa_tab% u(i) = log10(teff(col))
+      trampedach_mesa_tab% v(i) = logg(col)
+      trampedach_mesa_tab% alpha(i) = alpha(col)
+      do k = 1, trampedach_mesa_ntau
+        trampedach_mesa_tab% q(i, k) = rows(col + 1, k)
+      end do
+    end do
+    trampedach_mesa_tab% logtau = rows(1, :)
+    trampedach_mesa_tab% loaded = .true.
+  end subroutine trampedach_mesa_routine_load
+
+  ! Is (px, py) on the left of the line from node a to node b (or on it)?
+  ! The routine's test, in (log10 Teff, log g), as it rounds.
+  logical function trampedach_mesa_routine_left(a, b, px, py)
+    integer, intent(in) :: a, b
+    real(dp), intent(in) :: px, py
+    associate (x => trampedach_mesa_tab% u, y => trampedach_mesa_tab% v)
+      trampedach_mesa_routine_left = (x(b) - x(a)) * (py - y(a)) >= (px - x(a)) * (y(b) - y(a))
+    end associate
+  end function trampedach_mesa_routine_left
+
+  ! The routine's walk: from node nst to the triangle (i1, i2, i3) that holds
+  ! (px, py), counter-clockwise in the mesh's plane; or, for a point outside,
+  ! i3 = 0 and (i1, i2) the first and last boundary nodes it sees; all 0 if
+  ! the walk fails. Each step as the routine takes it: first the wedge of
+  ! neighbours of the start node that holds the point, then across the edge
+  ! facing the point, triangle by triangle, until the point is on the inner
+  ! side of that edge or the edge is on the boundary.
+  subroutine trampedach_mesa_routine_find(nst, px, py, i1, i2, i3)
+    integer, intent(in) :: nst
+    real(dp), intent(in) :: px, py
+    integer, intent(out) :: i1, i2, i3
+    integer, parameter :: at_node = 1, wedge_start = 2, wedge_end = 3, wedge_back = 4, &
+         wedge_last = 5, cross = 6, found = 7, boundary_first = 8, boundary_last = 9
+    integer :: n0, n1, n2, n3, n4, nf, nl, k, step, iter
+    i1 = 0; i2 = 0; i3 = 0
+    n0 = max(nst, 1); n1 = 0; n2 = 0; n3 = 0; nf = 0; nl = 0; k = 0
+    step = at_node
+    do iter = 1, 100000
+      select case (step)
+      case (at_node)
+        ! The neighbours of n0 in order: nf first, nl last (0 on the boundary).
+        nl = trampedach_mesa_adj(trampedach_mesa_adj_end(n0))
+        k = trampedach_mesa_adj_end(n0 - 1) + 1
+        nf = trampedach_mesa_adj(k)
+        n1 = nf
+        if (nl /= 0) then
+          step = wedge_start
+        else
+          nl = trampedach_mesa_adj(trampedach_mesa_adj_end(n0) - 1)
+          if (.not. left(n0, nf)) then
+            nl = n0
+            step = boundary_first
+          else if (.not. left(nl, n0)) then
+            i1 = n0
+            step = boundary_last
+          else
+            step = wedge_end
+          end if
+        end if
+      case (wedge_start)
+        ! The first neighbour with the point on the left of n0 -> n1.
+        if (left(n0, n1)) then
+          step = wedge_end
+        else
+          k = k + 1
+          n1 = trampedach_mesa_adj(k)
+          if (n1 == nl) step = wedge_last
+        end if
+      case (wedge_end)
+        ! The next neighbour n2 with the point not on the left: the wedge (n1, n2).
+        k = k + 1
+        n2 = trampedach_mesa_adj(k)
+        if (.not. left(n0, n2)) then
+          n3 = n0
+          step = cross
+        else
+          n1 = n2
+          if (n1 == nl) then
+            if (.not. left(n0, nf)) then
+              step = wedge_last
+            else if (px == trampedach_mesa_tab% u(n0) .and. py == trampedach_mesa_tab% v(n0)) then
+              n0 = n1
+              step = at_node
+            else
+              step = wedge_back
+            end if
+          end if
+        end if
+      case (wedge_back)
+        if (.not. left(n1, n0)) then
+          n0 = n1
+          step = at_node
+        else if (n1 == nf) then
+          return
+        else
+          k = k - 1
+          n1 = trampedach_mesa_adj(k)
+        end if
+      case (wedge_last)
+        n2 = nf
+        n3 = n0
+        step = cross
+      case (cross)
+        ! In the triangle (n1, n2, n3): done if the point is on the left of
+        ! n1 -> n2, else into the triangle beyond that edge, whose third node
+        ! is n4 (0: the edge is on the boundary).
+        if (left(n1, n2)) then
+          step = found
+        else
+          k = trampedach_mesa_adj_end(n2)
+          if (trampedach_mesa_adj(k) == n1) then
+            n4 = trampedach_mesa_adj(trampedach_mesa_adj_end(n2 - 1) + 1)
+          else
+            do while (trampedach_mesa_adj(k) /= n1)
+              k = k - 1
+            end do
+            n4 = trampedach_mesa_adj(k + 1)
+            if (n4 == 0) then
+              nf = n2
+              nl = n1
+              step = boundary_first
+              cycle
+            end if
+          end if
+          if (left(n0, n4)) then
+            n3 = n1
+            n1 = n4
+          else
+            n3 = n2
+            n2 = n4
+          end if
+        end if
+      case (found)
+        k = trampedach_mesa_adj_end(n1)
+        if (trampedach_mesa_adj(k) == 0) then
+          if (n3 == trampedach_mesa_adj(k - 1)) then
+            if (left(n1, n3)) then
+              i1 = n1; i2 = n3; i3 = 0
+              return
+            end if
+          end if
+          if (n2 == trampedach_mesa_adj(trampedach_mesa_adj_end(n1 - 1) + 1)) then
+            if (left(n2, n1)) then
+              i1 = n2; i2 = n1; i3 = 0
+              return
+            end if
+          end if
+        end if
+        i1 = n1; i2 = n2; i3 = n3
+        return
+      case (boundary_first)
+        ! Along the boundary, the first node the point sees ...
+        n4 = trampedach_mesa_adj(trampedach_mesa_adj_end(nf - 1) + 1)
+        if (left(nf, n4)) then
+          i1 = nf
+          step = boundary_last
+        else
+          nf = n4
+        end if
+      case (boundary_last)
+        ! ... and the last.
+        n4 = trampedach_mesa_adj(trampedach_mesa_adj_end(nl) - 1)
+        if (left(n4, nl)) then
+          i2 = nl; i3 = 0
+          return
+        else
+          nl = n4
+        end if
+      end select
+    end do
+    i1 = 0; i2 = 0; i3 = 0
+
+  contains
+
+    logical function left(a, b)
+      integer, intent(in) :: a, b
+      left = trampedach_mesa_routine_left(a, b, px, py)
+    end function left
+  end subroutine trampedach_mesa_routine_find
+
+  ! The routine's value of the nodes' z at (px, py), walking from node ist
+  ! (which becomes the first node found): inside a triangle its barycentric
+  ! combination (ier = 0); outside, the value at the nearest point of the
+  ! boundary (ier = 1); ier = -2 if the walk fails.
+  subroutine trampedach_mesa_routine_value(px, py, z, ist, pz, ier)
+    real(dp), intent(in) :: px, py, z(:)
+    integer, intent(inout) :: ist
+    real(dp), intent(out) :: pz
+    integer, intent(out) :: ier
+    real(dp) :: du(3), dv(3), area, r(3), x1, y1, x2, y2, d
+    integer :: i1, i2, i3, n1, n2
+    pz = 0
+    ier = -2
+    call trampedach_mesa_routine_find(ist, px, py, i1, i2, i3)
+    if (i1 == 0) return
+    ist = i1
+    associate (x => trampedach_mesa_tab% u, y => trampedach_mesa_tab% v)
+      if (i3 /= 0) then
+        ! Barycentric: each weight the area of the triangle the point makes
+        ! with the opposite edge, over the triangle's.
+        du = [x(i3) - x(i2), x(i1) - x(i3), x(i2) - x(i1)]
+        dv = [y(i3) - y(i2), y(i1) - y(i3), y(i2) - y(i1)]
+        area = du(1) * dv(2) - du(2) * dv(1)
+        if (area == 0) return
+        r(1) = (du(1) * (py - y(i2)) - dv(1) * (px - x(i2))) / area
+        r(2) = (du(2) * (py - y(i1)) - dv(2) * (px - x(i1))) / area
+        r(3) = (du(3) * (py - y(i1)) - dv(3) * (px - x(i1))) / area
+        pz = r(1) * z(i1) + r(2) * z(i2) + r(3) * z(i3)
+        ier = 0
         return
       end if
-      if (.not. abs(dydx) > 0 .or. (i > 1 .and. abs(y) > absy_prev)) exit  ! (dydx = 0)
-      absy_prev = abs(y)
-      x = x - y / dydx
-    end do
-    call tau_of_t(p% teff, p% logg, p% teff, p% tau_base, e)
-    p% log_tau_guess = log10(p% tau_base)
-  end subroutine trampedach_mesa_hydro_root
+      ! Outside: clockwise along the boundary from i1, to the edge or node
+      ! nearest the point.
+      n2 = i1
+      do
+        n1 = trampedach_mesa_adj(trampedach_mesa_adj_end(n2) - 1)
+        x1 = x(n1); y1 = y(n1)
+        x2 = x(n2); y2 = y(n2)
+        d = (x1 - x2) * (px - x2) + (y1 - y2) * (py - y2)
+        if (d <= 0) then
+          pz = z(n2)
+          exit
+        end if
+        if ((px - x1) * (x2 - x1) + (py - y1) * (y2 - y1) > 0) then
+          r(1) = d / ((x2 - x1)**2 + (y2 - y1)**2)
+          r(2) = 1 - r(1)
+          pz = r(1) * z(n1) + r(2) * z(n2)
+          exit
+        end if
+        n2 = n1
+      end do
+      ier = 1
+    end associate
+  end subroutine trampedach_mesa_routine_value
 
-  ! 1 + dq/dtau as hydro_Ttau has it: the library's inside the table; below
-  ! its top (log10 tau < -4.5 in TtauFeH0.dat) q is the top's, and dq/dtau
-  ! the top's slope in log10 tau over ln(10) tau (MESA's interpolant clips x
-  ! to the table, and hydro_Ttau divides its slope by the zone's tau).
-  subroutine trampedach_mesa_hydro_gradr(p, tau, f, e)
-    use trampedach, only: hopf_q, ttau_int
-    type(trampedach_mesa_point), intent(in) :: p
+  ! hydro_Ttau's point at (teff, grav): alpha (before the factor) and the 82
+  ! nodes of q, each by the routine from where the last call left its walk;
+  ! q(tau) by MESA's interp_pm; tau_base = 10**x at the root of
+  ! q(x) + 10**x - 4/3 by MESA's safe_root_with_guess from the last root
+  ! (brackets -0.6 and 0, and q there, as hydro_Ttau passes them).
+  subroutine trampedach_mesa_routine_point(s, teff, grav, alpha, tau_base, outside, ierr)
+    use math_lib, only: exp10
+    use interp_1d_lib, only: interp_pm, interp_value_and_slope
+    use num_lib, only: safe_root_with_guess
+    type(star_info), pointer :: s
+    real(dp), intent(in) :: teff, grav
+    real(dp), intent(out) :: alpha, tau_base
+    integer, intent(out) :: outside, ierr
+    integer, parameter :: nwork = 6
+    real(dp), target :: work(trampedach_mesa_ntau * nwork), rpar_a(1)
+    integer, target :: ipar_a(1)
+    real(dp), pointer :: f1(:), work1(:), rpar(:)
+    integer, pointer :: ipar(:)
+    real(dp) :: u, v, qnode, x, y1, y3, ignore
+    integer :: j, e, e_alpha
+    type(trampedach_mesa_routine), pointer :: w
+    alpha = 0; tau_base = 0; outside = 0
+    w => trampedach_mesa_walk(s% id)
+    u = log10(teff)
+    v = log10(grav)
+    call trampedach_mesa_routine_value(u, v, trampedach_mesa_tab% alpha, w% ist, alpha, e_alpha)
+    e = e_alpha
+    do j = 1, trampedach_mesa_ntau
+      if (e < 0) exit
+      call trampedach_mesa_routine_value(u, v, trampedach_mesa_tab% q(:, j), w% ist, qnode, e)
+      w% f1(4 * (j - 1) + 1:4 * j) = [qnode, 0d0, 0d0, 0d0]
+    end do
+    if (e < 0) then
+      call trampedach_mesa_routine_failed(s, 'the walk found no triangle', ierr)
+      return
+    end if
+    outside = merge(1, 0, e_alpha > 0)
+    f1 => w% f1
+    work = 0
+    work1 => work
+    call interp_pm(trampedach_mesa_tab% logtau, trampedach_mesa_ntau, f1, nwork, work1, 'trampedach q(tau)', ierr)
+    if (ierr == 0) &
+         call interp_value_and_slope(trampedach_mesa_tab% logtau, trampedach_mesa_ntau, f1, -0.6d0, y1, ignore, ierr)
+    if (ierr == 0) &
+         call interp_value_and_slope(trampedach_mesa_tab% logtau, trampedach_mesa_ntau, f1, 0d0, y3, ignore, ierr)
+    if (ierr /= 0) then
+      call trampedach_mesa_routine_failed(s, 'interp_pm failed on q(tau)', ierr)
+      return
+    end if
+    rpar_a = 0; ipar_a = s% id   ! the star, for trampedach_mesa_routine_root_f
+    rpar => rpar_a
+    ipar => ipar_a
+    x = safe_root_with_guess(trampedach_mesa_routine_root_f, w% log_tau_guess, 0.1d0, -0.6d0, 0d0, y1, y3, &
+         100, 100, 1d-9, 1d-9, 1, rpar, 1, ipar, ierr)
+    if (ierr /= 0) then
+      call trampedach_mesa_routine_failed(s, 'no root q + tau = 4/3 for tau_base', ierr)
+      return
+    end if
+    w% log_tau_guess = x
+    tau_base = exp10(x)
+  end subroutine trampedach_mesa_routine_point
+
+  ! The function whose root is log10 tau_base, with its derivative, for
+  ! safe_root_with_guess: q(x) + 10**x - 4/3 for the star ipar(1).
+  real(dp) function trampedach_mesa_routine_root_f(x, dfdx, lrpar, rpar, lipar, ipar, ierr)
+    use math_lib, only: exp10
+    use interp_1d_lib, only: interp_value_and_slope
+    real(dp), intent(in) :: x
+    real(dp), intent(out) :: dfdx
+    integer, intent(in) :: lrpar, lipar
+    integer, intent(inout), pointer :: ipar(:)
+    real(dp), intent(inout), pointer :: rpar(:)
+    integer, intent(out) :: ierr
+    real(dp), pointer :: f1(:)
+    real(dp) :: q, dqdx
+    f1 => trampedach_mesa_walk(ipar(1))% f1
+    call interp_value_and_slope(trampedach_mesa_tab% logtau, trampedach_mesa_ntau, f1, x, q, dqdx, ierr)
+    dfdx = dqdx + log(10d0) * exp10(x)
+    trampedach_mesa_routine_root_f = q + exp10(x) - 4d0 / 3d0
+  end function trampedach_mesa_routine_root_f
+
+  ! A failure of mode 2's own computation: ierr = -1 (MESA retries the
+  ! step), the reason printed with report_ierr.
+  subroutine trampedach_mesa_routine_failed(s, why, ierr)
+    type(star_info), pointer :: s
+    character(len=*), intent(in) :: why
+    integer, intent(out) :: ierr
+    ierr = -1
+    if (s% report_ierr) write (*, '(a)') 'trampedach: mode 2: ' // why
+  end subroutine trampedach_mesa_routine_failed
+
+  ! q and dq/dtau at tau as hydro_Ttau has them: MESA's interpolant at
+  ! x = log10 tau (which holds x at the table's ends), q at the last node and
+  ! slope 0 beyond the deepest depth; dq/dtau = (dq/dx) / ln(10) / tau.
+  subroutine trampedach_mesa_routine_q(s, tau, q, dqdtau, ierr)
+    use interp_1d_lib, only: interp_value_and_slope
+    type(star_info), pointer :: s
+    real(dp), intent(in) :: tau
+    real(dp), intent(out) :: q, dqdtau
+    integer, intent(out) :: ierr
+    real(dp), pointer :: f1(:)
+    real(dp) :: x
+    ierr = 0
+    f1 => trampedach_mesa_walk(s% id)% f1
+    x = log10(tau)
+    if (x > trampedach_mesa_tab% logtau(trampedach_mesa_ntau)) then
+      q = f1(4 * (trampedach_mesa_ntau - 1) + 1)
+      dqdtau = 0
+    else
+      call interp_value_and_slope(trampedach_mesa_tab% logtau, trampedach_mesa_ntau, f1, x, q, dqdtau, ierr)
+    end if
+    dqdtau = dqdtau / log(10d0) / tau
+  end subroutine trampedach_mesa_routine_q
+
+  ! hydro_Ttau's gradient factor: 1 + dq/dtau.
+  subroutine trampedach_mesa_routine_gradr(s, tau, f, e)
+    use trampedach, only: ttau_int
+    type(star_info), pointer :: s
     real(dp), intent(in) :: tau
     real(dp), intent(out) :: f
     integer(ttau_int), intent(out) :: e
-    real(dp), parameter :: log_tau_top = -4.5_dp
-    real(dp) :: q, dqdtau, tau_top
-    if (log10(tau) >= log_tau_top) then
-      call hopf_q(p% teff, p% logg, tau, q, dqdtau, e)
-    else
-      ! Just inside the top: the library's slope there is the node's.
-      tau_top = 10**log_tau_top * (1 + 4 * epsilon(1d0))
-      call hopf_q(p% teff, p% logg, tau_top, q, dqdtau, e)
-      dqdtau = dqdtau * tau_top / tau
-    end if
-    f = 1 + dqdtau
-  end subroutine trampedach_mesa_hydro_gradr
+    real(dp) :: q, dqdtau
+    integer :: ierr
+    call trampedach_mesa_routine_q(s, tau, q, dqdtau, ierr)
+    f = 1d0 + dqdtau
+    e = merge(0, -1, ierr == 0)
+  end subroutine trampedach_mesa_routine_gradr
 
-  ! hydro_Ttau's boundary: T^4 = 3/4 Teff^4 (tau + q(tau)) with MESA's
-  ! s% Teff (the photosphere's, which MESA sets from the iterate just before
-  ! this hook), and P = tau g / kappa + q(tau) L / (4 pi c R^2), the
-  ! radiation term with q at tau_surf; q from the step's point. Partials as
-  ! hydro_Ttau's: T as Teff = (L / (4 pi sigma R^2))^(1/4) would move.
-  subroutine trampedach_mesa_hydro_pt(s, p, tau, skip_partials, &
+  ! hydro_Ttau's boundary at tau = tau_base tau_factor: MESA's simple
+  ! photosphere with q(tau) in place of 2/3 and a radiation term q(tau)
+  ! L / (4 pi c R^2): P = (tau g / kappa) (1 + (kappa / tau) (L / M) q /
+  ! (4 pi c G)), T^4 = 3/4 Teff^4 (tau + q) with MESA's s% Teff, and the
+  ! partials of those formulas (T's as if Teff were cell 1's), each
+  ! quantity formed in the order they are.
+  subroutine trampedach_mesa_routine_pt(s, skip_partials, &
        lnT, dlnT_dL, dlnT_dlnR, dlnP_dlnM, lnP, dlnP_dL, dlnP_dlnR, dlnP_dlnkap, ierr)
     use const_def, only: pi, clight
-    use trampedach, only: hopf_q, ttau_int
     type(star_info), pointer :: s
-    type(trampedach_mesa_point), intent(in) :: p
-    real(dp), intent(in) :: tau
     logical, intent(in) :: skip_partials
     real(dp), intent(out) :: lnT, dlnT_dL, dlnT_dlnR, dlnP_dlnM, lnP, dlnP_dL, dlnP_dlnR, dlnP_dlnkap
     integer, intent(out) :: ierr
-    real(dp) :: teff, logg, q, dqdtau, grav, p_hyd, p_rad, f_rad
-    integer(ttau_int) :: e
-    ierr = 0
-    if (s% Teff > 0) then
-      teff = s% Teff
-    else
-      call trampedach_mesa_surface(s, teff, logg)
-    end if
-    call hopf_q(p% teff, p% logg, tau, q, dqdtau, e)
-    if (e < 0) then
-      call trampedach_mesa_failed(s, ierr)
+    real(dp) :: L, R, M, kap, tau, teff, g, q, dqdtau, p0, pextra, pfactor, p, teff4, t4
+    lnT = 0; dlnT_dL = 0; dlnT_dlnR = 0; dlnP_dlnM = 0
+    lnP = 0; dlnP_dL = 0; dlnP_dlnR = 0; dlnP_dlnkap = 0
+    L = s% L(1)
+    R = s% r(1)
+    M = s% m(1)
+    kap = s% opacity(1)
+    tau = s% tau_base * s% tau_factor
+    teff = s% Teff
+    g = s% cgrav(1) * M / (R * R)
+    call trampedach_mesa_routine_q(s, tau, q, dqdtau, ierr)
+    if (ierr /= 0) then
+      call trampedach_mesa_routine_failed(s, 'q(tau) failed', ierr)
       return
     end if
-    grav = s% cgrav(1) * s% m(1) / s% r(1)**2
-    p_hyd = tau * grav / s% opacity(1)
-    p_rad = q * s% L(1) / (4 * pi * clight * s% r(1)**2)
-    lnP = log(p_hyd + p_rad)
-    lnT = log(0.75_dp * teff**4 * (tau + q)) / 4
+    p0 = tau * g / kap
+    pextra = (kap / tau) * (L / M) / (4d0 * pi * clight * s% cgrav(1)) * q
+    pfactor = 1 + pextra
+    p = p0 * pfactor
+    lnP = log(p)
+    teff4 = teff * teff * teff * teff
+    t4 = 0.75d0 * teff4 * (tau + q)
+    lnT = log(t4) * 0.25d0
     if (skip_partials) return
-    f_rad = p_rad / (p_hyd + p_rad)
-    dlnT_dL = 1 / (4 * s% L(1))
-    dlnT_dlnR = -0.5_dp
-    dlnP_dL = f_rad / s% L(1)
-    dlnP_dlnR = -2
-    dlnP_dlnM = p_hyd / (p_hyd + p_rad)
-    dlnP_dlnkap = -dlnP_dlnM
-  end subroutine trampedach_mesa_hydro_pt
+    dlnP_dL = p0 * (pextra / L) / p
+    dlnP_dlnR = -2 * p0 * pfactor / p
+    dlnP_dlnM = (p0 * pfactor + p0 * (-pextra)) / p
+    dlnP_dlnkap = (-p0 * pfactor + p0 * pextra) / p
+    dlnT_dL = 1 / (4 * L)
+    dlnT_dlnR = -0.5d0
+  end subroutine trampedach_mesa_routine_pt
