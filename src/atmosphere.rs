@@ -535,18 +535,18 @@ impl<'l, 'a> Problem<'l, 'a> {
                 Err(e) => return Err(e),
             };
             let f = q.ln_i - ln_gt;
+            let newton = y - f / q.dy;
+            if (newton - y).abs() <= 1e-12 {
+                // ln I(y, theta) = ln g + ln tau0: d ln I/dy S + d ln I/dtheta = d ln g/dtheta.
+                let k = 1.0 / q.dy;
+                return Ok([newton, -q.dteff * k, (1.0 - q.dg) * k, -k]);
+            }
             if f > 0.0 {
                 hi = y;
             } else {
                 lo = y;
             }
-            let next = inside(y - f / q.dy, y, lo, hi);
-            if (next - y).abs() <= 1e-12 {
-                // ln I(y, theta) = ln g + ln tau0: d ln I/dy S + d ln I/dtheta = d ln g/dtheta.
-                let k = 1.0 / q.dy;
-                return Ok([next, -q.dteff * k, (1.0 - q.dg) * k, -k]);
-            }
-            y = next;
+            y = inside(newton, y, lo, hi);
             if k == 100 + retries - first_retry {
                 return fail("the starting pressure did not converge");
             }

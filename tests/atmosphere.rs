@@ -584,3 +584,16 @@ fn the_start_survives_a_refused_node_and_a_jump_in_kappa() {
     let lnp = b.unwrap().value.lnp;
     assert!((lnp - exact.ln()).abs() < 1e-6, "{lnp} vs {}", exact.ln());
 }
+
+/// On a smooth opacity the start's iterations converge in a few Newton
+/// steps (the bracketed second one takes no bisection): at TOL = 1e-4 the
+/// whole boundary, start and integration, takes about 90 calls of the
+/// opacity for these stars, the count `make bench-atm-table` reports.
+#[test]
+fn the_start_takes_a_few_calls_on_a_smooth_opacity() {
+    let grid = grid();
+    for &(teff, log_g) in &[(5772.0, 4.438), (4400.0, 4.6), (4800.0, 2.5)] {
+        let b = grid.ttau(Relation::Grid).atmosphere().tolerance(1e-4).base(teff, log_g, 2.0 / 3.0, h_minus_rad).unwrap().value;
+        assert!(b.stats.evaluations < 120, "({teff}, {log_g}): {} calls", b.stats.evaluations);
+    }
+}
