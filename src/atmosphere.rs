@@ -510,7 +510,8 @@ impl<'l, 'a> Problem<'l, 'a> {
         // increases with y (d ln I/dy = 1 + a (1 - r) > 0), so a step that
         // would leave the bracket is a bisection, or a move by e^3 while a
         // side is open; no cycle, whatever kinks the opacity has. A refused
-        // iterate is taken as too low (no gas there).
+        // iterate is moved up (an equation of state with radiation sees no
+        // gas below some column), within the bracket.
         let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
         let inside = |next: f64, y: f64, lo: f64, hi: f64| {
             if next > lo && next < hi {
@@ -528,7 +529,6 @@ impl<'l, 'a> Problem<'l, 'a> {
             let q = match self.quadrature(y, c, &nodes, kap) {
                 Ok(q) => q,
                 Err(_) if retries < START_RETRIES => {
-                    lo = y;
                     (y, retries) = (inside(y + 3.0, y, lo, hi), retries + 1);
                     continue;
                 }

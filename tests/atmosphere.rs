@@ -565,7 +565,8 @@ fn the_start_survives_a_refused_node_and_a_jump_in_kappa() {
             toy(lnp, lnt)
         };
         let got = t.base(teff, log_g, 1e-5, picky).unwrap().value.lnp;
-        assert!(refused.get() && (got - want).abs() < 1e-8, "({teff}, {log_g}): {got} vs {want}");
+        // The start converged all the same (its ln Q to 1e-12): the same ln P.
+        assert!(refused.get() && (got - want).abs() < 1e-11, "({teff}, {log_g}): {got} vs {want}");
     }
     // kappa constant, 2 % higher above P_c: with P_c at the first
     // iteration's root, that iteration has no root and cycles about P_c.
