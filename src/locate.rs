@@ -13,7 +13,7 @@
 //!
 //! Outside, the weights are those of the nearest point of the boundary
 //! ([`Locator::nearest_on_boundary`]), as the routine distributed with the
-//! paper extrapolates (Renka's INTRC0). The cells' answers are this same
+//! paper continues the grid beyond it (Renka's INTRC0). The cells' answers are this same
 //! decision made in advance, with a margin.
 
 use crate::cells::{Cells, Geometry, Lookup, NEAR_EDGE, Record};

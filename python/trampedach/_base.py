@@ -60,8 +60,9 @@ class OutsideGridWarning(UserWarning):
     """Some points were outside the grid of simulations.
 
     Their values are those of the nearest point of the boundary of the
-    grid's triangles (constant extrapolation along the nearest boundary
-    point), as the routine distributed with the papers gives them. The
+    grid's triangles, as the routine distributed with the papers gives
+    them: a constant continuation of the grid, not a calibration of those
+    points (Paper II attempts no extrapolation beyond its grid). The
     message says how many points, of how many.
 
     See Also
