@@ -327,10 +327,16 @@ impl<'a> Atmosphere<'a> {
 /// A Newton step, halved when it turns back by more than half the last one
 /// (`last` keeps the step taken): no cycle about a kink of the function.
 fn damped(step: f64, last: &mut f64) -> f64 {
-    let step = if step * *last < 0.0 && step.abs() > 0.5 * last.abs() { 0.5 * step.signum() * last.abs() } else { step };
+    // On the bits (step may be a NaN: no signalling comparison).
+    let turns_back = (step.to_bits() ^ last.to_bits()) >> 63 == 1 && *last != 0.0;
+    let step = if turns_back && error::within(0.5 * last.abs(), 0.0, step.abs()) && error::is_finite(step) { 0.5 * step.signum() * last.abs() } else { step };
     *last = step;
     step
 }
+
+/// The start's iterates y = ln Q stay within +-Y_RANGE: beyond, exp(y)
+/// leaves the doubles.
+const Y_RANGE: f64 = 700.0;
 
 /// The radiation density constant a = 4 sigma / c, erg cm^-3 K^-4 (sigma
 /// = 5.670374419e-5 erg cm^-2 s^-1 K^-4, c = 2.99792458e10 cm/s, CODATA 2018).
@@ -512,13 +518,19 @@ impl<'l, 'a> Problem<'l, 'a> {
         // side is open; no cycle, whatever kinks the opacity has. A refused
         // iterate is moved up (an equation of state with radiation sees no
         // gas below some column), within the bracket.
-        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        // An open side of the bracket is +-OPEN, beyond every iterate: no
+        // infinity, so that no arithmetic the compiler computes ahead of a
+        // test (inf - inf) raises a flag, a trap in a debug build. The tests
+        // are decided on the bits, as every test here that may meet a NaN;
+        // a step beyond Y_RANGE counts as leaving the bracket.
+        const OPEN: f64 = 2.0 * Y_RANGE;
+        let (mut lo, mut hi) = (-OPEN, OPEN);
         let inside = |next: f64, y: f64, lo: f64, hi: f64| {
-            if next > lo && next < hi {
+            if error::within(next, lo, hi) && error::within(next, -Y_RANGE, Y_RANGE) && next != lo && next != hi {
                 next
-            } else if lo.is_finite() && hi.is_finite() {
+            } else if lo != -OPEN && hi != OPEN {
                 0.5 * (lo + hi)
-            } else if hi.is_finite() {
+            } else if hi != OPEN {
                 y - 3.0
             } else {
                 y + 3.0
@@ -535,6 +547,9 @@ impl<'l, 'a> Problem<'l, 'a> {
                 Err(e) => return Err(e),
             };
             let f = q.ln_i - ln_gt;
+            if !error::is_finite(f) || !error::within(y, -Y_RANGE, Y_RANGE) {
+                return fail("the starting pressure did not converge");
+            }
             let newton = y - f / q.dy;
             if (newton - y).abs() <= 1e-12 {
                 // ln I(y, theta) = ln g + ln tau0: d ln I/dy S + d ln I/dtheta = d ln g/dtheta.
@@ -583,7 +598,7 @@ impl<'l, 'a> Problem<'l, 'a> {
             }
             let step = damped((y - ((1.0 + a).ln() + ln_gt - o.kappa.ln())) / (1.0 + a), &mut last_step);
             y -= step;
-            if step.abs() <= 1e-6 || k == 100 + retries {
+            if step.abs() <= 1e-6 || k == 100 + retries || !error::within(y, -Y_RANGE, Y_RANGE) {
                 break;
             }
         }

@@ -314,28 +314,7 @@ impl Core {
             return Err(PyTypeError::new_err("kappa must be a callable kappa(lnP, lnT) -> (kappa, dlnkap_dlnP, dlnkap_dlnT)"));
         }
         let atmosphere = self.atmosphere_of(tolerance, prad_top);
-        let mut failure: Option<(PyErr, f64, f64)> = None;
-        let filled = fill(t.len(), |i| {
-            let mut raised = None;
-            let point = atmosphere
-                .base(t[i], g[i], x[i], |lnp, lnt| match call_kappa(&kappa, lnp, lnt) {
-                    Ok(o) => Ok(o),
-                    Err(e) => {
-                        raised = Some((e, lnp, lnt));
-                        Err(1)
-                    }
-                })
-                .map(|v| v.map(boundary));
-            // An exception of kappa is the point's failure only if the
-            // integration failed on it: the start retries a refused first
-            // guess, and a point that then succeeds has no error.
-            if matches!(point, Err(Error::Opacity { .. })) && failure.is_none() {
-                failure = raised;
-            }
-            point
-        });
-        reraise(py, failure)?;
-        result(py, filled)
+        atmospheres(py, t.len(), |lnp, lnt| call_kappa(&kappa, lnp, lnt), |i, kap| atmosphere.base(t[i], g[i], x[i], kap).map(|v| v.map(boundary)))
     }
 
     /// The atmosphere without partials (TTAU_ATMOSPHERE_P): ln P and ln T
@@ -358,26 +337,7 @@ impl Core {
             return Err(PyTypeError::new_err("kappa must be a callable kappa(lnP, lnT) -> kappa"));
         }
         let atmosphere = self.atmosphere_of(tolerance, prad_top);
-        let mut failure: Option<(PyErr, f64, f64)> = None;
-        let filled = fill(t.len(), |i| {
-            let mut raised = None;
-            let point = atmosphere
-                .base_p(t[i], g[i], x[i], |lnp, lnt| match call_kappa_only(&kappa, lnp, lnt) {
-                    Ok(k) => Ok(k),
-                    Err(e) => {
-                        raised = Some((e, lnp, lnt));
-                        Err(1)
-                    }
-                })
-                .map(|v| v.map(|b| [b.lnp, b.lnt]));
-            // As in `atmosphere`: only a failed point's exception stands.
-            if matches!(point, Err(Error::Opacity { .. })) && failure.is_none() {
-                failure = raised;
-            }
-            point
-        });
-        reraise(py, failure)?;
-        result(py, filled)
+        atmospheres(py, t.len(), |lnp, lnt| call_kappa_only(&kappa, lnp, lnt), |i, kap| atmosphere.base_p(t[i], g[i], x[i], kap).map(|v| v.map(|b| [b.lnp, b.lnt])))
     }
 }
 
@@ -390,6 +350,35 @@ impl Core {
             None => atmosphere,
         }
     }
+}
+
+/// Every point's atmosphere, `point(i, kap)`, with `kap` the Python
+/// callable's answers through `kappa`. A Python exception of kappa is a
+/// point's failure only if the integration failed on it (the library gets
+/// past some refused states: a first guess, a trial stage); the first such
+/// stands, raised as itself.
+fn atmospheres<'py, K, const N: usize>(
+    py: Python<'py>,
+    n: usize,
+    kappa: impl Fn(f64, f64) -> PyResult<K>,
+    mut point: impl FnMut(usize, &mut dyn FnMut(f64, f64) -> Result<K, trampedach::OpacityError>) -> Point<N>,
+) -> PyResult<Bound<'py, PyTuple>> {
+    let mut failure: Option<(PyErr, f64, f64)> = None;
+    let filled = fill(n, |i| {
+        let mut raised = None;
+        let p = point(i, &mut |lnp, lnt| {
+            kappa(lnp, lnt).map_err(|e| {
+                raised = Some((e, lnp, lnt));
+                1
+            })
+        });
+        if matches!(p, Err(Error::Opacity { .. })) && failure.is_none() {
+            failure = raised;
+        }
+        p
+    });
+    reraise(py, failure)?;
+    result(py, filled)
 }
 
 /// The exception kappa raised, if it did, with where: attributes lnP and
