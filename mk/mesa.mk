@@ -28,7 +28,7 @@ mesa-example: lib | $(BUILD)
 	@echo "== examples/mesa: the drop-in in the work directory's run_star_extras.f90, stand-in MESA modules"
 	@mkdir -p $(BUILD)/mesa
 	@$(MESA_HOOKS) $(MESA)/standin/check_hooks.f90 $(CHECK) -o $(BUILD)/mesa/standin $(LDLIBS)
-	$(call run_expecting,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers (an invalid mode said by the setup and the update),$(QUIET) $(BUILD)/mesa/standin,^trampedach: x_integer_ctrl.1. = 5 is no mode: 0 the photosphere,2)
+	$(call run_expecting,MESA hooks (modes 0 and 1) on stand-in stars against hydro_Ttau's numbers (an invalid mode said by the setup and the update; a surface [M/H] of -0.63 said once),$(QUIET) $(BUILD)/mesa/standin,^trampedach: (x_integer_ctrl.1. = 5 is no mode: 0 the photosphere|surface \[M/H\] = -0.63 .X = 0.7000. Z = 0.0040. differs by more than 0.3 dex from the grid.s \[Fe/H\] = 0 .X = 0.7370. Z = 0.0180.: q.tau. and alpha are those of solar metallicity .reported once.$$),3)
 	@$(MESA_HOOKS) $(MESA)/standin/check_compat.f90 $(CHECK) -o $(BUILD)/mesa/compat $(LDLIBS)
 	$(call run_quiet,MESA mode 2 (hydro_Ttau's numbers) against hydro_Ttau's own code to 1e-12,$(QUIET) TRAMPEDACH_DATA=$(CURDIR)/data/TtauFeH0.dat $(BUILD)/mesa/compat)
 	@$(MESA_HOOKS) $(MESA)/standin/check_walk.f90 $(CHECK) -o $(BUILD)/mesa/walk $(LDLIBS)

@@ -13,14 +13,17 @@
 !   extras_check_model moves them;
 ! - the partials of both boundaries against centred differences of the hook
 !   itself, and dlnP_dlnkap = 0 for the integrated one;
-! - the history columns, x_integer_ctrl(1) out of range, skip_partials.
+! - the history columns, x_integer_ctrl(1) out of range, skip_partials;
+! - the note on a surface [M/H] more than 0.3 dex from the grid's, once.
 ! With the argument `table` it prints the side-by-side table of the README.
 program check_hooks
   use const_def
   use star_def
-  use star_lib, only: standin_kap_factor
+  use, intrinsic :: iso_c_binding, only: c_loc
+  use star_lib, only: standin_kap_factor, standin_chirho_zero
   use run_star_extras, only: extras_controls, trampedach_mesa_photosphere, trampedach_mesa_atmosphere, &
-       trampedach_mesa_alpha_slot, trampedach_mesa_mode_slot
+       trampedach_mesa_alpha_slot, trampedach_mesa_mode_slot, trampedach_mesa_kap, trampedach_mesa_kap_data, &
+       trampedach_mesa_arad
   use trampedach, only: hopf_q, ttau_int
   implicit none
   integer, parameter :: nstar = 4
@@ -35,11 +38,14 @@ program check_hooks
   type(star_info), pointer :: s
   integer :: ierr, i, j, k, n
   real(dp) :: b(10), up(10), down(10), b2(10), f5(5), h, tb, worst, tol
-  real(dp) :: vals(3)
-  character(len=80) :: cols(3)
+  real(dp) :: vals(5)
+  character(len=80) :: cols(5)
   character(len=8) :: arg
   logical :: table
   real(dp) :: worst_rel = 0, worst_root = 0
+  type(trampedach_mesa_kap_data), target :: kd
+  real(dp) :: kap_lnp, kap_lnt, kap_k, kap_dp, kap_dt
+  integer(ttau_int) :: kap_e
 
   call get_command_argument(1, arg)
   table = arg == 'table'
@@ -75,10 +81,11 @@ program check_hooks
     end do
     n = s% how_many_extra_history_columns(1)
     call s% data_for_extra_history_columns(1, n, cols, vals, ierr)
-    call check(n == 3 .and. cols(1) == 'alpha' .and. cols(2) == 'tau_base' .and. cols(3) == 'outside_grid', &
-         'history column names')
+    call check(n == 5 .and. cols(1) == 'alpha' .and. cols(2) == 'tau_base' .and. cols(3) == 'outside_grid' &
+         .and. cols(4) == 'teff_used' .and. cols(5) == 'logg_used', 'history column names')
     call check(vals(1) == s% mixing_length_alpha .and. vals(2) == s% tau_base &
-         .and. vals(3) == merge(1, 0, names(i) == 'outside'), 'history values, '//names(i))
+         .and. vals(3) == merge(1, 0, names(i) == 'outside') .and. vals(4) == s% Teff &
+         .and. vals(5) == s% photosphere_logg, 'history values, '//names(i))
     s% tau(1:5) = taus
     call s% other_gradr_factor(1, ierr)
     call check(ierr == 0, 'other_gradr_factor: ierr = 0')
@@ -223,7 +230,36 @@ program check_hooks
   call s% other_gradr_factor(1, ierr)
   call check(ierr == -1, 'tau < 0: other_gradr_factor ierr = -1')
 
-  call summary(212)
+  ! The surface [M/H]: none at Z = 0.02, X = 0.7 (+0.07); at Z = 0.004 (-0.63)
+  ! the note once for the run, whatever the updates (its line is counted by
+  ! make mesa-example).
+  call make_star(1, 1)
+  call extras_controls(1, ierr)
+  call check(s% extras_start_step(1) == keep_going, 'Z = 0.02: no note')
+  s% Z = 0.004_dp
+  s% Teff = 5700
+  call check(s% extras_start_step(1) == keep_going, 'Z = 0.004: the note')
+  s% Teff = 5650
+  call check(s% extras_check_model(1) == keep_going, 'Z = 0.004 again: no second note')
+
+  ! The integrated atmosphere's top (mode 1), where a MESA run stopped: the
+  ! start's deepest quadrature node at P_gas ~ 1e-11 P. P_gas is P less the
+  ! library's a T^4/3 (MESA's sigma, 3e-11 larger, made it negative: refused,
+  ! every retry), and an EOS's chiRho rounded to 0 there gives finite partials.
+  call make_star(1, 1)
+  kd% id = 1
+  kap_lnt = log(3129d0)
+  kap_lnp = log(trampedach_mesa_arad * 3129d0**4 / 3 * (1 + 1d-11))
+  call trampedach_mesa_kap(kap_lnp, kap_lnt, c_loc(kd), kap_k, kap_dp, kap_dt, kap_e)
+  call check(kap_e == 0 .and. kap_k > 0 .and. abs(kap_dp) < huge(1d0) .and. abs(kap_dt) < huge(1d0), &
+       'the atmosphere''s top, P_gas = 1e-11 P (MESA''s sigma): kappa and finite partials')
+  standin_chirho_zero = .true.
+  call trampedach_mesa_kap(kap_lnp, kap_lnt, c_loc(kd), kap_k, kap_dp, kap_dt, kap_e)
+  standin_chirho_zero = .false.
+  call check(kap_e == 0 .and. abs(kap_dp) < huge(1d0) .and. abs(kap_dt) < huge(1d0) .and. kap_dp == kap_dp, &
+       'the atmosphere''s top, the EOS''s chiRho rounded to 0: finite partials')
+
+  call summary(217)
 
 contains
 
@@ -238,10 +274,12 @@ contains
       t% nz = 5
       t% species = 2
       allocate (t% L(5), t% r(5), t% m(5), t% cgrav(5), t% tau(5), t% alpha_mlt(5), t% gradr_factor(5), &
-           t% opacity(5), t% xa(2, 5), t% zbar(5))
+           t% opacity(5), t% xa(2, 5), t% zbar(5), t% X(5), t% Z(5))
       t% xa = 0.5_dp
       t% zbar = 1.1_dp
     end if
+    t% X = 0.7_dp
+    t% Z = 0.02_dp
     g = 10**stars(2, i)
     t% cgrav = standard_cgrav
     t% m = stars(3, i) * msun

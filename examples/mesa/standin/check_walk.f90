@@ -13,7 +13,9 @@
 ! - an update that reads what the last one read (extras_start_step after
 !   extras_check_model) keeps the walk and the root where they are, as
 !   hydro_Ttau's example, which updates in extras_startup and
-!   extras_check_model only; a new point moves them.
+!   extras_check_model only; a new point moves them;
+! - a restart from a photo (other_photo_write/read) takes up the walk, the
+!   root's guess and the point where the photo's run left them.
 program check_walk
   use const_def
   use star_def
@@ -65,9 +67,73 @@ program check_walk
   call check(s% extras_start_step(1) == keep_going, 'extras_start_step, a new point')
   call check(trampedach_mesa_walk(1)% log_tau_guess /= guess .and. s% mixing_length_alpha /= a, &
        'a new point: a new root and alpha')
-  call summary(nref + 10)
+  call restart_from_photo()
+  call summary(nref + 14)
 
 contains
+
+  ! A restart from a photo: the (Teff, log g) of the first 12 models of a MESA
+  ! run in mode 2 (examples/mesa's 1 Msun track), one update after each. With
+  ! a photo written after the third and read after a new setup, the rest give
+  ! the uninterrupted run's alpha, tau_base and walk bit for bit; with none,
+  ! the walk starts afresh and model 4's alpha is another (the routine's walk
+  ! from the last node sees model 4 outside the triangles, from the setup's
+  ! the point is inside).
+  subroutine restart_from_photo()
+    integer, parameter :: n = 12, k = 3
+    real(dp), parameter :: t(n) = [4.2700880938820637d+003, 4.2813249987587587d+003, 4.2890902537416559d+003, &
+         4.2929683375272334d+003, 4.2947187178611503d+003, 4.2966833392821545d+003, 4.2947471712047200d+003, &
+         4.2930086160768697d+003, 4.2906995844587464d+003, 4.2904933374714137d+003, 4.2892172583743795d+003, &
+         4.2874175518434595d+003]
+    real(dp), parameter :: g(n) = [2.5448669034893934d+000, 2.5448489682429773d+000, 2.5448421341950858d+000, &
+         2.5448403688720651d+000, 2.5448420667521043d+000, 2.5448544225891228d+000, 2.5448641820708895d+000, &
+         2.5448739001215395d+000, 2.5448753754231426d+000, 2.5448848987173265d+000, 2.5448974914242375d+000, &
+         2.5449124513966219d+000]
+    real(dp) :: run(3, n), again(3, n)
+    integer :: u, j, same, fresh
+    s% x_ctrl(1) = 1.0355772536d0
+    call extras_controls(1, ierr)
+    open (newunit=u, status='scratch', form='unformatted')
+    do j = 1, n
+      call step(t(j), g(j), run(:, j))
+      if (j == k) call s% other_photo_write(1, u)
+    end do
+    call extras_controls(1, ierr)
+    rewind (u)
+    call s% other_photo_read(1, u, ierr)
+    call check(ierr == 0, 'photo read: ierr = 0')
+    same = 0
+    do j = k + 1, n
+      call step(t(j), g(j), again(:, j))
+      if (all(again(:, j) == run(:, j))) same = same + 1
+    end do
+    call check(same == n - k, 'restart from a photo: alpha, tau_base and the walk as uninterrupted, bit for bit')
+    ! A photo with no record of the drop-in (a run without it): read, nothing taken.
+    rewind (u)
+    write (u) 1
+    rewind (u)
+    call extras_controls(1, ierr)
+    call s% other_photo_read(1, u, ierr)
+    call check(ierr == 0, 'a photo without the record: ierr = 0')
+    close (u)
+    call extras_controls(1, ierr)
+    fresh = 0
+    do j = k + 1, n
+      call step(t(j), g(j), again(:, j))
+      if (any(again(:, j) /= run(:, j))) fresh = fresh + 1
+    end do
+    call check(again(1, k + 1) /= run(1, k + 1) .and. fresh > 0, 'no photo: the walk afresh, model 4''s alpha another')
+  end subroutine restart_from_photo
+
+  ! One model's update (extras_check_model): alpha, tau_base, the walk's node.
+  subroutine step(tj, gj, v)
+    real(dp), intent(in) :: tj, gj
+    real(dp), intent(out) :: v(3)
+    s% Teff = tj
+    s% photosphere_logg = gj
+    if (s% extras_check_model(1) /= keep_going) call check(.false., 'extras_check_model')
+    v = [s% mixing_length_alpha, s% tau_base, real(trampedach_mesa_walk(1)% ist, dp)]
+  end subroutine step
 
   ! Point i's walk end, alpha, q nodes (and their hash) exactly, its root to 1e-12.
   subroutine same_point(i, ist_now, a)

@@ -14,9 +14,13 @@ module const_def
   integer, parameter :: dp = kind(1d0)
   real(dp), parameter :: pi = 3.1415926535897932384626433832795_dp
   real(dp), parameter :: ln10 = 2.3025850929940456840179914546844_dp
-  real(dp), parameter :: boltz_sigma = 5.670374419d-5   ! erg cm^-2 s^-1 K^-4
   real(dp), parameter :: clight = 2.99792458d10
-  real(dp), parameter :: crad = 4 * boltz_sigma / clight  ! radiation constant a
+  ! sigma and a formed as MESA forms them (5.670374419184e-5: 3e-11 above
+  ! CODATA's rounded 5.670374419e-5, which the library's a is made of).
+  real(dp), parameter :: boltzm = 1.380649d-16, planck_h = 6.62607015d-27, hbar = planck_h / (2 * pi)
+  real(dp), parameter :: boltz_sigma = (pi * pi * boltzm * boltzm * boltzm * boltzm) &
+       / (60 * hbar * hbar * hbar * clight * clight)   ! erg cm^-2 s^-1 K^-4
+  real(dp), parameter :: crad = boltz_sigma * 4 / clight  ! radiation constant a
   real(dp), parameter :: standard_cgrav = 6.67430d-8
   integer, parameter :: strlen = 256
 end module const_def
@@ -196,6 +200,13 @@ module star_def
       integer, intent(in) :: id
       integer, intent(out) :: ierr
     end subroutine other_id_ierr
+    subroutine other_photo_write_interface(id, iounit)
+      integer, intent(in) :: id, iounit
+    end subroutine other_photo_write_interface
+    subroutine other_photo_read_interface(id, iounit, ierr)
+      integer, intent(in) :: id, iounit
+      integer, intent(out) :: ierr
+    end subroutine other_photo_read_interface
     subroutine other_surface_pt_iface(id, skip_partials, &
          lnT_surf, dlnT_dL, dlnT_dlnR, dlnT_dlnM, dlnT_dlnkap, &
          lnP_surf, dlnP_dL, dlnP_dlnR, dlnP_dlnM, dlnP_dlnkap, ierr)
@@ -244,6 +255,7 @@ module star_def
     real(dp), pointer :: L(:) => null(), r(:) => null(), m(:) => null(), cgrav(:) => null()
     real(dp), pointer :: tau(:) => null(), alpha_mlt(:) => null(), gradr_factor(:) => null()
     real(dp), pointer :: opacity(:) => null(), xa(:, :) => null(), zbar(:) => null()
+    real(dp), pointer :: X(:) => null(), Z(:) => null()
     real(dp) :: Teff = -1, photosphere_logg = 0, tau_base = 2 / 3d0, tau_factor = 1, mixing_length_alpha = 2
     real(dp) :: x_ctrl(num_x_ctrls) = 0
     integer :: x_integer_ctrl(num_x_ctrls) = 0
@@ -251,6 +263,9 @@ module star_def
     logical :: use_other_alpha_mlt = .false., use_other_surface_PT = .false., use_other_gradr_factor = .false.
     procedure(other_id_ierr), pointer, nopass :: other_alpha_mlt => null(), other_gradr_factor => null()
     procedure(other_surface_pt_iface), pointer, nopass :: other_surface_PT => null()
+    ! MESA sets these to its defaults (which do nothing) before extras_controls.
+    procedure(other_photo_write_interface), pointer, nopass :: other_photo_write => null()
+    procedure(other_photo_read_interface), pointer, nopass :: other_photo_read => null()
     procedure(extras_startup_interface), pointer, nopass :: extras_startup => null()
     procedure(extras_id_function), pointer, nopass :: extras_start_step => null()
     procedure(extras_id_function), pointer, nopass :: extras_check_model => null(), extras_finish_step => null()
@@ -284,6 +299,9 @@ module star_lib
   implicit none
   ! Multiplies the stand-in opacity, so that a test can vary ln kappa.
   real(dp), save :: standin_kap_factor = 1
+  ! The EOS's chiRho rounded to 0, as MESA's run with a Saha EOS returned it
+  ! at P_gas = 5e-12 P (the top of the integrated atmosphere).
+  logical, save :: standin_chirho_zero = .false.
   real(dp), parameter, private :: mu = 1.3_dp, amu = 1.66053906660d-24, kerg = 1.380649d-16
 contains
 
@@ -327,6 +345,7 @@ contains
     res(i_lnPgas) = log(pgas)
     ! chi of the total pressure Pgas + Prad.
     res(i_chiRho) = pgas / (pgas + prad)
+    if (standin_chirho_zero) res(i_chiRho) = 0
     res(i_chiT) = (pgas + 4 * prad) / (pgas + prad)
     ierr = 0
   end subroutine star_solve_eos_given_PgasT_auto

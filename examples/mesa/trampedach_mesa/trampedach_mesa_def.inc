@@ -35,6 +35,7 @@
     real(dp) :: tau_base = 0        ! Rosseland optical depth where T = Teff
     integer :: outside = 0          ! 1: the point is outside the simulations' grid
     real(dp) :: from(3) = 0         ! what the last update read: s% Teff, s% photosphere_logg, the factor
+    logical :: metal_said = .false. ! the note on the surface [M/H] was printed (once per run)
   end type trampedach_mesa_point
   type(trampedach_mesa_point), save :: trampedach_mesa_state(max_star_handles)
 
@@ -90,6 +91,20 @@
     real(dp) :: f1(4 * trampedach_mesa_ntau) = 0
   end type trampedach_mesa_routine
   type(trampedach_mesa_routine), target, save :: trampedach_mesa_walk(max_star_handles)
+
+  ! The photo hooks in place before trampedach_mesa_setup (MESA's defaults,
+  ! or a work directory's own, set before it), per star: the drop-in's own
+  ! call them first, then write or read its record.
+  type :: trampedach_mesa_photo_chain
+    procedure(other_photo_write_interface), pointer, nopass :: write => null()
+    procedure(other_photo_read_interface), pointer, nopass :: read => null()
+  end type trampedach_mesa_photo_chain
+  type(trampedach_mesa_photo_chain), save :: trampedach_mesa_photo(max_star_handles)
+  character(len=16), parameter :: trampedach_mesa_photo_tag = 'trampedach_mesa1'
+
+  ! The library's radiation density constant a = 4 sigma / c (trampedach.h's
+  ! RADIATION_A), in which its integrated atmosphere's P(0) = a T(0)^4 / 3 is.
+  real(dp), parameter :: trampedach_mesa_arad = 4 * 5.670374419d-5 / 2.99792458d10
 
   ! What the opacity routine of the integrated boundary needs: the star.
   type :: trampedach_mesa_kap_data

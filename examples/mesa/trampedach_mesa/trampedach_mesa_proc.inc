@@ -8,8 +8,8 @@
 !       surface_PT, gradr_factor); checks the mode
 !   trampedach_mesa_update(id, ierr)       in extras_start_step and
 !       extras_check_model: the step's (Teff, g), alpha and tau_base
-!   trampedach_mesa_how_many_history(id)   number of history columns (3)
-!   trampedach_mesa_history(id, names, vals, ierr)  fills names(1:3), vals(1:3)
+!   trampedach_mesa_how_many_history(id)   number of history columns (5)
+!   trampedach_mesa_history(id, names, vals, ierr)  fills names(1:5), vals(1:5)
 !
 ! What is frozen for a step: the star's (Teff, g) is read by each update,
 ! and alpha, tau_base (where T = Teff) and the q(tau) of the gradient
@@ -34,6 +34,14 @@
     s% other_alpha_mlt => trampedach_mesa_alpha_mlt
     s% other_surface_PT => trampedach_mesa_surface_PT
     s% other_gradr_factor => trampedach_mesa_gradr_factor
+    ! A restart from a photo takes up the step's point (and mode 2's walk and
+    ! root guess) where the run that wrote it left them.
+    if (.not. associated(s% other_photo_write, trampedach_mesa_photo_write)) then
+      trampedach_mesa_photo(id)% write => s% other_photo_write
+      trampedach_mesa_photo(id)% read => s% other_photo_read
+    end if
+    s% other_photo_write => trampedach_mesa_photo_write
+    s% other_photo_read => trampedach_mesa_photo_read
     trampedach_mesa_state(id) = p
     ! hydro_Ttau's setup: the Sun's point (5772 K, g = 27437 cm/s^2) until the
     ! first update, its walk from node 1, its root from the guess log10 tau = -0.3.
@@ -75,11 +83,63 @@
     ! g = 10**logg as hydro_Ttau has it, MESA's exp10 (mode 2 takes log10 of it).
     call trampedach_mesa_set_point(s, teff, logg, exp10(logg), ierr)
     if (ierr == 0) trampedach_mesa_state(id)% from = from
+    if (ierr == 0) call trampedach_mesa_metal_note(s)
   end subroutine trampedach_mesa_update
+
+  ! The grid is of solar metallicity only: said once per run and star if the
+  ! surface [M/H] = log10((Z/X)/(0.0180/0.7370)) (cell 1's X and Z) is more
+  ! than 0.3 dex from it.
+  subroutine trampedach_mesa_metal_note(s)
+    type(star_info), pointer :: s
+    real(dp) :: x, z, mh
+    if (trampedach_mesa_state(s% id)% metal_said) return
+    if (.not. (associated(s% X) .and. associated(s% Z))) return
+    if (s% nz < 1 .or. size(s% X) < 1 .or. size(s% Z) < 1) return
+    x = s% X(1)
+    z = s% Z(1)
+    if (.not. (x > 0 .and. z > 0)) return
+    mh = log10((z / x) / (0.0180_dp / 0.7370_dp))
+    if (abs(mh) <= 0.3_dp) return
+    trampedach_mesa_state(s% id)% metal_said = .true.
+    write (*, '(a,f6.2,a,f7.4,a,f7.4,a)') 'trampedach: surface [M/H] =', mh, ' (X =', x, ', Z =', z, &
+         ') differs by more than 0.3 dex from the grid''s [Fe/H] = 0 (X = 0.7370, Z = 0.0180): ' // &
+         'q(tau) and alpha are those of solar metallicity (reported once)'
+  end subroutine trampedach_mesa_metal_note
+
+  ! other_photo_write: the hook before the setup's, then the step's point and
+  ! mode 2's walk, as they are after the step the photo is of.
+  subroutine trampedach_mesa_photo_write(id, iounit)
+    integer, intent(in) :: id, iounit
+    if (associated(trampedach_mesa_photo(id)% write)) call trampedach_mesa_photo(id)% write(id, iounit)
+    associate (p => trampedach_mesa_state(id), w => trampedach_mesa_walk(id))
+      write (iounit) trampedach_mesa_photo_tag, p% set, p% teff, p% logg, p% alpha, p% tau_base, p% outside, &
+           p% from, p% metal_said, w% ist, w% log_tau_guess, w% f1
+    end associate
+  end subroutine trampedach_mesa_photo_write
+
+  ! other_photo_read: the same, in the same order. A photo without the
+  ! drop-in's record (written without it) leaves the point to the first
+  ! update, as in a new run.
+  subroutine trampedach_mesa_photo_read(id, iounit, ierr)
+    integer, intent(in) :: id, iounit
+    integer, intent(out) :: ierr
+    type(trampedach_mesa_point) :: p
+    type(trampedach_mesa_routine) :: w
+    character(len=len(trampedach_mesa_photo_tag)) :: tag
+    integer :: ios
+    ierr = 0
+    if (associated(trampedach_mesa_photo(id)% read)) call trampedach_mesa_photo(id)% read(id, iounit, ierr)
+    if (ierr /= 0) return
+    read (iounit, iostat=ios) tag, p% set, p% teff, p% logg, p% alpha, p% tau_base, p% outside, &
+         p% from, p% metal_said, w% ist, w% log_tau_guess, w% f1
+    if (ios /= 0 .or. tag /= trampedach_mesa_photo_tag) return
+    trampedach_mesa_state(id) = p
+    trampedach_mesa_walk(id) = w
+  end subroutine trampedach_mesa_photo_read
 
   integer function trampedach_mesa_how_many_history(id)
     integer, intent(in) :: id
-    trampedach_mesa_how_many_history = 3
+    trampedach_mesa_how_many_history = 5
   end function trampedach_mesa_how_many_history
 
   subroutine trampedach_mesa_history(id, names, vals, ierr)
@@ -88,7 +148,7 @@
     real(dp), intent(inout) :: vals(:)
     integer, intent(out) :: ierr
     ierr = 0
-    if (size(names) < 3 .or. size(vals) < 3 .or. id < 1 .or. id > max_star_handles) then
+    if (size(names) < 5 .or. size(vals) < 5 .or. id < 1 .or. id > max_star_handles) then
       ierr = -1
       return
     end if
@@ -98,6 +158,10 @@
     vals(2) = trampedach_mesa_state(id)% tau_base
     names(3) = 'outside_grid'  ! 1 when (Teff, g) is outside the simulations' grid
     vals(3) = trampedach_mesa_state(id)% outside
+    names(4) = 'teff_used'     ! the Teff (K) alpha and tau_base were made at
+    vals(4) = trampedach_mesa_state(id)% teff
+    names(5) = 'logg_used'     ! and the log10 g (cgs)
+    vals(5) = trampedach_mesa_state(id)% logg
   end subroutine trampedach_mesa_history
 
   integer function trampedach_mesa_mode(s)
@@ -361,7 +425,7 @@
   ! partials converted from (rho, T) to (P, T) with the EOS's chiRho and chiT.
   subroutine trampedach_mesa_kap(lnp, lnt, kdata, kappa, dlnkap_dlnp, dlnkap_dlnt, ierr) bind(C)
     use, intrinsic :: iso_c_binding, only: c_double, c_ptr, c_f_pointer
-    use const_def, only: crad, ln10
+    use const_def, only: ln10
     use eos_def, only: num_eos_basic_results, num_eos_d_dxa_results, i_lnfree_e, i_eta, i_chiRho, i_chiT
     use kap_def, only: num_kap_fracs
     use star_lib, only: star_solve_eos_given_PgasT_auto, star_get_kap
@@ -373,7 +437,7 @@
     type(trampedach_mesa_kap_data), pointer :: kd
     type(star_info), pointer :: s
     real(dp), pointer :: xa(:)
-    real(dp) :: p, pgas, logt, logrho, kap, dlnkap_dlnrho, dlnkap_dlnt_rho, kap_fracs(num_kap_fracs)
+    real(dp) :: p, pgas, logt, logrho, kap, dlnkap_dlnrho, dlnkap_dlnt_rho, chirho, kap_fracs(num_kap_fracs)
     real(dp), dimension(num_eos_basic_results) :: res, dres_dlnrho, dres_dlnt
     real(dp), allocatable :: dres_dxa(:, :)
     integer :: mesa_ierr
@@ -383,7 +447,9 @@
     ierr = mesa_ierr
     if (mesa_ierr /= 0) return
     p = exp(lnp)
-    pgas = p - crad * exp(4 * lnt) / 3
+    ! The library's P(0) is its a T(0)^4 / 3: P_gas with its a (MESA's crad
+    ! is 3e-11 larger, more than P_gas at the start's deepest nodes).
+    pgas = p - trampedach_mesa_arad * exp(4 * lnt) / 3
     if (pgas <= 0) then
       ierr = 1
       return
@@ -406,10 +472,15 @@
       return
     end if
     kappa = kap
+    ! chiRho = (P_gas / P) dln P_gas/dln rho: near the top, where P_gas is
+    ! 1e-11 of P (the start's deepest quadrature nodes), an EOS may round it
+    ! to 0; there the gas is ideal and chiRho = P_gas / P.
+    chirho = res(i_chiRho)
+    if (.not. (chirho > 0)) chirho = pgas / p
     ! At constant T: d ln rho = d ln P / chiRho.
-    dlnkap_dlnp = dlnkap_dlnrho / res(i_chiRho)
+    dlnkap_dlnp = dlnkap_dlnrho / chirho
     ! At constant P: d ln rho / d ln T = -chiT / chiRho.
-    dlnkap_dlnt = dlnkap_dlnt_rho - dlnkap_dlnrho * res(i_chiT) / res(i_chiRho)
+    dlnkap_dlnt = dlnkap_dlnt_rho - dlnkap_dlnrho * res(i_chiT) / chirho
   end subroutine trampedach_mesa_kap
 
   ! ---- Mode 2: hydro_Ttau's numbers, bit for bit. ----

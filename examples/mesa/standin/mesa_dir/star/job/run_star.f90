@@ -74,7 +74,8 @@ contains
            'alpha_mlt and tau_base follow the star')
       n = s% how_many_extra_history_columns(1)
       call s% data_for_extra_history_columns(1, n, cols, vals, ierr)
-      call check(n == 3 .and. vals(1) == s% alpha_mlt(1) .and. vals(2) == tau .and. vals(3) == 0, 'history columns')
+      call check(n == 5 .and. vals(1) == s% alpha_mlt(1) .and. vals(2) == tau .and. vals(3) == 0 &
+           .and. vals(4) == teff .and. vals(5) == logg, 'history columns')
       write (*, '(a,i2,3(1x,a,1x,f10.6))') 'step', step, trim(cols(1)), vals(1), trim(cols(2)), vals(2), 'lnP', b(6)
     end do
     call summary(17)
