@@ -90,18 +90,23 @@ contains
          2.5448739001215395d+000, 2.5448753754231426d+000, 2.5448848987173265d+000, 2.5448974914242375d+000, &
          2.5449124513966219d+000]
     real(dp) :: run(3, n), again(3, n)
-    integer :: u, j, same, fresh
+    integer :: u, j, same, fresh, ios, part
     s% x_ctrl(1) = 1.0355772536d0
     call extras_controls(1, ierr)
     open (newunit=u, status='scratch', form='unformatted')
     do j = 1, n
       call step(t(j), g(j), run(:, j))
-      if (j == k) call s% other_photo_write(1, u)
+      if (j == k) then
+        call s% other_photo_write(1, u)
+        write (u) 4321   ! MESA's part number after other_photo_write
+      end if
     end do
     call extras_controls(1, ierr)
     rewind (u)
     call s% other_photo_read(1, u, ierr)
     call check(ierr == 0, 'photo read: ierr = 0')
+    read (u, iostat=ios) part
+    call check(ios == 0 .and. part == 4321, 'photo read: MESA''s next record (its part number) read after it')
     same = 0
     do j = k + 1, n
       call step(t(j), g(j), again(:, j))
@@ -115,6 +120,9 @@ contains
     call extras_controls(1, ierr)
     call s% other_photo_read(1, u, ierr)
     call check(ierr == 0, 'a photo without the record: ierr = 0')
+    ! MESA reads its part number next: the record must still be there.
+    read (u, iostat=ios) part
+    call check(ios == 0 .and. part == 1, 'a photo without the record: MESA''s part number still read after it')
     close (u)
     call extras_controls(1, ierr)
     fresh = 0

@@ -132,7 +132,12 @@
     if (ierr /= 0) return
     read (iounit, iostat=ios) tag, p% set, p% teff, p% logg, p% alpha, p% tau_base, p% outside, &
          p% from, p% metal_said, w% ist, w% log_tau_guess, w% f1
-    if (ios /= 0 .or. tag /= trampedach_mesa_photo_tag) return
+    if (ios /= 0 .or. tag /= trampedach_mesa_photo_tag) then
+      ! Not the drop-in's record: it is MESA's next one (its part number),
+      ! which MESA reads after this hook. Put it back.
+      backspace (iounit)
+      return
+    end if
     trampedach_mesa_state(id) = p
     trampedach_mesa_walk(id) = w
   end subroutine trampedach_mesa_photo_read
