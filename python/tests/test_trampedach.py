@@ -497,18 +497,40 @@ class Opaque(Exception):
 
 
 def test_an_exception_inside_kappa_propagates_as_itself():
+    """kappa raises from its fifth call on (a table that ends): the library
+    cannot get past it, and the exception is raised as itself, with where
+    its last call was; the refusals retried are few."""
     calls = []
 
     def kappa(lnp, lnt):
         calls.append((lnp, lnt))
-        if len(calls) == 5:
+        if len(calls) >= 5:
             raise Opaque("no table here")
         return power_law(lnp, lnt)
 
     with pytest.raises(Opaque, match="no table here") as e:
         tr.atmosphere(5772, 4.438, 2 / 3, kappa)
     assert (e.value.lnP, e.value.lnT) == calls[-1]
-    assert len(calls) == 5, "the integration stops at the exception"
+    assert 5 <= len(calls) < 100, len(calls)
+
+
+def test_one_exception_the_library_gets_past_fails_nothing():
+    """One refused state (an exception at one call, a trial state or an
+    iterate): the library moves on, and the atmosphere is that of a kappa
+    that never refuses, to the tolerance."""
+    want = tr.atmosphere(5772, 4.438, 2 / 3, power_law)
+    for n in (5, 40):
+        calls = []
+
+        def once(lnp, lnt):
+            calls.append((lnp, lnt))
+            if len(calls) == n:
+                raise Opaque("not here")
+            return power_law(lnp, lnt)
+
+        got = tr.atmosphere(5772, 4.438, 2 / 3, once)
+        assert len(calls) > n
+        assert abs(got.lnP - want.lnP) < 1e-7, (n, got.lnP - want.lnP)
 
 
 def test_a_first_guess_kappa_refuses_is_no_failure():

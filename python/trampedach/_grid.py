@@ -776,7 +776,10 @@ class Grid:
         not finite and > 0, or non-finite derivatives.
     Exception
         Whatever kappa raises, as itself, with attributes ``lnP`` and
-        ``lnT`` where it was raised.
+        ``lnT`` where it was raised, when the integration cannot get past
+        it. An exception refuses the state, as IERR /= 0 does in C: the
+        start tries a higher guess, a trial stage a shorter step, and a
+        point that then integrates raises nothing.
     RuntimeError
         An integration that cannot reach tau_base.
 
