@@ -43,11 +43,17 @@ mesa-example: lib | $(BUILD)
 	@cp -R $(MESA)/standin/mesa_dir/. $(MESA_STANDIN)/
 	@cd $(MESA_STANDIN)/obj && $(FC) -O2 -J ../include -c $(CURDIR)/$(MESA)/standin/mesa_standin.f90 \
 	  ../star/job/run_star_support.f90 $(CURDIR)/$(CHECK) && ar rcs ../lib/libstandin_star.a *.o
-	@mkdir -p $(MESA_WORK) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean \
+	@mkdir -p $(MESA_WORK) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/re $(MESA)/clean \
 	  $(MESA)/make $(MESA)/src $(MESA)/trampedach_mesa $(MESA_WORK)/
 	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
 	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
 	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
+	@echo "== the MESA work directory as shipped: ./re without a photo says so, ./re NAME starts from photos/NAME"
+	@cd $(MESA_WORK) && rm -rf photos restart_photo && if ./re x003 > re.log 2>&1; then echo "./re ran without a photo"; exit 1; fi; \
+	  grep -q '^re: no photo photos/x003 to restart from' re.log || { cat re.log; exit 1; }; \
+	  mkdir -p photos && echo photo > photos/x003 && ./re > re.log 2>&1 && cmp -s photos/x003 restart_photo \
+	  && grep -q '^restart from photos/x003' re.log && grep -q '^step 3 ' re.log \
+	  && ./rn > rn.log 2>&1 && [ ! -e restart_photo ] && echo "3 passed, 0 failed" || { cat re.log; exit 1; }
 	@# Nothing set, outside the repository: the makefile's own error says what to set.
 	@rm -rf $(MESA_BARE) && mkdir -p $(MESA_BARE) && cp -R $(MESA)/inlist $(MESA)/inlist_project $(MESA)/mk $(MESA)/rn $(MESA)/clean \
 	  $(MESA)/make $(MESA)/src $(MESA)/trampedach_mesa $(MESA_BARE)/
