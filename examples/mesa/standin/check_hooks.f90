@@ -43,6 +43,7 @@ program check_hooks
   character(len=8) :: arg
   logical :: table
   real(dp) :: worst_rel = 0, worst_root = 0
+  real(dp) :: phot = 1   ! MESA's photosphere's Teff over cell 1's (boundary)
   type(trampedach_mesa_kap_data), target :: kd
   real(dp) :: kap_lnp, kap_lnt, kap_k, kap_dp, kap_dt
   integer(ttau_int) :: kap_e
@@ -138,6 +139,30 @@ program check_hooks
   call s% other_gradr_factor(1, ierr)
   call check(s% tau_base /= tb .and. any(s% gradr_factor(1:5) /= f5), 'extras_check_model moves the step''s point')
   call check(s% extras_finish_step(1) == keep_going, 'extras_finish_step: keep_going')
+
+  ! Which Teff: the photosphere's, s% Teff, not cell 1's. With the photosphere
+  ! below cell 1 (tau_factor < 1) MESA's s% Teff is above cell 1's; T(tau)
+  ! scales with it at the step's q, the radiation term as its 4th power, and
+  ! the integrated atmosphere's T moves with it by its own partial (1e-5:
+  ! within one of the grid's triangles).
+  do j = trampedach_mesa_photosphere, trampedach_mesa_atmosphere
+    call make_star(1, 1)
+    s% x_integer_ctrl(1) = j
+    s% tau_factor = 3.2d-4
+    call check(s% extras_start_step(1) == keep_going, 'extras_start_step: keep_going')
+    call boundary(b)
+    phot = 1 + 1d-5
+    call boundary(b2)
+    phot = 1
+    h = log(1 + 1d-5) * 4 * s% L(1)   ! d ln Teff times d/d ln Teff = 4 L d/dL
+    if (j == trampedach_mesa_photosphere) then
+      call check(abs(b2(1) - b(1) - log(1 + 1d-5)) < 1d-14, 'photosphere: T(tau) at MESA''s s% Teff, not cell 1''s')
+      call check(abs(b2(6) - b(6) - h * b(7)) < 1d-3 * abs(h * b(7)), 'photosphere: P''s radiation term at s% Teff')
+    else
+      call check(abs(b2(1) - b(1) - h * b(2)) < 1d-4 * abs(h * b(2)), &
+           'integrated: T(tau) at MESA''s s% Teff, not cell 1''s')
+    end if
+  end do
 
   ! The partials of both boundaries against centred differences of the hook.
   do j = trampedach_mesa_photosphere, trampedach_mesa_atmosphere
@@ -259,7 +284,7 @@ program check_hooks
   call check(kap_e == 0 .and. abs(kap_dp) < huge(1d0) .and. abs(kap_dt) < huge(1d0) .and. kap_dp == kap_dp, &
        'the atmosphere''s top, the EOS''s chiRho rounded to 0: finite partials')
 
-  call summary(217)
+  call summary(222)
 
 contains
 
@@ -323,8 +348,11 @@ contains
   end subroutine read_reference
 
   ! b = lnT_surf and its partials in L, ln R, ln M, ln kappa; then ln P's.
+  ! As MESA calls the hook: s% Teff set from the iterate just before it (its
+  ! set_phot_info), here the photosphere at phot times cell 1's Teff.
   subroutine boundary(b)
     real(dp), intent(out) :: b(10)
+    s% Teff = phot * (s% L(1) / (4 * pi * boltz_sigma * s% r(1)**2))**0.25_dp
     call s% other_surface_PT(s% id, .false., b(1), b(2), b(3), b(4), b(5), b(6), b(7), b(8), b(9), b(10), ierr)
     call check(ierr == 0, 'other_surface_PT: ierr = 0')
   end subroutine boundary

@@ -340,6 +340,13 @@
     end if
     tau_surf = s% tau_factor * s% tau_base
     call trampedach_mesa_surface(s, teff, logg)
+    ! T(tau)'s Teff is the photosphere's, s% Teff, which MESA sets from the
+    ! iterate just before this hook (set_phot_info), as its own T_tau
+    ! atmospheres take it: cell 1's (L, r) is lower by (R_phot/r_1)^(1/2)
+    ! when tau_factor < 1. Its partials are cell 1's, as MESA's are: the
+    ! photosphere moves with the cells above it. g is cell 1's, whose
+    ! hydrostatics P is.
+    if (s% Teff > 0) teff = s% Teff
     ! d: d ln T/d ln Teff, d ln T/d ln g, d ln P/d ln Teff, d ln P/d ln g,
     ! d ln P/d ln kappa.
     if (trampedach_mesa_mode(s) == trampedach_mesa_atmosphere) then
