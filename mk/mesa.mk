@@ -48,6 +48,11 @@ mesa-example: lib | $(BUILD)
 	@cd $(MESA_WORK) && MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) \
 	  TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) ./mk > mk.log 2>&1 || { cat mk.log; exit 1; }
 	$(call run_quiet,the MESA work directory as shipped: ./mk and ./rn on a stand-in MESA_DIR,(cd $(MESA_WORK) && $(QUIET) ./rn))
+	@echo "== the MESA work directory as shipped: a new copy of the drop-in's include files rebuilds run_star_extras.o"
+	@cd $(MESA_WORK)/make && export MESA_DIR=$(CURDIR)/$(MESA_STANDIN) TRAMPEDACH_LIBDIR=$(LIBDIR) TRAMPEDACH_MODULE=$(CURDIR)/$(MODULE) \
+	  && ! make -n run_star_extras.o | grep -q run_star_extras.f90 && sleep 1 && touch ../trampedach_mesa/trampedach_mesa_proc.inc \
+	  && make -n run_star_extras.o | grep -q run_star_extras.f90 \
+	  && echo "2 passed, 0 failed" || { echo "a new trampedach_mesa_proc.inc does not rebuild run_star_extras.o"; exit 1; }
 	@echo "== the MESA work directory as shipped: ./re without a photo says so, ./re NAME starts from photos/NAME"
 	@cd $(MESA_WORK) && rm -rf photos restart_photo && if ./re x003 > re.log 2>&1; then echo "./re ran without a photo"; exit 1; fi; \
 	  grep -q '^re: no photo photos/x003 to restart from' re.log || { cat re.log; exit 1; }; \

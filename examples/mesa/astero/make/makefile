@@ -51,5 +51,6 @@ WORK_COMPILE += -I$(TRAMPEDACH_MESA_DIR)
 trampedach.o: $(TRAMPEDACH_MODULE)
 	$(WORK_COMPILE) $<
 
-run_star_extras.o: trampedach.o
+# MESA's makefile does not see included files: the drop-in's are named here.
+run_star_extras.o: trampedach.o $(wildcard $(TRAMPEDACH_MESA_DIR)/trampedach_mesa/*.inc)
 $(STAR): trampedach.o
