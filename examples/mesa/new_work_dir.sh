@@ -54,7 +54,7 @@ a\
 WORK_COMPILE += -I..\
 trampedach.o: $(TRAMPEDACH_MODULE)\
 	$(WORK_COMPILE) $<\
-run_star_extras.o: trampedach.o
+run_star_extras.o: trampedach.o $(wildcard ../trampedach_mesa/*.inc)
 }' "$mk"
 grep -q '^RUN_STAR_EXTRA_OBJS = trampedach.o' "$mk" || { echo "new_work_dir.sh: $mk: no include line of MESA's"; exit 1; }
 sed -i -e '/^ *&controls/a\
