@@ -294,8 +294,9 @@ impl Core {
 
     /// The atmosphere integrated with the opacity kappa(lnP, lnT) ->
     /// (kappa, dlnkap_dlnP, dlnkap_dlnT), a Python callable (so the loop
-    /// holds the GIL). Its exception propagates as itself, with attributes
-    /// lnP and lnT where it was raised. prad_top: P(0) = a T(0)^4/3 at the
+    /// holds the GIL). Its exception refuses the state, and is raised as
+    /// itself, with attributes lnP and lnT where it was raised, when the
+    /// integration cannot get past it. prad_top: P(0) = a T(0)^4/3 at the
     /// top (true, the default) or 0.
     #[pyo3(signature = (teff, logg, tau_base, kappa, tolerance=None, prad_top=true))]
     #[allow(clippy::too_many_arguments)] // one per argument of the Python signature
