@@ -429,7 +429,7 @@ const SHIPPED_PICTURES: &[(&str, &str, &[&str], usize)] = &[
     ),
     ("examples/yrec/tracks.png", "examples/yrec", &["map", "--quantity", "alpha", "--track", "track_0.8Msun.txt", "--track", "track_1.0Msun.txt", "--track", "track_1.2Msun.txt"], 42),
     ("examples/cesam/tracks.png", "examples/cesam", &["map", "--quantity", "alpha", "--track", "track_0.8Msun.txt", "--track", "track_1.0Msun.txt", "--track", "track_1.2Msun.txt"], 42),
-    ("examples/mesa/tracks.png", "examples/mesa", &["map", "--quantity", "alpha", "--track", "track_1.0Msun.txt"], 42),
+    ("examples/mesa/tracks.png", "examples/mesa", &["map", "--quantity", "alpha", "--track", "track_0.8Msun.txt", "--track", "track_1.0Msun.txt", "--track", "track_1.2Msun.txt"], 42),
 ];
 
 fn ttau_in(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
