@@ -200,22 +200,17 @@ def table(paths):
         head = " | ".join(f"{label}: calls with / without | ln P error with / without" for _, label in TABLE_STARS)
         print(f"| TOL | {head} |")
         print("| ---: |" + " ---: | ---: |" * len(TABLE_STARS))
-        for tol in sorted({k[1] for k in ours if k[0] == rel}, reverse=True):
-            cells = []
-            for star, _ in TABLE_STARS:
-                f, p = ours[(rel, tol, star, "full")], ours[(rel, tol, star, "p")]
-                r = ref(rel, star, *f[3:])
-                cells.append(f"{f[0]} / {p[0]} | {abs(f[2] - r):.1e} / {abs(p[2] - r):.1e}")
-            label = f"{tol:.0e}" + (" (default)" if tol == 5e-9 else "")
-            print(f"| {label} | " + " | ".join(cells) + " |")
-        for errtol in sorted({k[1] for k in theirs if k[0] == rel}, reverse=True):
-            cells = []
-            for star, _ in TABLE_STARS:
-                f, p = theirs[(rel, errtol, star, "full")], theirs[(rel, errtol, star, "p")]
-                r = ref(rel, star, *f[3:])
-                cells.append(f"{f[0]} / {p[0]} | {abs(f[2] - r):.1e} / {abs(p[2] - r):.1e}")
-            label = f"MESA errtol {errtol:.0e}" + (" (default)" if errtol == 1e-7 else "")
-            print(f"| {label} | " + " | ".join(cells) + " |")
+        # The library's rows (TOL), then MESA's (errtol): calls and ln P error
+        # with / without partials, star by star.
+        for rows, name, default in ((ours, "", 5e-9), (theirs, "MESA errtol ", 1e-7)):
+            for tol in sorted({k[1] for k in rows if k[0] == rel}, reverse=True):
+                cells = []
+                for star, _ in TABLE_STARS:
+                    f, p = rows[(rel, tol, star, "full")], rows[(rel, tol, star, "p")]
+                    r = ref(rel, star, *f[3:])
+                    cells.append(f"{f[0]} / {p[0]} | {abs(f[2] - r):.1e} / {abs(p[2] - r):.1e}")
+                label = f"{name}{tol:.0e}" + (" (default)" if tol == default else "")
+                print(f"| {label} | " + " | ".join(cells) + " |")
         print()
 
 
